@@ -1,0 +1,73 @@
+// A world file as the loader read it: physics, robots, objects, lights and the plugin list.
+#pragma once
+
+#include "load_error.hpp"
+#include "robot_model.hpp"
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace cubsim::host {
+
+struct ParamValue {
+  std::string value;
+  SourceLocation where;
+};
+
+struct PluginSpec {
+  std::string instance;  // unique in the world; the name --set and metrics use
+  std::string plugin;    // the plugin's name, used to find its library
+  double rate_hz = 0;    // 0: every physics step
+  std::map<std::string, ParamValue> params;
+  SourceLocation where;
+};
+
+struct RobotSpec {
+  std::string name;
+  std::filesystem::path urdf;  // resolved against the world file's folder
+  Transform pose;
+  bool fixed_base = true;
+  RobotModel model;
+  SourceLocation where;
+};
+
+struct ObjectSpec {
+  std::string name;
+  Geometry geometry;
+  Transform pose;
+  double mass = 0;
+  std::array<float, 4> rgba{0.7f, 0.7f, 0.7f, 1.0f};
+  bool is_static = false;
+  double mu = -1, bounce = -1;  // < 0: the world's default
+  SourceLocation where;
+};
+
+struct LightSpec {
+  std::array<double, 3> position{0, 0, 10};
+  std::array<float, 3> rgb{1, 1, 1};
+  bool directional = false;
+  SourceLocation where;
+};
+
+struct WorldSpec {
+  std::filesystem::path file;
+  std::string name;
+  uint64_t seed = 1;
+  std::array<double, 3> gravity{0, 0, -9.81};
+  bool ground_plane = true;
+  double step = 0.001;  // physics step, seconds
+  PluginSpec physics;   // its settings (substeps, solver, erp, ...) are its params
+  std::vector<RobotSpec> robots;
+  std::vector<ObjectSpec> objects;
+  std::vector<LightSpec> lights;
+  std::vector<PluginSpec> plugins;  // in world-file order
+};
+
+// Parses a world file and every robot it names. Throws LoadError ("file:line: ...").
+WorldSpec load_world(const std::filesystem::path& file);
+
+}  // namespace cubsim::host

@@ -1,0 +1,10 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# Each folder under tests/ is one area (loaders, physics, abi, ...), with its own CMakeLists.txt.
+file(GLOB CUBSIM_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT CUBSIM_TEST_DIRS)
+foreach(dir IN LISTS CUBSIM_TEST_DIRS)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
