@@ -1,0 +1,32 @@
+// The cubsim subcommands. Each returns the process exit code: 0 success, 1 failure.
+#pragma once
+
+#include "simulation.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace cubsim::host {
+
+struct RunCommand {
+  std::filesystem::path world;
+  RunOptions options;
+  std::filesystem::path report;  // empty: none
+};
+int run_world(const RunCommand& command);
+
+struct CheckCommand {
+  std::filesystem::path world;
+  std::vector<std::string> overrides;
+  std::vector<std::filesystem::path> plugin_path;
+};
+int check_world(const CheckCommand& command);
+
+int list_plugins(const std::vector<std::filesystem::path>& plugin_path, bool json);
+
+int describe_robot_command(const std::filesystem::path& urdf, bool json);
+
+std::string version_line();  // "cubsim 0.1.0 (plugin ABI 1.0)"
+
+}  // namespace cubsim::host

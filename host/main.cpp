@@ -1,0 +1,97 @@
+// cubsim: the command line. Each subcommand lives in its own command_*.cpp.
+#include "commands.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+namespace {
+
+using cubsim::host::RunCommand;
+
+void setup_logging(bool quiet, bool verbose) {
+  auto logger = spdlog::stderr_color_mt("cubsim");
+  logger->set_pattern("[%^%l%$] %v");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(verbose ? spdlog::level::debug
+                            : quiet ? spdlog::level::warn : spdlog::level::info);
+}
+
+void add_run(CLI::App& app, RunCommand& run, uint64_t& steps, double& duration, uint64_t& seed) {
+  CLI::App* cmd = app.add_subcommand("run", "Run a world headless, as fast as the machine allows");
+  cmd->add_option("world", run.world, "World file (.world.xml)")->required()->check(CLI::ExistingFile);
+  auto* steps_opt = cmd->add_option("--steps", steps, "Number of physics steps to run");
+  cmd->add_option("--duration", duration, "Seconds of simulated time to run (default 10)")
+      ->excludes(steps_opt)
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", seed, "World seed (overrides the world file's)");
+  cmd->add_option("--report", run.report, "Write a JSON report of the run to this file");
+  cmd->add_option("--set", run.options.overrides, "Override a parameter: INSTANCE.PARAM=VALUE")
+      ->type_name("INSTANCE.PARAM=VALUE");
+  cmd->add_option("--plugin-path", run.options.plugin_path, "Extra folder to search for plugins");
+  cmd->add_option("--output", run.options.output_dir,
+                  "Folder for the plugins' outputs (default cubsim_output/<world name>)");
+  cmd->add_flag("--realtime", run.options.realtime, "Pace the simulation to the wall clock");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cubsim — simulator and cognitive-architecture host for developmental robotics"};
+  app.require_subcommand(0, 1);
+  bool show_version = false, quiet = false, verbose = false;
+  app.add_flag("--version", show_version, "Print the version and the plugin ABI");
+  app.add_flag("-q,--quiet", quiet, "Only print warnings and errors");
+  app.add_flag("-v,--verbose", verbose, "Print debug messages");
+
+  RunCommand run;
+  uint64_t steps = 0, seed = 0;
+  double duration = 0;
+  add_run(app, run, steps, duration, seed);
+
+  cubsim::host::CheckCommand check;
+  CLI::App* check_cmd =
+      app.add_subcommand("check", "Load a world, its robots and plugins; report every problem");
+  check_cmd->add_option("world", check.world, "World file")->required();
+  check_cmd->add_option("--set", check.overrides, "Override a parameter: INSTANCE.PARAM=VALUE");
+  check_cmd->add_option("--plugin-path", check.plugin_path, "Extra folder to search for plugins");
+
+  std::vector<std::filesystem::path> plugin_path;
+  bool plugins_json = false;
+  CLI::App* plugins_cmd = app.add_subcommand("plugins", "List the plugins cubsim can find");
+  plugins_cmd->add_option("--plugin-path", plugin_path, "Extra folder to search for plugins");
+  plugins_cmd->add_flag("--json", plugins_json, "Print JSON");
+
+  std::filesystem::path urdf;
+  bool describe_json = false;
+  CLI::App* describe_cmd = app.add_subcommand("describe", "Print what a robot (URDF) file holds");
+  describe_cmd->add_option("robot", urdf, "Robot file (.urdf)")->required();
+  describe_cmd->add_flag("--json", describe_json, "Print JSON");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  setup_logging(quiet, verbose);
+
+  if (show_version) {
+    std::cout << cubsim::host::version_line() << '\n';
+    return 0;
+  }
+  if (app.got_subcommand("run")) {
+    CLI::App* cmd = app.get_subcommand("run");
+    if (cmd->count("--steps")) run.options.steps = steps;
+    if (cmd->count("--duration")) run.options.duration = duration;
+    if (cmd->count("--seed")) run.options.seed = seed;
+    return cubsim::host::run_world(run);
+  }
+  if (app.got_subcommand(check_cmd)) return cubsim::host::check_world(check);
+  if (app.got_subcommand(plugins_cmd)) return cubsim::host::list_plugins(plugin_path, plugins_json);
+  if (app.got_subcommand(describe_cmd))
+    return cubsim::host::describe_robot_command(urdf, describe_json);
+  std::cout << app.help();
+  return 0;
+}

@@ -1,0 +1,80 @@
+// One run of a world: the loaded plugins, the scene, and the scheduler that steps them.
+//
+// Each tick: every plugin due at the current sim time steps, in world-file order, then the
+// physics plugin advances the scene by one physics step. A plugin of rate r steps every
+// round(1 / (r * step)) physics steps.
+#pragma once
+
+#include "plugin_finder.hpp"
+#include "plugin_instance.hpp"
+#include "run_context.hpp"
+#include "scene.hpp"
+#include "world_spec.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cubsim::host {
+
+struct RunOptions {
+  std::optional<uint64_t> steps;
+  std::optional<double> duration;  // seconds of sim time
+  std::optional<uint64_t> seed;
+  bool realtime = false;
+  std::vector<std::string> overrides;  // "instance.param=value"
+  std::vector<std::filesystem::path> plugin_path;
+  std::filesystem::path output_dir;  // empty: cubsim_output/<world name>
+  bool check_only = false;           // configure and build, but never start
+};
+
+constexpr double kDefaultDuration = 10.0;
+
+class Simulation {
+ public:
+  // Loads and configures every plugin and builds the scene in the physics backend.
+  Simulation(const WorldSpec& world, const RunOptions& options);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Runs until the step budget is spent or a plugin asks to stop. Returns false when the run
+  // failed (a plugin error or a failed stop request); the reason is in error().
+  bool run();
+  // One tick; false once the run should end.
+  bool tick();
+
+  nlohmann::json report() const;
+  const std::string& error() const { return error_; }
+  uint64_t steps_done() const { return ticks_; }
+  uint64_t step_budget() const { return budget_; }
+  double step() const { return world_.step; }
+  RunContext& context() { return context_; }
+  const std::vector<std::unique_ptr<PluginInstance>>& instances() const { return instances_; }
+
+ private:
+  void load_plugins(const RunOptions& options);
+  void schedule(PluginInstance& instance) const;
+  void finish();
+
+  WorldSpec world_;
+  RunOptions options_;
+  std::unique_ptr<Scene> scene_;
+  RunContext context_;
+  std::vector<std::unique_ptr<PluginInstance>> instances_;  // physics first, then world order
+  uint64_t ticks_ = 0;
+  uint64_t budget_ = 0;
+  double wall_seconds_ = 0;
+  bool finished_ = false;
+  std::string error_;
+};
+
+// Applies --set overrides and the seed option to a loaded world.
+void apply_run_options(WorldSpec& world, const RunOptions& options);
+
+}  // namespace cubsim::host
