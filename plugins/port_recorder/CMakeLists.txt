@@ -1,0 +1,1 @@
+cubsim_add_plugin(port_recorder port_recorder.cpp)
