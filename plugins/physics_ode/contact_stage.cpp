@@ -1,0 +1,124 @@
+#include "contact_stage.hpp"
+
+#include <algorithm>
+
+namespace cubsim::ode {
+namespace {
+
+const GeomTag kGround{};
+
+const GeomTag& tag_of(dGeomID geom) {
+  const auto* tag = static_cast<const GeomTag*>(dGeomGetData(geom));
+  return tag ? *tag : kGround;
+}
+
+double or_default(double value, double fallback) {
+  return value < 0 ? fallback : value;
+}
+
+Eigen::Vector3d point_velocity(dBodyID body, const dReal* point) {
+  if (body == nullptr) return Eigen::Vector3d::Zero();
+  dVector3 v;
+  dBodyGetPointVel(body, point[0], point[1], point[2], v);
+  return vector_of(v);
+}
+
+}  // namespace
+
+ContactStage::ContactStage(const Settings& settings, const double gravity[3], size_t body_count)
+    : settings_(settings),
+      gravity_(gravity[0], gravity[1], gravity[2]),
+      scratch_(static_cast<size_t>(settings.max_contacts)),
+      body_force_(body_count, 0.0) {}
+
+void ContactStage::collide(dSpaceID space) {
+  contacts_.clear();
+  dSpaceCollide(space, this, &ContactStage::near_callback);
+}
+
+void ContactStage::near_callback(void* self, dGeomID g1, dGeomID g2) {
+  static_cast<ContactStage*>(self)->collide_pair(g1, g2);
+}
+
+void ContactStage::collide_pair(dGeomID g1, dGeomID g2) {
+  const GeomTag& a = tag_of(g1);
+  const GeomTag& b = tag_of(g2);
+  dBodyID b1 = dGeomGetBody(g1);
+  dBodyID b2 = dGeomGetBody(g2);
+  if (b1 == nullptr && b2 == nullptr) return;  // static against static or the ground
+  if (b1 == b2) return;
+  if (b1 && b2 && dAreConnectedExcluding(b1, b2, dJointTypeContact)) return;
+  if (!settings_.self_collision && a.model >= 0 && a.model == b.model) return;
+  const int n = dCollide(g1, g2, settings_.max_contacts, scratch_.data(), sizeof(dContactGeom));
+  const dSurfaceParameters surface_parameters = surface(a, b);
+  for (int i = 0; i < n; ++i) {
+    ContactRecord record;
+    record.contact.geom = scratch_[static_cast<size_t>(i)];
+    record.contact.surface = surface_parameters;
+    record.a = &a;
+    record.b = &b;
+    set_friction_direction(record.contact);
+    contacts_.push_back(record);
+  }
+}
+
+dSurfaceParameters ContactStage::surface(const GeomTag& a, const GeomTag& b) const {
+  dSurfaceParameters s{};
+  s.mode = dContactApprox1 | dContactFDir1;
+  s.mu = std::min(or_default(a.mu, settings_.mu), or_default(b.mu, settings_.mu));
+  const double bounce =
+      std::max(or_default(a.bounce, settings_.bounce), or_default(b.bounce, settings_.bounce));
+  if (bounce > 0) {
+    s.mode |= dContactBounce;
+    s.bounce = bounce;
+    s.bounce_vel = 0.01;  // m/s: slower impacts do not bounce, so resting bodies settle
+  }
+  if (settings_.soft_cfm > 0) {
+    s.mode |= dContactSoftCFM;
+    s.soft_cfm = settings_.soft_cfm;
+  }
+  return s;
+}
+
+// The pyramid's first edge along the sliding direction makes kinetic friction isotropic;
+// at rest, along the pull of gravity in the contact plane, where slipping would start.
+void ContactStage::set_friction_direction(dContact& contact) const {
+  const dContactGeom& g = contact.geom;
+  const Eigen::Vector3d normal = vector_of(g.normal);
+  const Eigen::Vector3d relative =
+      point_velocity(dGeomGetBody(g.g1), g.pos) - point_velocity(dGeomGetBody(g.g2), g.pos);
+  Eigen::Vector3d direction = relative - relative.dot(normal) * normal;
+  if (direction.norm() < 1e-4) direction = gravity_ - gravity_.dot(normal) * normal;
+  if (direction.norm() < 1e-9) {
+    dVector3 p, q;
+    dPlaneSpace(g.normal, p, q);
+    direction = vector_of(p);
+  }
+  direction.normalize();
+  for (int i = 0; i < 3; ++i) contact.fdir1[i] = direction[i];
+}
+
+void ContactStage::create_joints(dWorldID world, dJointGroupID group) {
+  feedback_.assign(contacts_.size(), dJointFeedback{});
+  for (size_t i = 0; i < contacts_.size(); ++i) {
+    const dContactGeom& g = contacts_[i].contact.geom;
+    dJointID joint = dJointCreateContact(world, group, &contacts_[i].contact);
+    dJointAttach(joint, dGeomGetBody(g.g1), dGeomGetBody(g.g2));
+    dJointSetFeedback(joint, &feedback_[i]);
+  }
+}
+
+void ContactStage::measure_forces() {
+  std::fill(body_force_.begin(), body_force_.end(), 0.0);
+  for (size_t i = 0; i < contacts_.size(); ++i) {
+    ContactRecord& record = contacts_[i];
+    const Eigen::Vector3d normal = vector_of(record.contact.geom.normal);
+    const bool first_moves = dGeomGetBody(record.contact.geom.g1) != nullptr;
+    const Eigen::Vector3d force = vector_of(first_moves ? feedback_[i].f1 : feedback_[i].f2);
+    record.normal_force = std::abs(force.dot(normal));
+    for (const GeomTag* tag : {record.a, record.b})
+      if (tag->body >= 0) body_force_[static_cast<size_t>(tag->body)] += record.normal_force;
+  }
+}
+
+}  // namespace cubsim::ode

@@ -1,0 +1,50 @@
+// Collision detection and contact joints: Coulomb friction (ODE's friction pyramid with
+// forces proportional to the normal force), bounce, soft CFM, and the normal force of every
+// contact once the step has solved it.
+//
+// Surface rules: mu is the smaller of the two geoms' mu (the slipperier surface wins),
+// bounce the larger of the two; a geom's value < 0 means the world's default.
+#pragma once
+
+#include <vector>
+
+#include "body_set.hpp"
+
+namespace cubsim::ode {
+
+struct ContactRecord {
+  dContact contact{};
+  const GeomTag* a = nullptr;  // contact.geom.g1's tag
+  const GeomTag* b = nullptr;
+  double normal_force = 0;  // N, after the step
+};
+
+class ContactStage {
+ public:
+  ContactStage(const Settings& settings, const double gravity[3], size_t body_count);
+
+  // Finds the contacts of this configuration (dSpaceCollide) without creating joints.
+  void collide(dSpaceID space);
+  // Turns them into contact joints for the next step.
+  void create_joints(dWorldID world, dJointGroupID group);
+  // After the step: the normal force of each contact and the total on each body.
+  void measure_forces();
+
+  const std::vector<ContactRecord>& contacts() const { return contacts_; }
+  const std::vector<double>& body_normal_force() const { return body_force_; }
+
+ private:
+  static void near_callback(void* self, dGeomID g1, dGeomID g2);
+  void collide_pair(dGeomID g1, dGeomID g2);
+  dSurfaceParameters surface(const GeomTag& a, const GeomTag& b) const;
+  void set_friction_direction(dContact& contact) const;
+
+  Settings settings_;
+  Eigen::Vector3d gravity_;
+  std::vector<ContactRecord> contacts_;
+  std::vector<dJointFeedback> feedback_;
+  std::vector<dContactGeom> scratch_;
+  std::vector<double> body_force_;
+};
+
+}  // namespace cubsim::ode

@@ -1,0 +1,114 @@
+#include "joint_controllers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace cubsim::ode {
+namespace {
+
+// Stands for "unlimited" where ODE needs a finite motor force.
+constexpr double kUnlimitedEffort = 1e6;
+
+double clamp_magnitude(double value, double limit) {
+  return limit > 0 ? std::clamp(value, -limit, limit) : value;
+}
+
+}  // namespace
+
+JointControllers::JointControllers(JointSet& joints, const PidGains& gains, bool hold_initial)
+    : joints_(joints), gains_(gains), goals_(joints.size()) {
+  if (!hold_initial) return;
+  for (size_t i = 0; i < goals_.size(); ++i) {
+    goals_[i].mode = CUBSIM_JOINT_MODE_POSITION;
+    goals_[i].value = joints_[i].initial;
+  }
+}
+
+void JointControllers::command(size_t joint, int32_t mode, double value, double ref_speed) {
+  if (mode < CUBSIM_JOINT_MODE_POSITION || mode > CUBSIM_JOINT_MODE_IDLE)
+    throw std::invalid_argument("physics_ode: joint '" + joints_[joint].urdf_name +
+                                "' was sent unknown mode " + std::to_string(mode) +
+                                "; use 0 position, 1 velocity, 2 torque or 3 idle");
+  if (!std::isfinite(value))
+    throw std::invalid_argument("physics_ode: joint '" + joints_[joint].urdf_name +
+                                "' was sent a value that is not finite");
+  JointGoal& goal = goals_[joint];
+  if (goal.mode != mode) goal = JointGoal{};  // a new mode starts without PID history
+  goal.mode = mode;
+  goal.value = value;
+  goal.ref_speed = std::isfinite(ref_speed) ? ref_speed : 0.0;
+}
+
+double JointControllers::max_effort(size_t joint) const {
+  const double limit = joints_[joint].effort_limit;
+  return limit > 0 ? limit : kUnlimitedEffort;
+}
+
+double JointControllers::position_speed(size_t joint, double dt) {
+  JointGoal& goal = goals_[joint];
+  const double error = goal.value - joints_.position(joint);
+  goal.integral += error * dt;
+  // Anti-windup: the integral alone never asks for more than 1 rad/s (or m/s).
+  if (gains_.ki > 0) goal.integral = std::clamp(goal.integral, -1.0 / gains_.ki, 1.0 / gains_.ki);
+  const double derivative = goal.has_previous ? (error - goal.previous_error) / dt : 0.0;
+  goal.previous_error = error;
+  goal.has_previous = true;
+  double speed = gains_.kp * error + gains_.ki * goal.integral + gains_.kd * derivative;
+  speed = clamp_magnitude(speed, goal.ref_speed);
+  return clamp_magnitude(speed, joints_[joint].speed_limit);
+}
+
+void JointControllers::apply(double dt) {
+  joints_.begin_step();
+  for (size_t i = 0; i < goals_.size(); ++i) {
+    if (!joints_.is_moving(i)) continue;
+    const JointRecord& joint = joints_[i];
+    switch (goals_[i].mode) {
+      case CUBSIM_JOINT_MODE_POSITION:
+        joints_.set_motor(i, position_speed(i, dt), max_effort(i));
+        continue;
+      case CUBSIM_JOINT_MODE_VELOCITY:
+        joints_.set_motor(i, clamp_magnitude(goals_[i].value, joint.speed_limit), max_effort(i));
+        continue;
+      case CUBSIM_JOINT_MODE_TORQUE:
+        joints_.add_effort(i, clamp_magnitude(goals_[i].value, joint.effort_limit));
+        break;
+      default:
+        break;
+    }
+    // Torque and idle: the motor only models the joint's dry friction, plus viscous damping.
+    joints_.set_motor(i, 0.0, joint.friction);
+    if (joint.damping > 0) joints_.add_effort(i, -joint.damping * joints_.velocity(i));
+  }
+}
+
+void JointControllers::save(StateWriter& out) const {
+  out.put(static_cast<uint64_t>(goals_.size()));
+  for (const JointGoal& g : goals_) {
+    out.put(g.mode);
+    out.put(g.value);
+    out.put(g.ref_speed);
+    out.put(g.integral);
+    out.put(g.previous_error);
+    out.put(static_cast<uint8_t>(g.has_previous));
+  }
+}
+
+void JointControllers::load(StateReader& in) {
+  const auto count = in.get<uint64_t>();
+  if (count != goals_.size())
+    throw std::runtime_error("physics_ode: the state holds " + std::to_string(count) +
+                             " joints but this scene has " + std::to_string(goals_.size()) +
+                             "; it was saved from another world");
+  for (JointGoal& g : goals_) {
+    g.mode = in.get<int32_t>();
+    g.value = in.get<double>();
+    g.ref_speed = in.get<double>();
+    g.integral = in.get<double>();
+    g.previous_error = in.get<double>();
+    g.has_previous = in.get<uint8_t>() != 0;
+  }
+}
+
+}  // namespace cubsim::ode

@@ -1,0 +1,57 @@
+// The scene's joints in ODE: hinges (revolute, continuous), sliders (prismatic) and fixed
+// joints, with stops at their limits and a velocity motor each.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "body_set.hpp"
+
+namespace cubsim::ode {
+
+struct JointRecord {
+  std::string name;       // scene name "<robot>/<joint>"
+  std::string urdf_name;  // the robot file's name for it
+  std::string model;      // robot name
+  int32_t type = CUBSIM_JOINT_FIXED;
+  dJointID joint = nullptr;
+  double initial = 0;       // scene position at which ODE's own angle is zero
+  double effort_limit = 0;  // <= 0: unlimited
+  double speed_limit = 0;   // <= 0: unlimited
+  double damping = 0, friction = 0;
+  dJointFeedback feedback{};
+  double added_effort = 0;    // torque or force added directly this ODE step
+  double applied_effort = 0;  // motor + stops + added, measured after the step
+};
+
+class JointSet {
+ public:
+  JointSet(const cubsim_scene& scene, const BodySet& bodies, OdeWorld& world, Host& host);
+  JointSet(const JointSet&) = delete;  // ODE keeps pointers to the feedback records
+  JointSet& operator=(const JointSet&) = delete;
+
+  size_t size() const { return joints_.size(); }
+  const JointRecord& operator[](size_t i) const { return joints_[i]; }
+  bool is_moving(size_t i) const { return joints_[i].type != CUBSIM_JOINT_FIXED; }
+
+  double position(size_t i) const;  // rad or m, in the scene's convention
+  double velocity(size_t i) const;
+  double effort(size_t i) const { return joints_[i].applied_effort; }
+
+  // The motor drives the joint towards `speed` with at most `max_effort`; 0 switches it off.
+  void set_motor(size_t i, double speed, double max_effort);
+  // A torque (hinge) or force (slider) for the next ODE step only.
+  void add_effort(size_t i, double effort);
+
+  void begin_step();       // forget the efforts added for the previous ODE step
+  void measure_efforts();  // after the ODE step, from the joint feedback
+
+ private:
+  void create(const cubsim_joint& j, const BodySet& bodies, OdeWorld& world, Host& host,
+              JointRecord& record);
+  void set_limits(const cubsim_joint& j, JointRecord& record, Host& host);
+
+  std::vector<JointRecord> joints_;  // never resized after construction
+};
+
+}  // namespace cubsim::ode

@@ -1,0 +1,37 @@
+#include "ode_world.hpp"
+
+#include <stdexcept>
+
+namespace cubsim::ode {
+
+OdeWorld::OdeWorld(const Settings& settings, const double gravity[3])
+    : quickstep_(settings.quickstep) {
+  // dInitODE2 and dCloseODE are counted by ODE: every instance takes and releases one count.
+  if (dInitODE2(0) == 0) throw std::runtime_error("physics_ode: ODE failed to initialise");
+  dAllocateODEDataForThread(dAllocateMaskAll);
+  world_ = dWorldCreate();
+  space_ = dHashSpaceCreate(nullptr);
+  contacts_ = dJointGroupCreate(0);
+  dWorldSetGravity(world_, gravity[0], gravity[1], gravity[2]);
+  dWorldSetERP(world_, settings.erp);
+  dWorldSetCFM(world_, settings.cfm);
+  dWorldSetContactSurfaceLayer(world_, settings.surface_layer);
+  dWorldSetQuickStepNumIterations(world_, settings.iterations);
+  dWorldSetAutoDisableFlag(world_, 0);
+}
+
+OdeWorld::~OdeWorld() {
+  dJointGroupDestroy(contacts_);
+  dSpaceDestroy(space_);
+  dWorldDestroy(world_);
+  dCloseODE();
+}
+
+void OdeWorld::step(double dt) {
+  dRandSetSeed(random_seed_);
+  const int ok = quickstep_ ? dWorldQuickStep(world_, dt) : dWorldStep(world_, dt);
+  random_seed_ = dRandGetSeed();
+  if (ok == 0) throw std::runtime_error("physics_ode: ODE ran out of memory for the step");
+}
+
+}  // namespace cubsim::ode

@@ -1,0 +1,39 @@
+// One ODE world, its collision space and its contact joint group, with the library's
+// reference-counted initialisation so that several backends can live in one process.
+#pragma once
+
+#include <ode/ode.h>
+
+#include "settings.hpp"
+
+namespace cubsim::ode {
+
+class OdeWorld {
+ public:
+  OdeWorld(const Settings& settings, const double gravity[3]);
+  ~OdeWorld();
+  OdeWorld(const OdeWorld&) = delete;
+  OdeWorld& operator=(const OdeWorld&) = delete;
+
+  dWorldID world() const { return world_; }
+  dSpaceID space() const { return space_; }
+  dJointGroupID contact_group() const { return contacts_; }
+
+  // One solver step of dt seconds.
+  void step(double dt);
+  void clear_contacts() { dJointGroupEmpty(contacts_); }
+
+  // QuickStep shuffles its constraint rows with ODE's process-wide random generator; each
+  // world keeps its own seed so that interleaved worlds stay deterministic and restorable.
+  unsigned long random_seed() const { return random_seed_; }
+  void set_random_seed(unsigned long seed) { random_seed_ = seed; }
+
+ private:
+  bool quickstep_;
+  dWorldID world_ = nullptr;
+  dSpaceID space_ = nullptr;
+  dJointGroupID contacts_ = nullptr;
+  unsigned long random_seed_ = 0;
+};
+
+}  // namespace cubsim::ode

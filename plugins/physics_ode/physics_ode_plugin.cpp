@@ -1,0 +1,206 @@
+// physics_ode: the default physics backend. Instantiates the host's scene in ODE, steps it
+// every physics step (with sub-steps), drives the joints from command ports and publishes
+// joint states, body poses, contacts and touch forces.
+#include <chrono>
+#include <cmath>
+#include <cubsim/plugin.hpp>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "body_set.hpp"
+#include "contact_stage.hpp"
+#include "joint_controllers.hpp"
+#include "joint_set.hpp"
+#include "model_ports.hpp"
+#include "ode_world.hpp"
+#include "settings.hpp"
+
+namespace cubsim::ode {
+namespace {
+
+constexpr uint32_t kStateVersion = 1;
+constexpr const char* kPluginName = "physics_ode";
+
+template <typename F>
+void timed(double& total_seconds, F&& work) {
+  const auto begin = std::chrono::steady_clock::now();
+  work();
+  total_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+}
+
+}  // namespace
+
+class PhysicsOde final : public PhysicsPlugin {
+ public:
+  using PhysicsPlugin::PhysicsPlugin;
+
+  void configure() override {
+    settings_ = read_settings(*this);
+    poses_port_ = output<Poses>("/physics/poses");
+    contacts_port_ = output<Contacts>("/physics/contacts");
+  }
+
+  void build(const cubsim_scene& scene) override {
+    if (world_) throw std::logic_error("physics_ode: build() was called twice");
+    for (double g : scene.gravity)
+      if (!std::isfinite(g)) throw std::invalid_argument("physics_ode: gravity is not finite");
+    world_ = std::make_unique<OdeWorld>(settings_, scene.gravity);
+    bodies_ = std::make_unique<BodySet>(scene, *world_, host());
+    joints_ = std::make_unique<JointSet>(scene, *bodies_, *world_, host());
+    contacts_ = std::make_unique<ContactStage>(settings_, scene.gravity, bodies_->size());
+    controllers_ = std::make_unique<JointControllers>(*joints_, settings_.position_gains,
+                                                      settings_.hold_initial);
+    model_ports_ = std::make_unique<ModelPorts>(*this, scene, *joints_);
+    if (scene.ground_plane) {
+      dGeomID ground = dCreatePlane(world_->space(), 0, 0, 1, 0);
+      dGeomSetData(ground, nullptr);
+    }
+    poses_message_.names.clear();
+    for (size_t i = 0; i < bodies_->size(); ++i) poses_message_.names.push_back((*bodies_)[i].name);
+  }
+
+  void start() override {
+    if (world_) publish();
+  }
+
+  void step(double sim_time, double dt) override {
+    if (!world_) throw std::logic_error("physics_ode: step() before build()");
+    if (!(dt > 0) || !std::isfinite(dt))
+      throw std::invalid_argument("physics_ode: the host asked for a step of " +
+                                  std::to_string(dt) + " s");
+    model_ports_->read_commands(*controllers_);
+    const double h = dt / settings_.substeps;
+    for (int s = 0; s < settings_.substeps; ++s) {
+      controllers_->apply(h);
+      timed(collide_time_s_, [&] { contacts_->collide(world_->space()); });
+      contacts_->create_joints(world_->world(), world_->contact_group());
+      timed(step_time_s_, [&] { world_->step(h); });
+      joints_->measure_efforts();
+      contacts_->measure_forces();
+      world_->clear_contacts();
+      total_contacts_ += contacts_->contacts().size();
+      ++ode_steps_;
+      bodies_->check_motion(sim_time + (s + 1) * h, settings_.max_speed);
+    }
+    ++steps_;
+    publish();
+  }
+
+  std::vector<uint8_t> save_state() override {
+    if (!world_) throw std::logic_error("physics_ode: save_state() before build()");
+    StateWriter out(kPluginName, kStateVersion);
+    bodies_->save(out);
+    controllers_->save(out);
+    out.put(static_cast<uint64_t>(world_->random_seed()));
+    return out.bytes();
+  }
+
+  void load_state(const std::vector<uint8_t>& state) override {
+    if (!world_) throw std::logic_error("physics_ode: load_state() before build()");
+    StateReader in(state, kPluginName, kStateVersion, kStateVersion);
+    bodies_->load(in);
+    controllers_->load(in);
+    world_->set_random_seed(static_cast<unsigned long>(in.get<uint64_t>()));
+    if (!in.at_end()) throw std::runtime_error("physics_ode: the state has trailing bytes");
+  }
+
+  void stop() override {
+    host().report("steps", static_cast<double>(steps_));
+    host().report(
+        "mean_contacts_per_step",
+        ode_steps_ ? static_cast<double>(total_contacts_) / static_cast<double>(ode_steps_) : 0.0);
+    host().report("step_time_s", step_time_s_);
+    host().report("collide_time_s", collide_time_s_);
+    host().report_json("final_positions", final_positions().dump());
+  }
+
+  void body_pose(int32_t body, double pose[CUBSIM_POSE_SIZE]) override {
+    write_pose(built().frame(body), pose);
+  }
+  void body_velocity(int32_t body, double linear[3], double angular[3]) override {
+    built().velocity(body, linear, angular);
+  }
+  void joint_state(int32_t joint, double* position, double* velocity, double* effort) override {
+    built();
+    if (joint < 0 || static_cast<size_t>(joint) >= joints_->size())
+      throw std::out_of_range("physics_ode: no joint " + std::to_string(joint));
+    const auto j = static_cast<size_t>(joint);
+    if (position) *position = joints_->position(j);
+    if (velocity) *velocity = joints_->velocity(j);
+    if (effort) *effort = joints_->effort(j);
+  }
+  void set_body_pose(int32_t body, const double pose[CUBSIM_POSE_SIZE]) override {
+    if (!is_finite_pose(pose))
+      throw std::invalid_argument("physics_ode: set_body_pose was given a pose that is not finite");
+    built().set_frame(body, frame_of(pose));
+  }
+
+ private:
+  BodySet& built() {
+    if (!bodies_) throw std::logic_error("physics_ode: the scene is not built yet");
+    return *bodies_;
+  }
+
+  void publish() {
+    poses_message_.poses.resize(bodies_->size() * CUBSIM_POSE_SIZE);
+    for (size_t i = 0; i < bodies_->size(); ++i)
+      write_pose(bodies_->frame(static_cast<int32_t>(i)),
+                 &poses_message_.poses[i * CUBSIM_POSE_SIZE]);
+    poses_port_.publish(poses_message_);
+    contacts_port_.publish(contacts_message());
+    model_ports_->publish(*joints_, contacts_->body_normal_force());
+  }
+
+  std::string body_name(const GeomTag* tag) const {
+    return tag->body >= 0 ? (*bodies_)[static_cast<size_t>(tag->body)].name : std::string();
+  }
+
+  Contacts contacts_message() const {
+    Contacts message;
+    message.contacts.reserve(contacts_->contacts().size());
+    for (const ContactRecord& record : contacts_->contacts()) {
+      const dContactGeom& g = record.contact.geom;
+      Contact c;
+      c.body_a = body_name(record.a);
+      c.body_b = body_name(record.b);
+      // ODE's normal points from g2 towards g1; the message's points from a to b.
+      for (int k = 0; k < 3; ++k) c.position[k] = g.pos[k], c.normal[k] = -g.normal[k];
+      c.depth = g.depth;
+      c.normal_force = record.normal_force;
+      message.contacts.push_back(std::move(c));
+    }
+    return message;
+  }
+
+  nlohmann::json final_positions() const {
+    nlohmann::json positions = nlohmann::json::object();
+    if (!bodies_) return positions;
+    for (size_t i = 0; i < bodies_->size(); ++i) {
+      const BodyRecord& r = (*bodies_)[i];
+      if (!r.is_object || r.body == nullptr) continue;
+      const Eigen::Vector3d p = bodies_->frame(static_cast<int32_t>(i)).position;
+      positions[r.name] = {p.x(), p.y(), p.z()};
+    }
+    return positions;
+  }
+
+  Settings settings_;
+  // Declared first so that it goes last: the sets below only refer to its ODE objects.
+  std::unique_ptr<OdeWorld> world_;
+  std::unique_ptr<BodySet> bodies_;
+  std::unique_ptr<JointSet> joints_;
+  std::unique_ptr<ContactStage> contacts_;
+  std::unique_ptr<JointControllers> controllers_;
+  std::unique_ptr<ModelPorts> model_ports_;
+  Output<Poses> poses_port_;
+  Output<Contacts> contacts_port_;
+  Poses poses_message_;
+  uint64_t steps_ = 0, ode_steps_ = 0, total_contacts_ = 0;
+  double step_time_s_ = 0, collide_time_s_ = 0;
+};
+
+}  // namespace cubsim::ode
+
+CUBSIM_PLUGIN(cubsim::ode::PhysicsOde, "physics_ode", "0.1.0", CUBSIM_KIND_PHYSICS,
+              "ODE rigid-body physics: bodies, joints with motors, contacts with friction")

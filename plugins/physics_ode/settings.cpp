@@ -1,0 +1,70 @@
+#include "settings.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cubsim::ode {
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("physics_ode: " + what);
+}
+
+PidGains read_gains(Plugin& plugin) {
+  const PidGains defaults;
+  const auto values =
+      plugin.param<std::vector<double>>("position_gains", {defaults.kp, defaults.ki, defaults.kd});
+  require(values.size() == 3 && values[0] >= 0 && values[1] >= 0 && values[2] >= 0,
+          "parameter 'position_gains' must be three numbers >= 0, \"kp ki kd\" (e.g. \"20 1 0\")");
+  return {values[0], values[1], values[2]};
+}
+
+bool read_solver(Plugin& plugin) {
+  const auto solver = plugin.param<std::string>("solver", "quickstep");
+  require(solver == "quickstep" || solver == "full",
+          "parameter 'solver' is '" + solver + "'; use \"quickstep\" or \"full\"");
+  return solver == "quickstep";
+}
+
+bool read_initial_mode(Plugin& plugin) {
+  const auto mode = plugin.param<std::string>("initial_mode", "idle");
+  require(mode == "idle" || mode == "position",
+          "parameter 'initial_mode' is '" + mode + "'; use \"idle\" or \"position\"");
+  return mode == "position";
+}
+
+}  // namespace
+
+Settings read_settings(Plugin& plugin) {
+  Settings s;
+  s.step = plugin.param("step", s.step);
+  require(s.step > 0, "parameter 'step' must be > 0 seconds");
+  s.substeps = plugin.param("substeps", s.substeps);
+  require(s.substeps >= 1 && s.substeps <= 1000, "parameter 'substeps' must be 1 to 1000");
+  s.quickstep = read_solver(plugin);
+  s.iterations = plugin.param("iterations", s.iterations);
+  require(s.iterations >= 1, "parameter 'iterations' must be >= 1");
+  s.erp = plugin.param("erp", s.erp);
+  require(s.erp >= 0 && s.erp <= 1, "parameter 'erp' must be in [0, 1]");
+  s.cfm = plugin.param("cfm", s.cfm);
+  require(s.cfm >= 0, "parameter 'cfm' must be >= 0");
+  s.mu = plugin.param("mu", s.mu);
+  require(s.mu >= 0, "parameter 'mu' must be >= 0");
+  s.bounce = plugin.param("bounce", s.bounce);
+  require(s.bounce >= 0 && s.bounce <= 1, "parameter 'bounce' must be in [0, 1]");
+  s.surface_layer = plugin.param("surface_layer", s.surface_layer);
+  require(s.surface_layer >= 0, "parameter 'surface_layer' must be >= 0 metres");
+  s.soft_cfm = plugin.param("soft_cfm", s.soft_cfm);
+  require(s.soft_cfm >= 0, "parameter 'soft_cfm' must be >= 0");
+  s.max_contacts = plugin.param("max_contacts", s.max_contacts);
+  require(s.max_contacts >= 1 && s.max_contacts <= 64, "parameter 'max_contacts' must be 1 to 64");
+  s.max_speed = plugin.param("max_speed", s.max_speed);
+  require(s.max_speed > 0, "parameter 'max_speed' must be > 0 m/s");
+  s.position_gains = read_gains(plugin);
+  s.self_collision = plugin.param("self_collision", s.self_collision);
+  s.hold_initial = read_initial_mode(plugin);
+  return s;
+}
+
+}  // namespace cubsim::ode

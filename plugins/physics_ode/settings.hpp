@@ -1,0 +1,36 @@
+// The backend's parameters, as the world file's <physics> element sets them.
+#pragma once
+
+#include <cubsim/plugin.hpp>
+
+namespace cubsim::ode {
+
+// Position mode is a PID whose output is the velocity the hinge motor is asked to reach.
+struct PidGains {
+  double kp = 20.0;  // 1/s
+  double ki = 1.0;   // 1/s^2
+  double kd = 0.0;   // dimensionless
+};
+
+struct Settings {
+  double step = 0.001;  // the host's physics step, s
+  int substeps = 1;
+  bool quickstep = true;  // false: dWorldStep, the full (slow, exact) solver
+  int iterations = 50;    // QuickStep iterations
+  double erp = 0.2;
+  double cfm = 1e-5;
+  double mu = 0.8;  // default Coulomb friction coefficient
+  double bounce = 0.0;
+  double surface_layer = 0.001;  // m of allowed penetration
+  double soft_cfm = 0.0;         // contact softness; 0 = rigid contacts
+  int max_contacts = 8;          // per geom pair
+  double max_speed = 100.0;      // m/s; faster means the simulation blew up
+  PidGains position_gains;
+  bool self_collision = false;  // links of one robot collide with each other
+  bool hold_initial = false;    // joints start in position mode at their initial position
+};
+
+// Reads and validates every parameter; throws naming the parameter and its allowed values.
+Settings read_settings(Plugin& plugin);
+
+}  // namespace cubsim::ode
