@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
 packages=(
-  build-essential cmake pkg-config clang git
+  build-essential cmake pkg-config clang git python3
   libode-dev libeigen3-dev libopencv-dev libosmesa6-dev
   libboost-dev libboost-filesystem-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
