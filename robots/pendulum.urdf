@@ -25,11 +25,11 @@
   </joint>
 
   <link name="arm">
-    <!-- The bob carries the mass; the rod's own inertia is negligible. -->
+    <!-- The bob (a solid 3 cm sphere) carries the mass; the rod is massless. -->
     <inertial>
       <origin xyz="0 0 -0.5" rpy="0 0 0"/>
       <mass value="1.0"/>
-      <inertia ixx="1e-5" ixy="0" ixz="0" iyy="1e-5" iyz="0" izz="1e-5"/>
+      <inertia ixx="3.6e-4" ixy="0" ixz="0" iyy="3.6e-4" iyz="0" izz="3.6e-4"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.25" rpy="0 0 0"/>
