@@ -9,6 +9,8 @@ namespace {
 
 // Stands for "unlimited" where ODE needs a finite motor force.
 constexpr double kUnlimitedEffort = 1e6;
+constexpr double kIntegralZone = 0.05;  // rad or m
+constexpr double kIntegralSpeed = 0.5;  // rad/s or m/s
 
 double clamp_magnitude(double value, double limit) {
   return limit > 0 ? std::clamp(value, -limit, limit) : value;
@@ -48,9 +50,12 @@ double JointControllers::max_effort(size_t joint) const {
 double JointControllers::position_speed(size_t joint, double dt) {
   JointGoal& goal = goals_[joint];
   const double error = goal.value - joints_.position(joint);
-  goal.integral += error * dt;
-  // Anti-windup: the integral alone never asks for more than 1 rad/s (or m/s).
-  if (gains_.ki > 0) goal.integral = std::clamp(goal.integral, -1.0 / gains_.ki, 1.0 / gains_.ki);
+  // Anti-windup: integrate only near the target, and let the integral alone ask for at most
+  // kIntegralSpeed; far from it the proportional term does the work.
+  if (std::abs(error) < kIntegralZone) goal.integral += error * dt;
+  if (gains_.ki > 0)
+    goal.integral =
+        std::clamp(goal.integral, -kIntegralSpeed / gains_.ki, kIntegralSpeed / gains_.ki);
   const double derivative = goal.has_previous ? (error - goal.previous_error) / dt : 0.0;
   goal.previous_error = error;
   goal.has_previous = true;

@@ -77,6 +77,11 @@ void JointSet::create(const cubsim_joint& j, const BodySet& bodies, OdeWorld& wo
     return;
   }
   dJointSetFeedback(record.joint, &record.feedback);
+  // A rigid motor row: with the world's CFM a held joint would creep by CFM * force / step.
+  if (j.type == CUBSIM_JOINT_PRISMATIC)
+    dJointSetSliderParam(record.joint, dParamCFM, 0.0);
+  else
+    dJointSetHingeParam(record.joint, dParamCFM, 0.0);
   set_limits(j, record, host);
 }
 
@@ -140,7 +145,21 @@ void JointSet::add_effort(size_t i, double effort) {
 }
 
 void JointSet::begin_step() {
-  for (JointRecord& r : joints_) r.added_effort = 0;
+  for (JointRecord& r : joints_) {
+    r.added_effort = 0;
+    if (r.type == CUBSIM_JOINT_FIXED) continue;
+    // The solver's forces belong to the configuration before the step.
+    dVector3 axis, anchor;
+    if (r.type == CUBSIM_JOINT_PRISMATIC) {
+      dJointGetSliderAxis(r.joint, axis);
+      r.axis = vector_of(axis);
+      continue;
+    }
+    dJointGetHingeAxis(r.joint, axis);
+    dJointGetHingeAnchor(r.joint, anchor);
+    r.axis = vector_of(axis);
+    r.lever = vector_of(dBodyGetPosition(dJointGetBody(r.joint, 0))) - vector_of(anchor);
+  }
 }
 
 void JointSet::measure_efforts() {
@@ -148,20 +167,13 @@ void JointSet::measure_efforts() {
     if (r.type == CUBSIM_JOINT_FIXED) continue;
     const Eigen::Vector3d force = vector_of(r.feedback.f1);
     if (r.type == CUBSIM_JOINT_PRISMATIC) {
-      dVector3 axis;
-      dJointGetSliderAxis(r.joint, axis);
-      r.applied_effort = force.dot(vector_of(axis)) + r.added_effort;
+      r.applied_effort = force.dot(r.axis) + r.added_effort;
       continue;
     }
     // The joint's wrench on the child, as a moment about the anchor, projected on the axis:
     // what the motor and the stops applied (the hinge's own constraints have no such part).
-    dVector3 axis, anchor;
-    dJointGetHingeAxis(r.joint, axis);
-    dJointGetHingeAnchor(r.joint, anchor);
-    const Eigen::Vector3d lever =
-        vector_of(dBodyGetPosition(dJointGetBody(r.joint, 0))) - vector_of(anchor);
-    const Eigen::Vector3d moment = vector_of(r.feedback.t1) + lever.cross(force);
-    r.applied_effort = moment.dot(vector_of(axis)) + r.added_effort;
+    const Eigen::Vector3d moment = vector_of(r.feedback.t1) + r.lever.cross(force);
+    r.applied_effort = moment.dot(r.axis) + r.added_effort;
   }
 }
 

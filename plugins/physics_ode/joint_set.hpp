@@ -20,7 +20,9 @@ struct JointRecord {
   double speed_limit = 0;   // <= 0: unlimited
   double damping = 0, friction = 0;
   dJointFeedback feedback{};
-  double added_effort = 0;    // torque or force added directly this ODE step
+  double added_effort = 0;                          // torque or force added directly this ODE step
+  Eigen::Vector3d lever = Eigen::Vector3d::Zero();  // anchor to child com, before the step
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();   // world axis, before the step
   double applied_effort = 0;  // motor + stops + added, measured after the step
 };
 

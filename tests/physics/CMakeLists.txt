@@ -6,6 +6,7 @@ add_executable(physics_ode_tests
   free_fall_test.cpp
   pendulum_test.cpp
   contact_test.cpp
+  joint_control_test.cpp
 
 
 
