@@ -1,25 +1,30 @@
 // A robot as its URDF (and optional part map) describe it: links, joints, parts, sensors.
 #pragma once
 
-#include "load_error.hpp"
-
 #include <Eigen/Geometry>
-
 #include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "load_error.hpp"
+
 namespace cubsim::host {
 
 struct Transform {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+
+  Eigen::Isometry3d isometry() const;
 };
 
+// URDF's rpy: fixed-axis roll about x, then pitch about y, then yaw about z,
+// i.e. R = Rz(yaw) * Ry(pitch) * Rx(roll).
+Eigen::Quaterniond rotation_from_rpy(const Eigen::Vector3d& rpy);
+
 struct Geometry {
-  int shape = 0;  // CUBSIM_SHAPE_*
+  int shape = 0;                 // CUBSIM_SHAPE_*
   std::array<double, 3> dims{};  // box: x y z; sphere: r; cylinder: r, length; mesh: scale
   std::string mesh_uri;          // resolved path (package:// and relative paths resolved)
 };
@@ -94,6 +99,7 @@ struct RobotModel {
   std::vector<Part> parts;  // empty without a part map
   std::vector<Sensor> sensors;
   std::filesystem::path part_map_file;  // empty when none
+  std::vector<std::string> warnings;    // non-fatal problems ("file:line: ..."), e.g. lost meshes
 
   double total_mass() const;
   // With a part map: the number of motors; without: every joint that is not fixed.

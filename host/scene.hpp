@@ -2,13 +2,13 @@
 // in world coordinates, owned here and exposed as the ABI's cubsim_scene.
 #pragma once
 
-#include "world_spec.hpp"
-
 #include <cubsim/cubsim.h>
 
 #include <deque>
 #include <string>
 #include <vector>
+
+#include "world_spec.hpp"
 
 namespace cubsim::host {
 
@@ -23,6 +23,7 @@ class Scene {
   int32_t find_joint(const std::string& name) const;  // -1 when absent
 
  private:
+  friend class SceneBuilder;
   const char* keep(const std::string& text);  // a stable copy for the C structs
 
   std::deque<std::string> strings_;

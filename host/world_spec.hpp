@@ -1,15 +1,15 @@
 // A world file as the loader read it: physics, robots, objects, lights and the plugin list.
 #pragma once
 
-#include "load_error.hpp"
-#include "robot_model.hpp"
-
 #include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "load_error.hpp"
+#include "robot_model.hpp"
 
 namespace cubsim::host {
 
@@ -19,9 +19,10 @@ struct ParamValue {
 };
 
 struct PluginSpec {
-  std::string instance;  // unique in the world; the name --set and metrics use
-  std::string plugin;    // the plugin's name, used to find its library
-  double rate_hz = 0;    // 0: every physics step
+  std::string instance;           // unique in the world; the name --set and metrics use
+  std::string plugin;             // the plugin's name, used to find its library
+  std::filesystem::path library;  // library= resolved against the world's folder; empty: search
+  double rate_hz = 0;             // 0: every physics step
   std::map<std::string, ParamValue> params;
   SourceLocation where;
 };
@@ -69,5 +70,10 @@ struct WorldSpec {
 
 // Parses a world file and every robot it names. Throws LoadError ("file:line: ...").
 WorldSpec load_world(const std::filesystem::path& file);
+
+// A --set override "instance.param=value": sets or adds the plugin parameter; "physics.step"
+// (the physics instance's step) also sets WorldSpec::step. Throws LoadError for an unknown
+// instance or text that is not of that form.
+void apply_override(WorldSpec& world, const std::string& assignment);
 
 }  // namespace cubsim::host

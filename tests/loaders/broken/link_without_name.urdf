@@ -1,0 +1,7 @@
+<!-- expect: link_without_name.urdf:4: <link> needs a name= -->
+<robot name="r">
+  <link name="a"/>
+  <link>
+    <inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+  </link>
+</robot>

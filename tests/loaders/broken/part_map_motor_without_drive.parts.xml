@@ -1,0 +1,5 @@
+<parts robot="r">
+  <part name="arm">
+    <motor name="shoulder"/>
+  </part>
+</parts>

@@ -1,0 +1,9 @@
+<!-- expect: part_map_unknown_joint.parts.xml:4: unknown joint 'elbow' -->
+<robot name="r">
+  <link name="torso"/>
+  <link name="arm"/>
+  <joint name="shoulder" type="revolute">
+    <parent link="torso"/><child link="arm"/>
+    <limit lower="-1" upper="1" effort="10" velocity="1"/>
+  </joint>
+</robot>
