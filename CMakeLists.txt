@@ -41,14 +41,16 @@ add_subdirectory(sdk)
 add_subdirectory(host)
 
 # The neural-network kit comes first so that every plugin, whatever its name, can link it.
-add_subdirectory(plugins/nnkit)
+add_subdirectory(plugins/nnkit ${CMAKE_BINARY_DIR}/plugin_build/nnkit)
 # One folder per plugin; shared code (kits) is built first by the folders that need it.
 file(GLOB CUBSIM_PLUGIN_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/plugins/*)
 list(SORT CUBSIM_PLUGIN_DIRS)
 list(REMOVE_ITEM CUBSIM_PLUGIN_DIRS ${CMAKE_SOURCE_DIR}/plugins/nnkit)
 foreach(dir IN LISTS CUBSIM_PLUGIN_DIRS)
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
+    # Build trees live apart so that build/plugins/ holds the plugin libraries only.
+    get_filename_component(plugin_name ${dir} NAME)
+    add_subdirectory(${dir} ${CMAKE_BINARY_DIR}/plugin_build/${plugin_name})
   endif()
 endforeach()
 

@@ -1,6 +1,7 @@
 # The SDK: the C ABI header, the header-only C++ wrapper and the CMake package.
 add_library(cubsim_sdk INTERFACE)
 add_library(CubSim::sdk ALIAS cubsim_sdk)
+set_target_properties(cubsim_sdk PROPERTIES EXPORT_NAME sdk)
 target_include_directories(cubsim_sdk INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
