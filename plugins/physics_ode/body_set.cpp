@@ -165,7 +165,7 @@ void BodySet::add_geoms(const cubsim_body& b, int32_t index, BodyRecord& record,
     if (geom == nullptr)
       throw std::invalid_argument("physics_ode: body '" + record.name +
                                   "' has a geom of unknown shape " + std::to_string(g.shape));
-    tags_.push_back({index, record.model, g.mu, g.bounce});
+    tags_.push_back({index, record.model, g.mu, g.bounce, static_cast<uint32_t>(tags_.size())});
     dGeomSetData(geom, &tags_.back());
     const Frame local = frame_of(g.pose);
     if (record.body == nullptr) {
@@ -180,6 +180,12 @@ void BodySet::add_geoms(const cubsim_body& b, int32_t index, BodyRecord& record,
     to_ode(local.orientation, q);
     dGeomSetOffsetQuaternion(geom, q);
   }
+}
+
+void BodySet::add_ground_plane(dSpaceID space) {
+  dGeomID ground = dCreatePlane(space, 0, 0, 1, 0);
+  tags_.push_back({-1, -1, -1, -1, static_cast<uint32_t>(tags_.size())});
+  dGeomSetData(ground, &tags_.back());
 }
 
 const BodyRecord& BodySet::checked(int32_t index) const {
@@ -255,7 +261,37 @@ void BodySet::check_motion(double sim_time, double max_speed) const {
   }
 }
 
-void BodySet::save(StateWriter& out) const {
+namespace {
+
+bool is_kept(dBodyID body, const dQuaternion q) {
+  dBodySetQuaternion(body, q);
+  return std::equal(q, q + 4, dBodyGetQuaternion(body));
+}
+
+// Finds an orientation within a few units in the last place that ODE's normalisation keeps
+// as it is (its squared norm is exactly 1), by nudging the quaternion's components.
+void settle_orientation(dBodyID body) {
+  dQuaternion start;
+  std::copy_n(dBodyGetQuaternion(body), 4, start);
+  if (is_kept(body, start)) return;
+  for (int component = 0; component < 4; ++component) {
+    for (int nudge = 1; nudge <= 16; ++nudge) {
+      for (const double towards : {-1.0, 1.0}) {
+        dQuaternion q;
+        std::copy_n(start, 4, q);
+        for (int k = 0; k < nudge; ++k) q[component] = std::nextafter(q[component], towards * 2);
+        if (is_kept(body, q)) return;
+      }
+    }
+  }
+  dBodySetQuaternion(body, start);  // no exact fixed point nearby: keep ODE's own
+}
+
+}  // namespace
+
+void BodySet::save(StateWriter& out) {
+  for (const BodyRecord& r : bodies_)
+    if (r.body != nullptr) settle_orientation(r.body);
   out.put(static_cast<uint64_t>(bodies_.size()));
   for (size_t i = 0; i < bodies_.size(); ++i) {
     const BodyRecord& r = bodies_[i];

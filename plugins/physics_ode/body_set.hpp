@@ -18,6 +18,7 @@ struct GeomTag {
   int32_t model = -1;  // index of the body's robot or object; -1 for the ground
   double mu = -1;      // < 0: the world's default
   double bounce = -1;  // < 0: the world's default
+  uint32_t order = 0;  // creation order: contacts are sorted by it, for reproducibility
 };
 
 struct BodyRecord {
@@ -39,6 +40,9 @@ class BodySet {
  public:
   BodySet(const cubsim_scene& scene, OdeWorld& world, Host& host);
 
+  // The static plane z = 0, with the world's default surface.
+  void add_ground_plane(dSpaceID space);
+
   size_t size() const { return bodies_.size(); }
   const BodyRecord& operator[](size_t i) const { return bodies_[i]; }
   dBodyID ode_body(int32_t index) const;  // nullptr for the world or a static body
@@ -50,7 +54,10 @@ class BodySet {
   // Throws naming the first body with a non-finite state or a speed above max_speed.
   void check_motion(double sim_time, double max_speed) const;
 
-  void save(StateWriter& out) const;
+  // Saving first re-normalises each orientation the way loading will (ODE normalises every
+  // quaternion it is given), so that a loaded state continues bit for bit; the live bodies
+  // change by a few units in the last place at most.
+  void save(StateWriter& out);
   void load(StateReader& in);
 
  private:

@@ -5,11 +5,8 @@
 namespace cubsim::ode {
 namespace {
 
-const GeomTag kGround{};
-
 const GeomTag& tag_of(dGeomID geom) {
-  const auto* tag = static_cast<const GeomTag*>(dGeomGetData(geom));
-  return tag ? *tag : kGround;
+  return *static_cast<const GeomTag*>(dGeomGetData(geom));
 }
 
 double or_default(double value, double fallback) {
@@ -34,6 +31,12 @@ ContactStage::ContactStage(const Settings& settings, const double gravity[3], si
 void ContactStage::collide(dSpaceID space) {
   contacts_.clear();
   dSpaceCollide(space, this, &ContactStage::near_callback);
+  // ODE reorders a space's geoms as they move, so the pairs arrive in an order that depends on
+  // the history; the solver's result depends on the order of its rows.
+  std::stable_sort(contacts_.begin(), contacts_.end(),
+                   [](const ContactRecord& x, const ContactRecord& y) {
+                     return std::pair(x.a->order, x.b->order) < std::pair(y.a->order, y.b->order);
+                   });
 }
 
 void ContactStage::near_callback(void* self, dGeomID g1, dGeomID g2) {
@@ -41,6 +44,7 @@ void ContactStage::near_callback(void* self, dGeomID g1, dGeomID g2) {
 }
 
 void ContactStage::collide_pair(dGeomID g1, dGeomID g2) {
+  if (tag_of(g2).order < tag_of(g1).order) std::swap(g1, g2);  // one order for each pair
   const GeomTag& a = tag_of(g1);
   const GeomTag& b = tag_of(g2);
   dBodyID b1 = dGeomGetBody(g1);

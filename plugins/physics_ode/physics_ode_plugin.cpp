@@ -52,10 +52,7 @@ class PhysicsOde final : public PhysicsPlugin {
     controllers_ = std::make_unique<JointControllers>(*joints_, settings_.position_gains,
                                                       settings_.hold_initial);
     model_ports_ = std::make_unique<ModelPorts>(*this, scene, *joints_);
-    if (scene.ground_plane) {
-      dGeomID ground = dCreatePlane(world_->space(), 0, 0, 1, 0);
-      dGeomSetData(ground, nullptr);
-    }
+    if (scene.ground_plane) bodies_->add_ground_plane(world_->space());
     poses_message_.names.clear();
     for (size_t i = 0; i < bodies_->size(); ++i) poses_message_.names.push_back((*bodies_)[i].name);
   }

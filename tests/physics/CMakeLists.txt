@@ -7,6 +7,9 @@ add_executable(physics_ode_tests
   pendulum_test.cpp
   contact_test.cpp
   joint_control_test.cpp
+  robustness_test.cpp
+  reproducibility_test.cpp
+  ports_test.cpp
 
 
 

@@ -27,8 +27,9 @@ PhysicsHarness& self_of(void* host) {
 
 }  // namespace
 
-PhysicsHarness::PhysicsHarness(std::map<std::string, std::string> params)
-    : descriptor_(load_plugin()), services_(make_services(this)), params_(std::move(params)) {
+PhysicsHarness::PhysicsHarness(
+    std::initializer_list<std::pair<const std::string, std::string>> params)
+    : descriptor_(load_plugin()), services_(make_services(this)), params_(params) {
   if (const auto it = params_.find("step"); it != params_.end()) step_ = std::stod(it->second);
 }
 

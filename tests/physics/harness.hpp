@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cubsim/messages.hpp>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,7 +22,8 @@ using Pose = std::array<double, CUBSIM_POSE_SIZE>;
 class PhysicsHarness {
  public:
   // params as a world file would give them (e.g. {"step", "0.001"}).
-  explicit PhysicsHarness(std::map<std::string, std::string> params = {});
+  explicit PhysicsHarness(
+      std::initializer_list<std::pair<const std::string, std::string>> params = {});
   ~PhysicsHarness();
   PhysicsHarness(const PhysicsHarness&) = delete;
   PhysicsHarness& operator=(const PhysicsHarness&) = delete;
