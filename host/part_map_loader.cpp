@@ -75,6 +75,9 @@ class PartMapReader {
       xml_.fail(e, "motor '" + motor.name +
                        "' drives no joint; add joint=\"...\" or <drive joint=\"...\"/> children");
     }
+    // Several motors may drive one joint (eye version and vergence add up); one motor may not
+    // name the same joint twice.
+    driven_joints_.clear();
     for (const Drive& drive : motor.drives) check_drive(e, drive);
     read_motor_limits(e, motor);
     return motor;
@@ -90,7 +93,7 @@ class PartMapReader {
       xml_.fail(e, "joint '" + drive.joint + "' is fixed; a motor can only drive a moving joint");
     }
     if (!driven_joints_.insert(drive.joint).second) {
-      xml_.fail(e, "joint '" + drive.joint + "' is already driven by another motor");
+      xml_.fail(e, "joint '" + drive.joint + "' appears twice in one motor; list each joint once");
     }
   }
 

@@ -1,0 +1,12 @@
+<?xml version="1.0"?>
+<!-- Test world: icub_probe runs its "touch" scenario on the iCub under icub_control. -->
+<world name="icub_touch" seed="1" gravity="0 0 -9.81" ground="true">
+  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="50"
+           erp="0.2" cfm="1e-5" mu="0.8" bounce="0.0"/>
+  <robot name="icub" urdf="../../../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"/>
+  <object name="touch_box" shape="box" size="0.06 0.06 0.06" xyz="TOUCH_X TOUCH_Y TOUCH_Z" rpy="0 0 0" mass="0" color="0.2 0.6 0.9 1" static="true"/>
+  <plugins>
+    <plugin name="icub_control" rate="100"></plugin>
+    <plugin name="icub_probe" rate="100"><param name="scenario" value="touch"/></plugin>
+  </plugins>
+</world>
