@@ -139,7 +139,7 @@ class SceneBuilder {
 
   void add_link(const RobotSpec& robot, const Link& link, const Eigen::Isometry3d& pose) {
     cubsim_body body = new_body(robot.name + "/" + link.name, robot.name, link.name, pose);
-    // No <inertial>: mass 0; the physics backend decides (ODE welds it to its parent).
+    // No <inertial>: mass 0; the physics backend decides how to simulate a massless link.
     if (link.inertial) {
       body.mass = link.inertial->mass;
       write_vector(link.inertial->origin.position, body.com);
