@@ -41,6 +41,8 @@ nlohmann::json joint_json(const Joint& joint) {
 }
 
 void print_text(const RobotModel& robot, std::ostream& out) {
+  const std::ios_base::fmtflags caller_format = out.flags();
+  const std::streamsize caller_precision = out.precision();
   out << "robot " << robot.name << " (" << robot.file.string() << ")\n"
       << "  links: " << robot.links.size() << ", joints: " << robot.joints.size()
       << ", controllable joints: " << robot.controllable_joint_count()
@@ -62,6 +64,8 @@ void print_text(const RobotModel& robot, std::ostream& out) {
     out << "  sensor " << sensor.name << " (" << sensor.type << ") on " << sensor.link << "\n";
   }
   for (const std::string& warning : robot.warnings) out << "  warning: " << warning << "\n";
+  out.flags(caller_format);
+  out.precision(caller_precision);
 }
 
 }  // namespace

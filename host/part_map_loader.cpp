@@ -77,13 +77,13 @@ class PartMapReader {
     }
     // Several motors may drive one joint (eye version and vergence add up); one motor may not
     // name the same joint twice.
-    driven_joints_.clear();
-    for (const Drive& drive : motor.drives) check_drive(e, drive);
+    std::set<std::string> driven_by_this_motor;
+    for (const Drive& drive : motor.drives) check_drive(e, drive, driven_by_this_motor);
     read_motor_limits(e, motor);
     return motor;
   }
 
-  void check_drive(const XMLElement& e, const Drive& drive) {
+  void check_drive(const XMLElement& e, const Drive& drive, std::set<std::string>& driven) {
     const Joint* joint = robot_.find_joint(drive.joint);
     if (joint == nullptr) {
       xml_.fail(e, "unknown joint '" + drive.joint + "' (not in " + robot_.file.string() +
@@ -92,7 +92,7 @@ class PartMapReader {
     if (joint->type == CUBSIM_JOINT_FIXED) {
       xml_.fail(e, "joint '" + drive.joint + "' is fixed; a motor can only drive a moving joint");
     }
-    if (!driven_joints_.insert(drive.joint).second) {
+    if (!driven.insert(drive.joint).second) {
       xml_.fail(e, "joint '" + drive.joint + "' appears twice in one motor; list each joint once");
     }
   }
@@ -143,7 +143,7 @@ class PartMapReader {
 
   XmlFile xml_;
   RobotModel& robot_;
-  std::set<std::string> part_names_, motor_names_, sensor_names_, driven_joints_;
+  std::set<std::string> part_names_, motor_names_, sensor_names_;
 };
 
 }  // namespace

@@ -40,7 +40,10 @@ TEST(PartMap, CoupledMotorDrivesSeveralJointsWithItsOwnLimits) {
   EXPECT_EQ(version.drives[1].joint, "r_eye_yaw");
   EXPECT_DOUBLE_EQ(version.lower, -0.5);
   EXPECT_DOUBLE_EQ(version.upper, 0.5);
-  EXPECT_EQ(eyes.controllable_joint_count(), 1) << "one motor, though two joints move";
+  const Motor& vergence = eyes.parts[0].motors.at(1);
+  EXPECT_EQ(vergence.drives[0].joint, "l_eye_yaw") << "two motors may share a joint";
+  EXPECT_DOUBLE_EQ(vergence.drives[1].gain, -0.5);
+  EXPECT_EQ(eyes.controllable_joint_count(), 2) << "two motors over two joints";
   ASSERT_EQ(eyes.sensors.size(), 1u);
   EXPECT_EQ(eyes.sensors[0].type, "camera");
 }
