@@ -2,58 +2,23 @@
 // stamps. A publish deep-copies the payload so that the publisher's buffers may change at once.
 #pragma once
 
+#include "stored_message.hpp"
+
 #include <cubsim/cubsim.h>
 
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace cubsim::host {
 
-// One message as the bus keeps it: owned copies of every array, and the C structs over them.
-class StoredMessage {
- public:
-  StoredMessage(int32_t type, const void* payload);
-  const void* payload() const { return payload_; }
-
- private:
-  void copy_vector(const cubsim_vector& m);
-  void copy_image(const cubsim_image& m);
-  void copy_audio(const cubsim_audio& m);
-  void copy_text(const cubsim_text& m);
-  void copy_joint_state(const cubsim_joint_state& m);
-  void copy_joint_command(const cubsim_joint_command& m);
-  void copy_contacts(const cubsim_contacts& m);
-  void copy_poses(const cubsim_poses& m);
-  const char* const* copy_names(const char* const* names, uint32_t count);
-  const char* keep(const char* text);
-  template <typename T>
-  const T* copy_array(const T* data, size_t count);
-
-  std::deque<std::string> strings_;  // deque: c_str() pointers stay valid as it grows
-  std::vector<std::vector<const char*>> name_tables_;
-  std::vector<std::vector<uint8_t>> blobs_;
-  union {
-    cubsim_vector vector;
-    cubsim_image image;
-    cubsim_audio audio;
-    cubsim_text text;
-    cubsim_joint_state joint_state;
-    cubsim_joint_command joint_command;
-    cubsim_contacts contacts;
-    cubsim_poses poses;
-  } c_{};
-  std::vector<cubsim_contact> contact_items_;
-  const void* payload_ = nullptr;
-};
-
 struct Port {
   std::string name;
   int32_t type = 0;
   uint64_t sequence = 0;
-  std::shared_ptr<const StoredMessage> latest;
+  bool has_message = false;
+  StoredMessage latest;  // reused by every publish: the ABI lets readers hold it for one callback
   cubsim_message envelope{};
   std::vector<std::string> publishers;  // instance names, for diagnostics
   std::vector<std::string> readers;
