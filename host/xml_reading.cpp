@@ -1,5 +1,6 @@
 #include "xml_reading.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -70,13 +71,16 @@ XmlFile::XmlFile(const std::filesystem::path& path, std::string_view kind) : pat
     throw LoadError({path.string(), 0}, std::string(kind) + " not found (or not a regular file); " +
                                             "check the path and that the file exists");
   }
-  if (document_.LoadFile(path.string().c_str()) != tinyxml2::XML_SUCCESS) {
-    throw LoadError({path.string(), document_.ErrorLineNum()},
+  const tinyxml2::XMLError status = document_.LoadFile(path.string().c_str());
+  if (status == tinyxml2::XML_ERROR_EMPTY_DOCUMENT ||
+      (status == tinyxml2::XML_SUCCESS && document_.RootElement() == nullptr)) {
+    throw LoadError({path.string(), 1},
+                    "the " + std::string(kind) + " holds no XML element; is this the right file?");
+  }
+  if (status != tinyxml2::XML_SUCCESS) {
+    throw LoadError({path.string(), std::max(1, document_.ErrorLineNum())},
                     "not a well-formed XML " + std::string(kind) + " (" + xml_problem(document_) +
                         "); fix the XML syntax at or after this line");
-  }
-  if (document_.RootElement() == nullptr) {
-    throw LoadError({path.string(), 1}, "the " + std::string(kind) + " has no root element");
   }
 }
 

@@ -2,7 +2,7 @@
 # both through the library and through the real cubsim executable.
 add_executable(loaders_test
   urdf_loader_test.cpp part_map_test.cpp world_loader_test.cpp scene_test.cpp describe_test.cpp
-  broken_files_test.cpp)
+  broken_files_test.cpp xml_reading_test.cpp)
 target_link_libraries(loaders_test PRIVATE cubsim_host_core GTest::gtest_main)
 target_compile_definitions(loaders_test PRIVATE
   CUBSIM_LOADERS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,1 @@
+<!-- expect: only_comment.urdf:1: the URDF holds no XML element -->
