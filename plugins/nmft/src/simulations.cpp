@@ -110,8 +110,10 @@ double rms_distance(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
 
 double default_flow_per_step(int number) {
   switch (number) {
+    case 2:
+      return 3e-4;  // 42 features sharpen the similarity: the fields may move faster
     case 3:
-      return 3e-7;
+      return 3e-7;  // 100 objects per field
     default:
       return 2e-5;
   }
