@@ -1,0 +1,170 @@
+#include "scene_renderer.hpp"
+
+#include "pose_math.hpp"
+
+namespace camera_osmesa {
+namespace {
+
+GLuint compile_mesh(const Mesh& mesh, const float rgba[4]) {
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glColor3f(rgba[0], rgba[1], rgba[2]);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+  glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.positions.size() / 3));
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glEndList();
+  return list;
+}
+
+bool mesh_of(const cubsim_geom& geom, const Tessellation& detail, Mesh& mesh) {
+  switch (geom.shape) {
+    case CUBSIM_SHAPE_BOX:
+      mesh = box_mesh(geom.dims[0], geom.dims[1], geom.dims[2]);
+      return true;
+    case CUBSIM_SHAPE_SPHERE:
+      mesh = sphere_mesh(geom.dims[0], detail);
+      return true;
+    case CUBSIM_SHAPE_CYLINDER:
+      mesh = cylinder_mesh(geom.dims[0], geom.dims[1], detail);
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(const cubsim_scene& scene, const Tessellation& detail,
+                             const Look& look, std::vector<std::string>& warnings)
+    : scene_(scene), look_(look) {
+  for (uint32_t b = 0; b < scene.body_count; ++b) compile_body(scene.bodies[b], detail, warnings);
+  if (scene.ground_plane) compile_floor();
+}
+
+SceneRenderer::~SceneRenderer() {
+  for (const auto& body : bodies_)
+    for (const DrawnGeom& geom : body) glDeleteLists(geom.list, 1);
+  if (floor_list_ != 0) glDeleteLists(floor_list_, 1);
+}
+
+void SceneRenderer::compile_body(const cubsim_body& body, const Tessellation& detail,
+                                 std::vector<std::string>& warnings) {
+  std::vector<DrawnGeom> drawn;
+  for (uint32_t g = 0; g < body.geom_count; ++g) {
+    const cubsim_geom& geom = body.geoms[g];
+    if (!geom.visible) continue;
+    Mesh mesh;
+    if (!mesh_of(geom, detail, mesh)) {
+      warnings.push_back(std::string("camera_osmesa: body '") + body.name +
+                         "' has a mesh geom, which the cameras do not draw");
+      continue;
+    }
+    triangles_ += mesh.triangle_count();
+    drawn.push_back({compile_mesh(mesh, geom.rgba), gl_matrix(to_isometry(geom.pose))});
+  }
+  bodies_.push_back(std::move(drawn));
+}
+
+void SceneRenderer::compile_floor() {
+  floor_list_ = glGenLists(1);
+  glNewList(floor_list_, GL_COMPILE);
+  glBegin(GL_QUADS);
+  const int tiles = static_cast<int>(look_.floor_half_size / look_.floor_tile);
+  for (int i = -tiles; i < tiles; ++i) {
+    for (int j = -tiles; j < tiles; ++j) {
+      const auto& c = ((i + j) % 2 == 0) ? look_.floor_light : look_.floor_dark;
+      glColor3f(c[0], c[1], c[2]);
+      const double x0 = i * look_.floor_tile, y0 = j * look_.floor_tile;
+      const double x1 = x0 + look_.floor_tile, y1 = y0 + look_.floor_tile;
+      glVertex3d(x0, y0, 0);
+      glVertex3d(x1, y0, 0);
+      glVertex3d(x1, y1, 0);
+      glVertex3d(x0, y1, 0);
+      triangles_ += 2;
+    }
+  }
+  glEnd();
+  glEndList();
+}
+
+void SceneRenderer::setup_lights() const {
+  const GLfloat ambient[4] = {look_.ambient, look_.ambient, look_.ambient, 1};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  const GLfloat no_ambient[4] = {0, 0, 0, 1};
+  const uint32_t count = scene_.light_count < 8 ? scene_.light_count : 8;
+  const float diffuse_share = 1.0f - look_.ambient;
+  for (uint32_t i = 0; i < 8; ++i) glDisable(GL_LIGHT0 + i);
+  if (count == 0) {
+    // A world without lights still gets shape cues: a sun from above and in front.
+    const GLfloat direction[4] = {0.3f, -0.2f, 1.0f, 0.0f};
+    const GLfloat diffuse[4] = {diffuse_share, diffuse_share, diffuse_share, 1};
+    glLightfv(GL_LIGHT0, GL_POSITION, direction);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+    glLightfv(GL_LIGHT0, GL_AMBIENT, no_ambient);
+    glEnable(GL_LIGHT0);
+    return;
+  }
+  for (uint32_t i = 0; i < count; ++i) {
+    const cubsim_light& light = scene_.lights[i];
+    const GLfloat position[4] = {
+        static_cast<float>(light.position[0]), static_cast<float>(light.position[1]),
+        static_cast<float>(light.position[2]), light.directional ? 0.0f : 1.0f};
+    const float share = diffuse_share / static_cast<float>(count);
+    const GLfloat diffuse[4] = {light.rgb[0] * share, light.rgb[1] * share, light.rgb[2] * share,
+                                1};
+    glLightfv(GL_LIGHT0 + i, GL_POSITION, position);
+    glLightfv(GL_LIGHT0 + i, GL_DIFFUSE, diffuse);
+    glLightfv(GL_LIGHT0 + i, GL_AMBIENT, no_ambient);
+    glEnable(GL_LIGHT0 + i);
+  }
+}
+
+void SceneRenderer::render(const Intrinsics& k, const Eigen::Isometry3d& camera,
+                           const std::vector<Eigen::Isometry3d>& body_poses, Screen* screen) {
+  glViewport(0, 0, k.width, k.height);
+  glClearColor(look_.sky[0], look_.sky[1], look_.sky[2], 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  glMatrixMode(GL_PROJECTION);
+  const auto f = frustum(k);
+  glLoadIdentity();
+  glFrustum(f[0], f[1], f[2], f[3], f[4], f[5]);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixd(gl_matrix(view_from_world(camera)).data());
+
+  glEnable(GL_CULL_FACE);
+  glShadeModel(GL_SMOOTH);
+  // The floor is a background layer: everything above z = 0 is nearer along any ray from a
+  // camera above it, so it needs no depth test, and distant floor cannot z-fight.
+  if (floor_list_ != 0) {
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glCallList(floor_list_);
+  }
+  glEnable(GL_DEPTH_TEST);
+  if (screen != nullptr) screen->draw();
+
+  glEnable(GL_LIGHTING);
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
+  setup_lights();
+  for (size_t b = 0; b < bodies_.size() && b < body_poses.size(); ++b) {
+    if (bodies_[b].empty()) continue;
+    glPushMatrix();
+    glMultMatrixd(gl_matrix(body_poses[b]).data());
+    for (const DrawnGeom& geom : bodies_[b]) {
+      glPushMatrix();
+      glMultMatrixd(geom.pose.data());
+      glCallList(geom.list);
+      glPopMatrix();
+    }
+    glPopMatrix();
+  }
+  glFinish();
+}
+
+}  // namespace camera_osmesa

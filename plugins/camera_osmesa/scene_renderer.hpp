@@ -1,0 +1,60 @@
+// Draws the scene (every visible geom at its body's current pose, a floor, a sky, the lights
+// and an optional screen) into the current OSMesa buffer, from one pinhole camera.
+#pragma once
+
+#include <GL/gl.h>
+#include <cubsim/cubsim.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "mesh.hpp"
+#include "pinhole_camera.hpp"
+#include "screen.hpp"
+
+namespace camera_osmesa {
+
+struct Look {
+  std::array<float, 3> sky{0.70f, 0.80f, 0.92f};
+  std::array<float, 3> floor_light{0.58f, 0.58f, 0.56f};
+  std::array<float, 3> floor_dark{0.46f, 0.46f, 0.44f};
+  double floor_tile = 1.0;      // m
+  double floor_half_size = 10;  // m
+  float ambient = 0.4f;         // keeps faces turned away from the light in their colour class
+};
+
+class SceneRenderer {
+ public:
+  // Needs a current OpenGL context; compiles one display list per visible geom.
+  SceneRenderer(const cubsim_scene& scene, const Tessellation& detail, const Look& look,
+                std::vector<std::string>& warnings);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  // body_poses: the world pose of every scene body, in scene order. screen may be null.
+  void render(const Intrinsics& k, const Eigen::Isometry3d& camera,
+              const std::vector<Eigen::Isometry3d>& body_poses, Screen* screen);
+  size_t triangle_count() const { return triangles_; }
+
+ private:
+  struct DrawnGeom {
+    GLuint list = 0;
+    std::array<double, 16> pose{};  // relative to the body
+  };
+
+  void compile_body(const cubsim_body& body, const Tessellation& detail,
+                    std::vector<std::string>& warnings);
+  void compile_floor();
+  void setup_lights() const;
+
+  const cubsim_scene& scene_;
+  Look look_;
+  std::vector<std::vector<DrawnGeom>> bodies_;  // per scene body
+  GLuint floor_list_ = 0;
+  size_t triangles_ = 0;
+};
+
+}  // namespace camera_osmesa

@@ -1,0 +1,63 @@
+// The camera plugin as a user meets it: runs without a display, reproducible images, the
+// screen, and clear errors for bad configuration.
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "probe_run.hpp"
+
+namespace {
+
+using camera_test::run_world;
+
+const char* const kWorld = "camera_probe.world.xml";
+
+TEST(EyeCameras, RunWithoutDisplayAndPublishBothEyes) {
+  // CUBSIM_EXE runs cubsim under `env -u DISPLAY`: there is no X server to fall back on.
+  const auto run = run_world(kWorld, "no_display");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_TRUE(run.probe.is_object()) << run.output;
+  EXPECT_GT(run.probe["left"]["pixels"].get<int>(), 4);
+  EXPECT_NE(run.probe["left"]["digest"], run.probe["right"]["digest"]);
+}
+
+TEST(EyeCameras, SameWorldAndSeedGiveByteIdenticalImages) {
+  const auto first = run_world(kWorld, "repeat_1", "--seed 7");
+  const auto second = run_world(kWorld, "repeat_2", "--seed 7");
+  ASSERT_TRUE(first.probe.is_object() && second.probe.is_object()) << first.output;
+  EXPECT_EQ(first.probe["left"]["digest"], second.probe["left"]["digest"]);
+  EXPECT_EQ(first.probe["right"]["digest"], second.probe["right"]["digest"]);
+}
+
+TEST(EyeCameras, UnknownEyeSensorIsAClearError) {
+  const auto run = run_world(kWorld, "unknown_sensor", "--set camera.left_sensor=third_eye");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("no camera sensor 'third_eye'"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("icub/left_eye"), std::string::npos) << run.output;
+}
+
+TEST(EyeCameras, MissingScreenImageIsAClearError) {
+  const auto run = run_world(kWorld, "missing_screen",
+                             "--set 'camera.screen_pose=1 0 1 0 0 0' "
+                             "--set camera.screen_image=/nonexistent/picture.png");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("/nonexistent/picture.png"), std::string::npos) << run.output;
+}
+
+TEST(EyeCameras, ScreenShowsItsImageToTheEyes) {
+  const auto dir = std::filesystem::path(SCRATCH_DIR) / "screen_picture";
+  std::filesystem::create_directories(dir);
+  const auto picture = dir / "blue.png";
+  cv::imwrite(picture.string(), cv::Mat(60, 80, CV_8UC3, cv::Scalar(230, 20, 10)));  // BGR: blue
+  const std::string screen =
+      "--set 'camera.screen_pose=0.9 0 1.0 0 0 0' --set camera.screen_size='0.4 0.3' "
+      "--set camera.screen_image=" +
+      picture.string() + " --set probe.channel=2";
+  const auto run = run_world(kWorld, "screen", screen);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_TRUE(run.probe.is_object()) << run.output;
+  // A 0.4 m x 0.3 m screen about 0.85 m away covers thousands of pixels of each eye.
+  EXPECT_GT(run.probe["left"]["pixels"].get<int>(), 3000);
+  EXPECT_GT(run.probe["right"]["pixels"].get<int>(), 3000);
+}
+
+}  // namespace
