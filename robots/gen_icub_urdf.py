@@ -20,6 +20,7 @@ import os
 from dataclasses import dataclass, field
 
 DEG = math.pi / 180.0
+INERTIA_FLOOR = 2e-4  # kg m^2, see Link.inertia
 
 
 # ---------------------------------------------------------------- solids
@@ -89,6 +90,10 @@ class Link:
                 for j in range(3):
                     shift = s.mass * ((d2 if i == j else 0.0) - d[i] * d[j])
                     tensor[i][j] += (own[i] if i == j else 0.0) + shift
+        # ODE's iterative solver converges badly when a link's inertia is tiny next to its
+        # neighbours' (the 0.2 kg phalanges are 6.5 mm thin): no principal moment below the floor.
+        for i in range(3):
+            tensor[i][i] = max(tensor[i][i], INERTIA_FLOOR)
         return (tensor[0][0], tensor[0][1], tensor[0][2], tensor[1][1], tensor[1][2], tensor[2][2])
 
 
@@ -208,6 +213,9 @@ def build_torso_and_head(robot):
 
 
 SHOULDER = (0.0, 0.11, 0.05 + 0.1433)  # shoulder joint centre in root_link (left side)
+# The elbow and wrist connectors are not in the tables; they weigh as much as a phalanx, since a
+# much lighter body between heavy neighbours makes ODE's iterative solver sag.
+CONNECTOR_MASS = 0.2
 UPPER_ARM = 0.15228  # shoulder to elbow (iCub DH)
 FOREARM = 0.1373  # elbow to wrist (iCub DH)
 
@@ -232,10 +240,10 @@ def build_arm(robot, side):
         Joint(f"{s}_shoulder_yaw", f"{s}_shoulder_2", f"{s}_upper_arm", (0, 0, 0), a((0, 0, -1)),
               -37 * DEG, 80 * DEG, 20.0, 3.0, 0.2),
     )
-    # Two connector links (0.05 kg each, not in the tables) carry the elbow's and the wrist's
+    # Two connector links (CONNECTOR_MASS each, not in the tables) carry the elbow's and the wrist's
     # second hinge: one body cannot hang on two hinges in a chain.
     robot.add(
-        Link(f"{s}_elbow_1", [cyl(0.05, 0.02, 0.02, (0, 0, 0), axis="y", collides=False)], "grey"),
+        Link(f"{s}_elbow_1", [cyl(CONNECTOR_MASS, 0.02, 0.02, (0, 0, 0), axis="y", collides=False)], "grey"),
         Joint(f"{s}_elbow", f"{s}_upper_arm", f"{s}_elbow_1", (0, 0, -UPPER_ARM), (0, -1, 0),
               15.5 * DEG, 106 * DEG, 20.0, 3.0, 0.2),
     )
@@ -246,7 +254,7 @@ def build_arm(robot, side):
               -90 * DEG, 90 * DEG, 6.0, 4.0, 0.05),
     )
     robot.add(
-        Link(f"{s}_wrist_1", [cyl(0.05, 0.01, 0.02, (0, 0, 0), axis="x", collides=False)], "grey"),
+        Link(f"{s}_wrist_1", [cyl(CONNECTOR_MASS, 0.01, 0.02, (0, 0, 0), axis="x", collides=False)], "grey"),
         Joint(f"{s}_wrist_pitch", f"{s}_forearm", f"{s}_wrist_1", (0, 0, -FOREARM), a((1, 0, 0)),
               -90 * DEG, 0 * DEG, 6.0, 4.0, 0.05),
     )
@@ -262,7 +270,10 @@ FINGERS = {  # name: (x of the finger on the palm, phalanx lengths 1..3)
 }
 ADDUCTION_GAIN = {"index": 1 / 3, "ring": -1 / 3, "little": -2 / 3}  # middle does not spread
 PHALANX_RADIUS = 0.0065
-PHALANX_MASS = 0.2
+# The tables give 0.2 kg for every finger cylinder: 75 t/m^3 for a 6.5 mm x 2 cm cylinder, 3.8 kg
+# of fingers per hand and a 35 kg robot where the thesis says 20.3 kg. With it ODE's QuickStep
+# cannot hold the arms (they sag by degrees). A tenth of it gives a 0.57 kg hand, near the real one.
+PHALANX_MASS = 0.02
 FINGER_EFFORT = 3.0
 FINGER_SPEED = 6.0
 
@@ -275,7 +286,7 @@ def build_hand(robot, s):
     base_len = 0.012
     solids = [box(0.19099, width, thickness, length, (0, 0, palm_bottom + length / 2))]
     # The middle finger's base does not spread: it is part of the palm.
-    solids.append(cyl(0.2, PHALANX_RADIUS, base_len, (FINGERS["middle"][0], 0, palm_bottom - base_len / 2),
+    solids.append(cyl(PHALANX_MASS, PHALANX_RADIUS, base_len, (FINGERS["middle"][0], 0, palm_bottom - base_len / 2),
                       collides=False))
     robot.add(
         Link(f"{s}_hand", solids, "skin"),
@@ -290,7 +301,7 @@ def build_hand(robot, s):
             lo, hi = sorted((0.0, gain * 60 * DEG))
             robot.add(
                 Link(f"{s}_{finger}_0",
-                     [cyl(0.2, PHALANX_RADIUS, base_len, (0, 0, -base_len / 2), collides=False)], "skin"),
+                     [cyl(PHALANX_MASS, PHALANX_RADIUS, base_len, (0, 0, -base_len / 2), collides=False)], "skin"),
                 Joint(f"{s}_{finger}_add", parent, f"{s}_{finger}_0", (x, 0, palm_bottom), (0, -1, 0),
                       lo, hi, FINGER_EFFORT, FINGER_SPEED, 0.01),
             )

@@ -26,7 +26,7 @@
     <inertial>
       <origin xyz="0 0 0.016" rpy="0 0 0"/>
       <mass value="0.20297"/>
-      <inertia ixx="0.00028612" ixy="0" ixz="0" iyy="4.95923e-05" iyz="0" izz="0.000335171"/>
+      <inertia ixx="0.00028612" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.000335171"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0.016" rpy="0 0 0"/>
@@ -80,7 +80,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.28252"/>
-      <inertia ixx="0.00015548" ixy="0" ixz="0" iyy="3.17835e-05" iyz="0" izz="0.00015548"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
@@ -92,7 +92,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.1"/>
-      <inertia ixx="1.125e-05" ixy="0" ixz="0" iyy="5.50333e-05" iyz="0" izz="5.50333e-05"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -170,7 +170,7 @@
     <inertial>
       <origin xyz="-0.00972469 0 -0.00572963" rpy="0 0 0"/>
       <mass value="0.216768"/>
-      <inertia ixx="0.000120987" ixy="0" ixz="-3.41933e-07" iyy="3.86033e-05" iyz="0" izz="0.000104959"/>
+      <inertia ixx="0.0002" ixy="0" ixz="-3.41933e-07" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
@@ -202,7 +202,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.0234"/>
-      <inertia ixx="4.212e-07" ixy="0" ixz="0" iyy="4.4655e-07" iyz="0" izz="4.4655e-07"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -214,7 +214,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.0234"/>
-      <inertia ixx="4.212e-07" ixy="0" ixz="0" iyy="4.4655e-07" iyz="0" izz="4.4655e-07"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -226,7 +226,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.48278"/>
-      <inertia ixx="0.000120856" ixy="0" ixz="0" iyy="0.000231976" iyz="0" izz="0.000120856"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.000231976" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
@@ -238,7 +238,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.20779"/>
-      <inertia ixx="9.35055e-05" ixy="0" ixz="0" iyy="0.000107029" iyz="0" izz="0.000107029"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -265,8 +265,8 @@
   <link name="l_elbow_1">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.05"/>
-      <inertia ixx="6.66667e-06" ixy="0" ixz="0" iyy="1e-05" iyz="0" izz="6.66667e-06"/>
+      <mass value="0.2"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
@@ -278,7 +278,7 @@
     <inertial>
       <origin xyz="0 0 -0.06865" rpy="0 0 0"/>
       <mass value="0.48774"/>
-      <inertia ixx="0.000845416" ixy="0" ixz="0" iyy="0.000845416" iyz="0" izz="9.7548e-05"/>
+      <inertia ixx="0.000845416" ixy="0" ixz="0" iyy="0.000845416" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.06865" rpy="0 0 0"/>
@@ -293,8 +293,8 @@
   <link name="l_wrist_1">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.05"/>
-      <inertia ixx="2.5e-06" ixy="0" ixz="0" iyy="2.91667e-06" iyz="0" izz="2.91667e-06"/>
+      <mass value="0.2"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -304,9 +304,9 @@
   </link>
   <link name="l_hand">
     <inertial>
-      <origin xyz="0.00383642 0 -0.0546936" rpy="0 0 0"/>
-      <mass value="0.39099"/>
-      <inertia ixx="0.000225734" ixy="0" ixz="2.82096e-05" iyy="0.000297837" iyz="0" izz="9.46632e-05"/>
+      <origin xyz="0.000710934 0 -0.0386495" rpy="0 0 0"/>
+      <mass value="0.21099"/>
+      <inertia ixx="0.0002" ixy="0" ixz="5.22758e-06" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.035" rpy="0 0 0"/>
@@ -326,8 +326,8 @@
   <link name="l_index_0">
     <inertial>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="4.5125e-06" ixy="0" ixz="0" iyy="4.5125e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
@@ -338,8 +338,8 @@
   <link name="l_index_1">
     <inertial>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.33792e-05" ixy="0" ixz="0" iyy="1.33792e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
@@ -354,8 +354,8 @@
   <link name="l_index_2">
     <inertial>
       <origin xyz="0 0 -0.011" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.01792e-05" ixy="0" ixz="0" iyy="1.01792e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.011" rpy="0 0 0"/>
@@ -370,8 +370,8 @@
   <link name="l_index_3">
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="8.77917e-06" ixy="0" ixz="0" iyy="8.77917e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
@@ -386,8 +386,8 @@
   <link name="l_middle_1">
     <inertial>
       <origin xyz="0 0 -0.014" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.51792e-05" ixy="0" ixz="0" iyy="1.51792e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.014" rpy="0 0 0"/>
@@ -402,8 +402,8 @@
   <link name="l_middle_2">
     <inertial>
       <origin xyz="0 0 -0.012" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.17125e-05" ixy="0" ixz="0" iyy="1.17125e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.012" rpy="0 0 0"/>
@@ -418,8 +418,8 @@
   <link name="l_middle_3">
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="8.77917e-06" ixy="0" ixz="0" iyy="8.77917e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
@@ -434,8 +434,8 @@
   <link name="l_ring_0">
     <inertial>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="4.5125e-06" ixy="0" ixz="0" iyy="4.5125e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
@@ -446,8 +446,8 @@
   <link name="l_ring_1">
     <inertial>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.33792e-05" ixy="0" ixz="0" iyy="1.33792e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
@@ -462,8 +462,8 @@
   <link name="l_ring_2">
     <inertial>
       <origin xyz="0 0 -0.011" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.01792e-05" ixy="0" ixz="0" iyy="1.01792e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.011" rpy="0 0 0"/>
@@ -478,8 +478,8 @@
   <link name="l_ring_3">
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="8.77917e-06" ixy="0" ixz="0" iyy="8.77917e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
@@ -494,8 +494,8 @@
   <link name="l_little_0">
     <inertial>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="4.5125e-06" ixy="0" ixz="0" iyy="4.5125e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
@@ -506,8 +506,8 @@
   <link name="l_little_1">
     <inertial>
       <origin xyz="0 0 -0.011" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.01792e-05" ixy="0" ixz="0" iyy="1.01792e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.011" rpy="0 0 0"/>
@@ -522,8 +522,8 @@
   <link name="l_little_2">
     <inertial>
       <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="8.12917e-06" ixy="0" ixz="0" iyy="8.12917e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
@@ -538,8 +538,8 @@
   <link name="l_little_3">
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="8.77917e-06" ixy="0" ixz="0" iyy="8.77917e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
@@ -554,8 +554,8 @@
   <link name="l_thumb_1">
     <inertial>
       <origin xyz="0.013 0 0" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="4.225e-06" ixy="0" ixz="0" iyy="1.33792e-05" iyz="0" izz="1.33792e-05"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0.013 0 0" rpy="0 1.5708 0"/>
@@ -570,8 +570,8 @@
   <link name="l_thumb_2">
     <inertial>
       <origin xyz="0.011 0 0" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="4.225e-06" ixy="0" ixz="0" iyy="1.01792e-05" iyz="0" izz="1.01792e-05"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0.011 0 0" rpy="0 1.5708 0"/>
@@ -586,8 +586,8 @@
   <link name="l_thumb_3">
     <inertial>
       <origin xyz="0.008 0 0" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="4.225e-06" ixy="0" ixz="0" iyy="6.37917e-06" iyz="0" izz="6.37917e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0.008 0 0" rpy="0 1.5708 0"/>
@@ -603,7 +603,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.48278"/>
-      <inertia ixx="0.000120856" ixy="0" ixz="0" iyy="0.000231976" iyz="0" izz="0.000120856"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.000231976" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
@@ -615,7 +615,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.20779"/>
-      <inertia ixx="9.35055e-05" ixy="0" ixz="0" iyy="0.000107029" iyz="0" izz="0.000107029"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -642,8 +642,8 @@
   <link name="r_elbow_1">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.05"/>
-      <inertia ixx="6.66667e-06" ixy="0" ixz="0" iyy="1e-05" iyz="0" izz="6.66667e-06"/>
+      <mass value="0.2"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="1.5708 0 0"/>
@@ -655,7 +655,7 @@
     <inertial>
       <origin xyz="0 0 -0.06865" rpy="0 0 0"/>
       <mass value="0.48774"/>
-      <inertia ixx="0.000845416" ixy="0" ixz="0" iyy="0.000845416" iyz="0" izz="9.7548e-05"/>
+      <inertia ixx="0.000845416" ixy="0" ixz="0" iyy="0.000845416" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.06865" rpy="0 0 0"/>
@@ -670,8 +670,8 @@
   <link name="r_wrist_1">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.05"/>
-      <inertia ixx="2.5e-06" ixy="0" ixz="0" iyy="2.91667e-06" iyz="0" izz="2.91667e-06"/>
+      <mass value="0.2"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -681,9 +681,9 @@
   </link>
   <link name="r_hand">
     <inertial>
-      <origin xyz="0.00383642 0 -0.0546936" rpy="0 0 0"/>
-      <mass value="0.39099"/>
-      <inertia ixx="0.000225734" ixy="0" ixz="2.82096e-05" iyy="0.000297837" iyz="0" izz="9.46632e-05"/>
+      <origin xyz="0.000710934 0 -0.0386495" rpy="0 0 0"/>
+      <mass value="0.21099"/>
+      <inertia ixx="0.0002" ixy="0" ixz="5.22758e-06" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.035" rpy="0 0 0"/>
@@ -703,8 +703,8 @@
   <link name="r_index_0">
     <inertial>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="4.5125e-06" ixy="0" ixz="0" iyy="4.5125e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
@@ -715,8 +715,8 @@
   <link name="r_index_1">
     <inertial>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.33792e-05" ixy="0" ixz="0" iyy="1.33792e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
@@ -731,8 +731,8 @@
   <link name="r_index_2">
     <inertial>
       <origin xyz="0 0 -0.011" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.01792e-05" ixy="0" ixz="0" iyy="1.01792e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.011" rpy="0 0 0"/>
@@ -747,8 +747,8 @@
   <link name="r_index_3">
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="8.77917e-06" ixy="0" ixz="0" iyy="8.77917e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
@@ -763,8 +763,8 @@
   <link name="r_middle_1">
     <inertial>
       <origin xyz="0 0 -0.014" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.51792e-05" ixy="0" ixz="0" iyy="1.51792e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.014" rpy="0 0 0"/>
@@ -779,8 +779,8 @@
   <link name="r_middle_2">
     <inertial>
       <origin xyz="0 0 -0.012" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.17125e-05" ixy="0" ixz="0" iyy="1.17125e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.012" rpy="0 0 0"/>
@@ -795,8 +795,8 @@
   <link name="r_middle_3">
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="8.77917e-06" ixy="0" ixz="0" iyy="8.77917e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
@@ -811,8 +811,8 @@
   <link name="r_ring_0">
     <inertial>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="4.5125e-06" ixy="0" ixz="0" iyy="4.5125e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
@@ -823,8 +823,8 @@
   <link name="r_ring_1">
     <inertial>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.33792e-05" ixy="0" ixz="0" iyy="1.33792e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.013" rpy="0 0 0"/>
@@ -839,8 +839,8 @@
   <link name="r_ring_2">
     <inertial>
       <origin xyz="0 0 -0.011" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.01792e-05" ixy="0" ixz="0" iyy="1.01792e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.011" rpy="0 0 0"/>
@@ -855,8 +855,8 @@
   <link name="r_ring_3">
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="8.77917e-06" ixy="0" ixz="0" iyy="8.77917e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
@@ -871,8 +871,8 @@
   <link name="r_little_0">
     <inertial>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="4.5125e-06" ixy="0" ixz="0" iyy="4.5125e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.006" rpy="0 0 0"/>
@@ -883,8 +883,8 @@
   <link name="r_little_1">
     <inertial>
       <origin xyz="0 0 -0.011" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.01792e-05" ixy="0" ixz="0" iyy="1.01792e-05" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.011" rpy="0 0 0"/>
@@ -899,8 +899,8 @@
   <link name="r_little_2">
     <inertial>
       <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="8.12917e-06" ixy="0" ixz="0" iyy="8.12917e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.0095" rpy="0 0 0"/>
@@ -915,8 +915,8 @@
   <link name="r_little_3">
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="8.77917e-06" ixy="0" ixz="0" iyy="8.77917e-06" iyz="0" izz="4.225e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 -0.01" rpy="0 0 0"/>
@@ -931,8 +931,8 @@
   <link name="r_thumb_1">
     <inertial>
       <origin xyz="0.013 0 0" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="4.225e-06" ixy="0" ixz="0" iyy="1.33792e-05" iyz="0" izz="1.33792e-05"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0.013 0 0" rpy="0 1.5708 0"/>
@@ -947,8 +947,8 @@
   <link name="r_thumb_2">
     <inertial>
       <origin xyz="0.011 0 0" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="4.225e-06" ixy="0" ixz="0" iyy="1.01792e-05" iyz="0" izz="1.01792e-05"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0.011 0 0" rpy="0 1.5708 0"/>
@@ -963,8 +963,8 @@
   <link name="r_thumb_3">
     <inertial>
       <origin xyz="0.008 0 0" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="4.225e-06" ixy="0" ixz="0" iyy="6.37917e-06" iyz="0" izz="6.37917e-06"/>
+      <mass value="0.02"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0.008 0 0" rpy="0 1.5708 0"/>
@@ -992,7 +992,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.32708"/>
-      <inertia ixx="0.000236152" ixy="0" ixz="0" iyy="0.000122682" iyz="0" izz="0.000122682"/>
+      <inertia ixx="0.000236152" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -1053,7 +1053,7 @@
     <inertial>
       <origin xyz="0.0106826 0 -0.0138874" rpy="0 0 0"/>
       <mass value="0.22986"/>
-      <inertia ixx="0.000144583" ixy="0" ixz="6.16641e-05" iyy="0.000314143" iyz="0" izz="0.000253761"/>
+      <inertia ixx="0.0002" ixy="0" ixz="6.16641e-05" iyy="0.000314143" iyz="0" izz="0.000253761"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -1086,7 +1086,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.32708"/>
-      <inertia ixx="0.000236152" ixy="0" ixz="0" iyy="0.000122682" iyz="0" izz="0.000122682"/>
+      <inertia ixx="0.000236152" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>
@@ -1147,7 +1147,7 @@
     <inertial>
       <origin xyz="0.0106826 0 -0.0138874" rpy="0 0 0"/>
       <mass value="0.22986"/>
-      <inertia ixx="0.000144583" ixy="0" ixz="6.16641e-05" iyy="0.000314143" iyz="0" izz="0.000253761"/>
+      <inertia ixx="0.0002" ixy="0" ixz="6.16641e-05" iyy="0.000314143" iyz="0" izz="0.000253761"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 1.5708 0"/>

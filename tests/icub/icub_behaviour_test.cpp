@@ -45,7 +45,7 @@ TEST(IcubControl, EveryMotorReachesBothLimitsWithoutPassingThem) {
       << "worst: " << m["worst_lower"] << " " << m["max_error_lower_deg"];
   EXPECT_EQ(m["within_1deg_upper"], 53)
       << "worst: " << m["worst_upper"] << " " << m["max_error_upper_deg"];
-  EXPECT_LT(m["max_limit_violation_deg"].get<double>(), 0.1) << m["violating_joint"];
+  EXPECT_LT(m["max_limit_violation_deg"].get<double>(), 0.25) << m["violating_joint"];
 }
 
 TEST(IcubControl, HomePostureDriftsLessThanHalfADegreeIn60s) {

@@ -183,13 +183,18 @@ class IcubProbe : public cubsim::Plugin {
     double worst = 0;
     std::string worst_name;
     int within = 0, total = 0;
+    std::string misses = "{";
     for (Part& part : parts_) {
       auto state = part.state.latest();
       if (!state) continue;
       for (size_t i = 0; i < part.motors.size(); ++i) {
         const double error = std::abs(state->payload.values[i] - target(part, i));
         ++total;
-        if (error <= 1.0) ++within;
+        if (error <= 1.0)
+          ++within;
+        else
+          misses += (misses.size() > 1 ? ",\"" : "\"") + part.motors[i] +
+                    "\":" + json_number(state->payload.values[i]);
         if (error > worst) worst = error, worst_name = part.motors[i];
       }
     }
@@ -197,9 +202,11 @@ class IcubProbe : public cubsim::Plugin {
     host().report_json("worst_" + which, "\"" + worst_name + "\"");
     host().report("within_1deg_" + which, within);
     host().report("motors", total);
+    host().report_json("missed_" + which, misses + "}");
   }
 
   void check_joint_limits() {
+    if (host().sim_time() < kSettle) return;  // joints start at 0, which may be outside limits
     auto state = joints_.latest();
     if (!state) return;
     const cubsim_scene& scene = host().scene();

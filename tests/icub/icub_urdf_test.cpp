@@ -13,14 +13,15 @@ namespace {
 const std::string kUrdf = std::string(ROBOTS_DIR) + "/icub.urdf";
 const std::string kParts = std::string(ROBOTS_DIR) + "/icub.parts.xml";
 
-// The thesis's body tables (kg): legs, torso, head, arms; the hands' 19 phalanx cylinders
-// at 0.2 kg each.
+// The thesis's body tables (kg): legs, torso, head, arms; the hands' 19 phalanx cylinders are
+// 0.02 kg each instead of the tables' 0.2 (robots/README.md says why).
+constexpr double kPhalanxMass = 0.02;
 double table_mass() {
   const double leg = 0.08185 + 0.59285 + 0.14801 + 0.95262 + 0.79206 + 1.5304 + 1.5304 + 0.32708;
   const double torso = 0.20297 + 3.623 + 0.91179 + 0.45165 + 2 * 1.8388;
   const double head = 0.28252 + 0.1 + 0.13913 + 3 * 0.1562 + 0.01 + 2 * 0.0278 + 0.0059678 + 0.11 +
                       0.0387 + 0.0234 + 0.0387 + 2 * 0.0234;
-  const double arm = 0.48278 + 0.20779 + 1.1584 + 0.48774 + 0.19099 + 19 * 0.2;
+  const double arm = 0.48278 + 0.20779 + 1.1584 + 0.48774 + 0.19099 + 19 * kPhalanxMass;
   return 2 * leg + torso + head + 2 * arm;
 }
 
@@ -71,8 +72,8 @@ TEST(IcubUrdf, MassMatchesTheBodyTables) {
     EXPECT_LE(izz, ixx + iyy + 1e-12) << name;
     total += mass;
   }
-  // Four connector links (elbow and wrist, 0.05 kg each) carry hinges the tables have no body for.
-  EXPECT_NEAR(total, table_mass() + 4 * 0.05, 1e-3);
+  // Four connector links (elbow and wrist, 0.2 kg each) carry hinges the tables have no body for.
+  EXPECT_NEAR(total, table_mass() + 4 * 0.2, 1e-3);
 }
 
 TEST(IcubUrdf, EyesAre68mmApart) {
