@@ -135,10 +135,10 @@ class IcubProbe : public cubsim::Plugin {
   }
 
   void touch(double t) {
-    if (t >= 1.0 && phase_ == 0) {  // home reached or nearly: nothing may touch yet
+    if (t >= 2.5 && phase_ == 0) {  // home reached: nothing may touch yet
       record_skin("before");
       if (t >= kSettle) {
-        command_part("torso", {{"torso_pitch", 12}}, 4.0);
+        command_part("torso", {{"torso_pitch", 25}}, 8.0);
         phase_ = 1;
       }
     }
