@@ -17,7 +17,10 @@ std::vector<std::string> missing_plugins(const WorldSpec& world,
   for (const auto& spec : world.plugins) specs.push_back(&spec);
   for (const PluginSpec* spec : specs) {
     try {
-      finder.find(spec->plugin);
+      if (spec->library.empty())
+        finder.find(spec->plugin);
+      else
+        PluginFinder::load_file(spec->library);
     } catch (const std::exception& e) {
       problems.push_back(spec->where.str() + ": " + e.what());
     }

@@ -29,7 +29,9 @@ Simulation::Simulation(const WorldSpec& world, const RunOptions& options)
     budget_ = *options_.steps;
   else
     budget_ = static_cast<uint64_t>(
-        std::llround(options_.duration.value_or(kDefaultDuration) / world_.step));
+        std::llround(options_.duration.value_or(world_.duration > 0 ? world_.duration
+                                                                     : kDefaultDuration) /
+                     world_.step));
 
   load_plugins(options_);
   for (auto& instance : instances_) instance->configure();
@@ -51,7 +53,9 @@ void Simulation::load_plugins(const RunOptions& options) {
   for (const auto& p : options.plugin_path) folders.push_back(p);
   const PluginFinder finder(folders);
 
-  auto library_for = [&](const PluginSpec& spec) { return finder.find(spec.plugin); };
+  auto library_for = [&](const PluginSpec& spec) {
+    return spec.library.empty() ? finder.find(spec.plugin) : PluginFinder::load_file(spec.library);
+  };
 
   PluginLibrary physics = library_for(world_.physics);
   if (physics.descriptor->kind != CUBSIM_KIND_PHYSICS)
@@ -88,6 +92,7 @@ void Simulation::schedule(PluginInstance& instance) const {
 
 bool Simulation::tick() {
   if (finished_ || ticks_ >= budget_ || context_.stop_requested) return false;
+  if (tick_boundary_hook_) tick_boundary_hook_(*this);
   context_.sim_time = static_cast<double>(ticks_) * world_.step;
   for (size_t i = 1; i < instances_.size(); ++i) {
     PluginInstance& instance = *instances_[i];
@@ -170,6 +175,13 @@ nlohmann::json Simulation::report() const {
       {"metrics", context_.metrics}};
   if (!error_.empty()) out["error"] = error_;
   if (context_.stop_requested) out["stop_reason"] = context_.stop_reason;
+  if (!swaps_.empty() || !swap_refusals_.empty()) {
+    out["swaps"] = nlohmann::json::array();
+    for (const SwapRecord& swap : swaps_) out["swaps"].push_back(to_json(swap));
+    out["swap_refusals"] = nlohmann::json::array();
+    for (const SwapRefusal& refusal : swap_refusals_) out["swap_refusals"].push_back(to_json(refusal));
+    out["resident_kib"] = resident_kib();
+  }
   return out;
 }
 

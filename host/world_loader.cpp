@@ -50,13 +50,19 @@ class WorldReader {
 
  private:
   void read_world_attributes(const XMLElement& root) {
-    xml_.allow_attributes(root, {"name", "seed", "gravity", "ground"});
+    xml_.allow_attributes(root, {"name", "seed", "gravity", "ground", "duration"});
     world_.file = xml_.path();
     world_.name = xml_.text(root, "name").value_or(xml_.path().stem().stem().string());
     if (auto seed = xml_.text(root, "seed")) world_.seed = parse_seed(root, *seed);
     const Eigen::Vector3d gravity = xml_.vector3_or(root, "gravity", {0, 0, -9.81});
     world_.gravity = {gravity.x(), gravity.y(), gravity.z()};
     world_.ground_plane = xml_.boolean_or(root, "ground", true);
+    if (auto duration = xml_.number(root, "duration")) {
+      if (!(*duration > 0))
+        xml_.fail(root, "duration=\"" + std::to_string(*duration) +
+                            "\" must be a positive number of seconds of sim time");
+      world_.duration = *duration;
+    }
   }
 
   uint64_t parse_seed(const XMLElement& e, const std::string& text) {

@@ -58,6 +58,7 @@ struct WorldSpec {
   std::filesystem::path file;
   std::string name;
   uint64_t seed = 1;
+  double duration = 0;  // seconds of sim time a run lasts; 0: not given (--duration or 10 s)
   std::array<double, 3> gravity{0, 0, -9.81};
   bool ground_plane = true;
   double step = 0.001;  // physics step, seconds
