@@ -98,7 +98,7 @@ class CameraOsmesa : public cubsim::Plugin {
 
   void stop() override {
     host().report("frames", static_cast<double>(frames_));
-    if (frames_ > 0) host().report("mean_render_ms", 1000 * render_seconds_ / frames_);
+    if (frames_ > 1) host().report("mean_render_ms", 1000 * render_seconds_ / (frames_ - 1));
     screen_.reset();
     renderer_.reset();
     context_.reset();

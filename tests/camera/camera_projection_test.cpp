@@ -93,7 +93,7 @@ TEST(EyeCameras, TenDegreesOfVersionMoveADistantImageAsARotationPredicts) {
 TEST(EyeCameras, VergenceMakesANearObjectMeetAtTheImageCentre) {
   // near_midline sits on the midline 0.3 m in front of the eyes' yaw axes.
   const double vergence_deg = 2 * std::atan(0.034 / 0.3) / kDeg;
-  const std::string near = "--set probe.target=near_midline";
+  const std::string near = "--set probe.target=near_midline --set probe.channel=2";
   const auto parallel = measure("vergence_0", near + " " + head(0, 0));
   const auto verged = measure("vergence_on", near + " " + head(0, vergence_deg));
   ASSERT_TRUE(parallel.contains("left") && verged.contains("left"));

@@ -49,8 +49,9 @@ inline RunResult run_world(const std::string& world, const std::string& name,
 inline Eigen::Isometry3d camera_pose(const nlohmann::json& eye) {
   const auto& p = eye["pose"];
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-  t.linear() = Eigen::Quaterniond(p[3], p[4], p[5], p[6]).normalized().toRotationMatrix();
+  const auto at = [&](int i) { return p[static_cast<size_t>(i)].get<double>(); };
+  t.translation() = Eigen::Vector3d(at(0), at(1), at(2));
+  t.linear() = Eigen::Quaterniond(at(3), at(4), at(5), at(6)).normalized().toRotationMatrix();
   return t;
 }
 
@@ -66,7 +67,8 @@ inline Eigen::Vector2d project(const nlohmann::json& eye, const Eigen::Vector3d&
 }
 
 inline Eigen::Vector3d target(const nlohmann::json& probe) {
-  return {probe["target"][0], probe["target"][1], probe["target"][2]};
+  return Eigen::Vector3d(probe["target"][0].get<double>(), probe["target"][1].get<double>(),
+                         probe["target"][2].get<double>());
 }
 
 }  // namespace camera_test
