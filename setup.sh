@@ -10,7 +10,7 @@ packages=(
   libboost-dev libboost-filesystem-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libspdlog-dev nlohmann-json3-dev
-  libsndfile1-dev libfftw3-dev espeak-ng
+  libsndfile1-dev libfftw3-dev espeak-ng libsamplerate0-dev libespeak-ng-dev
 )
 
 missing=()

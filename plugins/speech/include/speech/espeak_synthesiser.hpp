@@ -1,0 +1,29 @@
+// Text to speech with the espeak-ng library, in-process: one process start and voice load per
+// corpus instead of one per file, which makes generating thousands of utterances quick.
+#ifndef CUBSIM_SPEECH_ESPEAK_SYNTHESISER_HPP
+#define CUBSIM_SPEECH_ESPEAK_SYNTHESISER_HPP
+
+#include <microphone/wav_file.hpp>
+#include <string>
+
+#include "speech/corpus.hpp"
+
+namespace cubsim::speech {
+
+class EspeakSynthesiser {
+ public:
+  EspeakSynthesiser();  // throws when espeak-ng or its data cannot be initialised
+  ~EspeakSynthesiser();
+  EspeakSynthesiser(const EspeakSynthesiser&) = delete;
+  EspeakSynthesiser& operator=(const EspeakSynthesiser&) = delete;
+
+  // Throws naming the voice when espeak-ng does not know it.
+  audio::Clip say(const std::string& text, const CorpusVoice& voice);
+
+ private:
+  int sample_rate_ = 0;
+};
+
+}  // namespace cubsim::speech
+
+#endif  // CUBSIM_SPEECH_ESPEAK_SYNTHESISER_HPP

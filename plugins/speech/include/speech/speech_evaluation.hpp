@@ -1,0 +1,48 @@
+// The speech experiment: train on some voices of a corpus, test only on voices never used in
+// training, and measure accuracy, rejection of unknown words and of noise, accuracy in white
+// noise and the recognition time.
+#ifndef CUBSIM_SPEECH_SPEECH_EVALUATION_HPP
+#define CUBSIM_SPEECH_SPEECH_EVALUATION_HPP
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "speech/corpus.hpp"
+#include "speech/speech_trainer.hpp"
+#include "speech/vocabulary.hpp"
+
+namespace cubsim::speech {
+
+struct VoiceSplit {
+  // A voice is held out for testing when its accent or its variant is listed here.
+  std::vector<std::string> test_accents = {"en-gb-x-gbcwmd", "en-029"};
+  std::vector<std::string> test_variants = {"m7", "f4"};
+
+  bool held_out(const std::string& voice) const;
+};
+
+struct EvaluationSettings {
+  VoiceSplit split;
+  TrainingSettings training;
+  FeatureConfig features;
+  double snr_db = 10;
+  int noise_clips = 20;
+};
+
+struct EvaluationReport {
+  std::map<std::string, double> metrics;  // the figures reported under metrics.<instance>
+  TrainingRecord record;
+  std::vector<std::string> labels;
+};
+
+// Throws naming the file for a missing or corrupt WAV file, and naming the corpus when it has
+// no training or no test voice for the vocabulary.
+EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Vocabulary& vocabulary,
+                                 const EvaluationSettings& settings, nn::Rng& rng,
+                                 const std::filesystem::path& model_out = {});
+
+}  // namespace cubsim::speech
+
+#endif  // CUBSIM_SPEECH_SPEECH_EVALUATION_HPP

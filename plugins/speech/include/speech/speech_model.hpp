@@ -1,0 +1,72 @@
+// A trained speech recogniser: the spectral features, the 10x10 SOM that turns each of an
+// utterance's 20 spectra into the (x, y) of its most active unit, the RNNPB over those
+// trajectories, and one learned PB vector per word of the vocabulary.
+//
+// Recognition keeps every weight fixed: the PB that best predicts the new trajectory is
+// inferred, and the word whose PB is nearest is the answer. An utterance is rejected (unknown
+// word or noise) when there is no speech in it, or when even the chosen word's PB predicts the
+// trajectory worse than `rejection_error`, a threshold set from utterances of known voices.
+#ifndef CUBSIM_SPEECH_SPEECH_MODEL_HPP
+#define CUBSIM_SPEECH_SPEECH_MODEL_HPP
+
+#include <cubsim/nn/rnnpb.hpp>
+#include <cubsim/nn/som.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "speech/utterance_features.hpp"
+
+namespace cubsim::speech {
+
+struct Recognition {
+  bool rejected = true;
+  std::string label;            // the nearest word, also when rejected (empty without speech)
+  double confidence = 0;        // d2 / (d1 + d2) of the two nearest word PBs, 0 when rejected
+  Eigen::VectorXd pb;           // the inferred PB (empty without speech)
+  double prediction_error = 0;  // mean squared error under the chosen word's PB
+};
+
+struct RecognitionSettings {
+  int iterations = 150;
+  double pb_rate = 2.0;
+  double rejection_error = 1.0;
+};
+
+class SpeechModel {
+ public:
+  static constexpr const char* kKind = "speech.model";
+  static constexpr uint32_t kVersion = 1;
+
+  SpeechModel(FeatureConfig features, nn::SelfOrganisingMap som, nn::Rnnpb rnnpb,
+              std::vector<std::string> labels, std::vector<Eigen::VectorXd> word_pbs,
+              RecognitionSettings recognition);
+
+  // The trajectory of most active SOM units, coordinates scaled into [0.1, 0.9].
+  nn::Sequence som_trajectory(const Eigen::MatrixXd& patterns) const;
+  Recognition recognise_patterns(const Eigen::MatrixXd& patterns) const;
+  Recognition recognise(const std::optional<Eigen::MatrixXd>& patterns) const;
+
+  const FeatureConfig& features() const { return features_; }
+  const nn::SelfOrganisingMap& som() const { return som_; }
+  const nn::Rnnpb& rnnpb() const { return rnnpb_; }
+  const std::vector<std::string>& labels() const { return labels_; }
+  const std::vector<Eigen::VectorXd>& word_pbs() const { return word_pbs_; }
+  RecognitionSettings& recognition() { return recognition_; }
+  const RecognitionSettings& recognition() const { return recognition_; }
+
+  void save(StateWriter& out) const;
+  static SpeechModel load(StateReader& in);
+
+ private:
+  FeatureConfig features_;
+  nn::SelfOrganisingMap som_;
+  nn::Rnnpb rnnpb_;
+  std::vector<std::string> labels_;
+  std::vector<Eigen::VectorXd> word_pbs_;
+  RecognitionSettings recognition_;
+};
+
+}  // namespace cubsim::speech
+
+#endif  // CUBSIM_SPEECH_SPEECH_MODEL_HPP

@@ -1,0 +1,61 @@
+// Training a SpeechModel from labelled utterances (thesis section 6.4.1):
+//  1. the 10x10 SOM, unsupervised, 50 cycles over every training utterance's 20 spectra, with
+//     the neighbourhood shrinking from half the map to half a cell;
+//  2. the RNNPB (2 inputs, 2 PB, 10 context, 10 hidden, 2 outputs) by BPTT over the SOM
+//     trajectories for 2,000 epochs. All utterances of one word share that word's PB vector,
+//     which starts at (0.5, 0.5) and self-organises with the weights;
+//  3. the rejection threshold, from how well the learned PBs predict the training utterances.
+#ifndef CUBSIM_SPEECH_SPEECH_TRAINER_HPP
+#define CUBSIM_SPEECH_SPEECH_TRAINER_HPP
+
+#include <string>
+#include <vector>
+
+#include "speech/speech_model.hpp"
+
+namespace cubsim::speech {
+
+struct TrainingSettings {
+  int som_rows = 10, som_cols = 10, som_cycles = 50;
+  double som_sigma0 = 5.0, som_sigma_end = 0.5, som_eta0 = 0.5, som_eta_end = 0.01;
+  int context = 10, hidden = 10, parametric_biases = 2;
+  int epochs = 2000;
+  double learning_rate = 0.2, momentum = 0.9, pb_rate = 2.0;
+  int snapshot_every = 20;  // epochs between two records of the PB vectors
+  double rejection_quantile = 0.95, rejection_margin = 1.5;
+};
+
+struct LabelledPatterns {
+  std::string label;
+  Eigen::MatrixXd patterns;  // FeatureExtractor::temporal_patterns
+};
+
+struct TrainingRecord {
+  double som_feature_performance = 0;
+  std::vector<double> epoch_error;  // mean squared prediction error per value, every epoch
+  std::vector<int> snapshot_epochs;
+  std::vector<std::vector<Eigen::VectorXd>> pb_snapshots;  // [snapshot][word]
+  double som_seconds = 0, rnnpb_seconds = 0;
+};
+
+struct TrainedSpeech {
+  SpeechModel model;
+  TrainingRecord record;
+};
+
+// Throws std::invalid_argument when a vocabulary word has no utterance or an utterance's label
+// is not in `labels`.
+TrainedSpeech train_speech_model(const std::vector<LabelledPatterns>& utterances,
+                                 const std::vector<std::string>& labels,
+                                 const FeatureConfig& features, const TrainingSettings& settings,
+                                 nn::Rng& rng);
+
+// Mean, over all patterns, of the cosine similarity between a spectrum and the weights of its
+// most active unit: how faithfully the winners represent their input (the thesis's "feature
+// learning performance", 92% there).
+double som_feature_performance(const nn::SelfOrganisingMap& som,
+                               const std::vector<LabelledPatterns>& utterances);
+
+}  // namespace cubsim::speech
+
+#endif  // CUBSIM_SPEECH_SPEECH_TRAINER_HPP

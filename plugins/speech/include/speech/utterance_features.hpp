@@ -1,0 +1,49 @@
+// From the samples of one utterance to its temporal patterns: the speech part is found by its
+// energy, then 20 FFT blocks of 1,024 samples, evenly spaced over it (overlapping for short
+// words), each become one spectral feature vector. A word thus always gives 20 patterns,
+// whatever its length, as in the thesis.
+#ifndef CUBSIM_SPEECH_UTTERANCE_FEATURES_HPP
+#define CUBSIM_SPEECH_UTTERANCE_FEATURES_HPP
+
+#include <Eigen/Dense>
+#include <optional>
+#include <vector>
+
+#include "speech/spectral_bands.hpp"
+#include "speech/spectrum.hpp"
+
+namespace cubsim::speech {
+
+struct FeatureConfig {
+  int sample_rate = 8000;
+  int block_size = 1024;
+  int patterns = 20;
+  int bands = 24;
+};
+
+struct SpeechSpan {
+  size_t begin = 0, end = 0;  // samples [begin, end)
+};
+
+// The span from the first to the last loud frame, or nothing when no part of the clip stands
+// out from its own background (silence, steady noise) or the loud part is under 80 ms.
+std::optional<SpeechSpan> find_speech(const std::vector<float>& samples, int sample_rate);
+
+class FeatureExtractor {
+ public:
+  explicit FeatureExtractor(const FeatureConfig& config);
+
+  // One row per temporal pattern, one column per band; nothing when there is no speech.
+  std::optional<Eigen::MatrixXd> temporal_patterns(const std::vector<float>& samples);
+
+  const FeatureConfig& config() const { return config_; }
+
+ private:
+  FeatureConfig config_;
+  SpectrumAnalyser analyser_;
+  SpectralBands bands_;
+};
+
+}  // namespace cubsim::speech
+
+#endif  // CUBSIM_SPEECH_UTTERANCE_FEATURES_HPP

@@ -1,0 +1,62 @@
+// The speech experiment as a plugin: when the run starts, trains on the corpus's training
+// voices, evaluates on the held-out voices, writes the PB and error plot and the model into
+// the output folder, reports the figures under metrics.<instance> and ends the run.
+//
+//   cubsim run worlds/speech_eval.world.xml --set speech_eval.corpus=DIR
+//       --set speech_eval.vocabulary=words|phrases|commands --report r.json
+#include <cubsim/plugin.hpp>
+#include <sstream>
+
+#include "speech/speech_evaluation.hpp"
+#include "speech/training_plot.hpp"
+
+namespace {
+
+class SpeechEvalPlugin : public cubsim::Plugin {
+ public:
+  using cubsim::Plugin::Plugin;
+
+  void configure() override {
+    corpus_ = required_param<std::string>("corpus");
+    vocabulary_ = param<std::string>("vocabulary", "words");
+    auto& s = settings_;
+    s.split.test_accents = param("test_accents", s.split.test_accents);
+    s.split.test_variants = param("test_variants", s.split.test_variants);
+    s.training.epochs = param("epochs", s.training.epochs);
+    s.training.som_cycles = param("som_cycles", s.training.som_cycles);
+    s.training.learning_rate = param("learning_rate", s.training.learning_rate);
+    s.training.pb_rate = param("pb_rate", s.training.pb_rate);
+    s.training.rejection_margin = param("rejection_margin", s.training.rejection_margin);
+    s.features.bands = param("bands", s.features.bands);
+    s.snr_db = param("snr_db", s.snr_db);
+    seed_ = host().random_u64();
+  }
+
+  void start() override {
+    cubsim::nn::Rng rng(seed_);
+    const auto vocabulary = cubsim::speech::vocabulary(vocabulary_);
+    const std::string out = host().output_dir() + "/speech_" + vocabulary_;
+    const auto report =
+        cubsim::speech::evaluate_speech(corpus_, vocabulary, settings_, rng, out + ".speech-model");
+    cubsim::speech::write_training_plot(out + ".png", report.record, report.labels,
+                                        "speech, " + vocabulary_ + ": PB vectors and error");
+    std::ostringstream summary;
+    for (const auto& [key, value] : report.metrics) {
+      host().report(key, value);
+      summary << " " << key << "=" << value;
+    }
+    host().report_json("vocabulary", "\"" + vocabulary_ + "\"");
+    host().info("speech evaluation (" + vocabulary_ + "):" + summary.str());
+    host().request_stop(false, "speech evaluation finished");
+  }
+
+ private:
+  std::string corpus_, vocabulary_;
+  cubsim::speech::EvaluationSettings settings_;
+  uint64_t seed_ = 0;
+};
+
+}  // namespace
+
+CUBSIM_PLUGIN(SpeechEvalPlugin, "speech_eval", "1.0.0", CUBSIM_KIND_EXPERIMENT,
+              "Speech experiment: trains on some voices, tests on voices never heard")

@@ -1,0 +1,163 @@
+#include "speech/speech_evaluation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cubsim/nn/model_file.hpp>
+#include <cubsim/nn/random.hpp>
+#include <microphone/wav_file.hpp>
+#include <set>
+#include <stdexcept>
+
+namespace cubsim::speech {
+namespace {
+
+bool contains(const std::vector<std::string>& list, const std::string& item) {
+  return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+struct Utterance {
+  CorpusEntry entry;
+  std::vector<float> samples;
+};
+
+struct CorpusSplit {
+  std::vector<Utterance> training, test_known, test_unknown;
+  std::set<std::string> training_voices, test_voices;
+};
+
+CorpusSplit split_corpus(const std::filesystem::path& corpus, const Vocabulary& vocabulary,
+                         const EvaluationSettings& settings) {
+  CorpusSplit split;
+  for (const CorpusEntry& entry : list_corpus(corpus)) {
+    const bool known = contains(vocabulary.labels, entry.label);
+    const bool held_out = settings.split.held_out(entry.voice);
+    if (!known && !held_out) continue;  // unknown words are only ever heard in testing
+    Utterance u{entry, audio::read_clip_at(entry.path, settings.features.sample_rate).samples};
+    if (held_out) {
+      split.test_voices.insert(entry.voice);
+      (known ? split.test_known : split.test_unknown).push_back(std::move(u));
+    } else {
+      split.training_voices.insert(entry.voice);
+      split.training.push_back(std::move(u));
+    }
+  }
+  if (split.training.empty() || split.test_known.empty())
+    throw std::runtime_error(corpus.string() + ": needs utterances of the '" + vocabulary.name +
+                             "' vocabulary in both training and held-out voices");
+  return split;
+}
+
+std::vector<LabelledPatterns> training_patterns(const std::vector<Utterance>& utterances,
+                                                FeatureExtractor& extractor) {
+  std::vector<LabelledPatterns> out;
+  for (const Utterance& u : utterances) {
+    auto patterns = extractor.temporal_patterns(u.samples);
+    if (!patterns)
+      throw std::runtime_error(u.entry.path.string() + ": no speech found in the utterance");
+    out.push_back({u.entry.label, std::move(*patterns)});
+  }
+  return out;
+}
+
+std::vector<float> with_white_noise(const std::vector<float>& samples, int sample_rate,
+                                    double snr_db, nn::Rng& rng) {
+  double power = 0;
+  size_t count = 0;
+  if (const auto span = find_speech(samples, sample_rate))
+    for (size_t i = span->begin; i < span->end; ++i, ++count)
+      power += double(samples[i]) * samples[i];
+  const double noise_sd = std::sqrt(power / std::max<size_t>(count, 1) / std::pow(10, snr_db / 10));
+  std::vector<float> noisy = samples;
+  for (float& s : noisy) s += static_cast<float>(noise_sd * nn::normal(rng));
+  return noisy;
+}
+
+struct Scores {
+  long correct = 0, nearest_correct = 0, rejected = 0, count = 0;
+  double recognition_seconds = 0, audio_seconds = 0;
+};
+
+Scores score(const SpeechModel& model, FeatureExtractor& extractor,
+             const std::vector<Utterance>& utterances, int sample_rate, double snr_db,
+             nn::Rng* noise) {
+  Scores s;
+  for (const Utterance& u : utterances) {
+    const std::vector<float> samples =
+        noise ? with_white_noise(u.samples, sample_rate, snr_db, *noise) : u.samples;
+    const auto start = std::chrono::steady_clock::now();
+    const Recognition r = model.recognise(extractor.temporal_patterns(samples));
+    s.recognition_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    s.audio_seconds += static_cast<double>(samples.size()) / sample_rate;
+    ++s.count;
+    s.rejected += r.rejected;
+    s.nearest_correct += r.label == u.entry.label;
+    s.correct += !r.rejected && r.label == u.entry.label;
+  }
+  return s;
+}
+
+double fraction(long part, long whole) {
+  return whole ? double(part) / double(whole) : 0.0;
+}
+
+long noise_rejections(const SpeechModel& model, FeatureExtractor& extractor, int clips,
+                      int sample_rate, nn::Rng& rng) {
+  long rejected = 0;
+  for (int c = 0; c < clips; ++c) {
+    std::vector<float> noise(static_cast<size_t>(sample_rate));
+    const double level = 0.02 + 0.2 * nn::uniform01(rng);
+    for (float& s : noise) s = static_cast<float>(level * nn::normal(rng));
+    rejected += model.recognise(extractor.temporal_patterns(noise)).rejected;
+  }
+  return rejected;
+}
+
+}  // namespace
+
+bool VoiceSplit::held_out(const std::string& voice) const {
+  const CorpusVoice v = parse_voice(voice);
+  return contains(test_accents, v.accent) || contains(test_variants, v.variant);
+}
+
+EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Vocabulary& vocabulary,
+                                 const EvaluationSettings& settings, nn::Rng& rng,
+                                 const std::filesystem::path& model_out) {
+  const CorpusSplit split = split_corpus(corpus, vocabulary, settings);
+  FeatureExtractor extractor(settings.features);
+  const auto trained =
+      train_speech_model(training_patterns(split.training, extractor), vocabulary.labels,
+                         settings.features, settings.training, rng);
+  if (!model_out.empty()) nn::save_model(model_out, trained.model);
+  const int rate = settings.features.sample_rate;
+  const Scores known = score(trained.model, extractor, split.test_known, rate, 0, nullptr);
+  const Scores unknown = score(trained.model, extractor, split.test_unknown, rate, 0, nullptr);
+  const Scores noisy =
+      score(trained.model, extractor, split.test_known, rate, settings.snr_db, &rng);
+  const long noise_rejected =
+      noise_rejections(trained.model, extractor, settings.noise_clips, rate, rng);
+
+  EvaluationReport report{{}, trained.record, vocabulary.labels};
+  auto& m = report.metrics;
+  m["utterances"] = static_cast<double>(known.count + unknown.count);
+  m["training_utterances"] = static_cast<double>(split.training.size());
+  m["training_voices"] = static_cast<double>(split.training_voices.size());
+  m["test_voices"] = static_cast<double>(split.test_voices.size());
+  m["accuracy"] = fraction(known.correct, known.count);
+  m["accuracy_without_rejection"] = fraction(known.nearest_correct, known.count);
+  m["rejected_known_fraction"] = fraction(known.rejected, known.count);
+  m["rejected_unknown_fraction"] = fraction(unknown.rejected, unknown.count);
+  m["rejected_noise_fraction"] = fraction(noise_rejected, settings.noise_clips);
+  m["accuracy_at_snr_db"] = settings.snr_db;
+  m["accuracy_in_noise"] = fraction(noisy.correct, noisy.count);
+  m["som_feature_performance"] = trained.record.som_feature_performance;
+  m["rnnpb_final_square_error"] = trained.record.epoch_error.back();
+  m["ms_per_second_of_audio"] = 1000 * known.recognition_seconds / known.audio_seconds;
+  m["som_training_seconds"] = trained.record.som_seconds;
+  m["rnnpb_training_seconds"] = trained.record.rnnpb_seconds;
+  m["rejection_error"] = trained.model.recognition().rejection_error;
+  return report;
+}
+
+}  // namespace cubsim::speech

@@ -1,0 +1,171 @@
+#include "speech/speech_trainer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cubsim/nn/activation.hpp>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+#include "speech/terminal_progress.hpp"
+
+namespace cubsim::speech {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+nn::SelfOrganisingMap train_som(const std::vector<LabelledPatterns>& utterances,
+                                const TrainingSettings& s, nn::Rng& rng) {
+  const auto frames_per_cycle =
+      static_cast<double>(utterances.size() * utterances[0].patterns.rows());
+  const double steps = frames_per_cycle * s.som_cycles;
+  // Time constants chosen so that the schedules reach their end values on the last step.
+  const nn::SomSchedule schedule{s.som_sigma0, steps / std::log(s.som_sigma0 / s.som_sigma_end),
+                                 s.som_eta0, steps / std::log(s.som_eta0 / s.som_eta_end)};
+  nn::SelfOrganisingMap som(s.som_rows, s.som_cols, static_cast<int>(utterances[0].patterns.cols()),
+                            schedule, rng, -1.0, 1.0);
+  std::vector<size_t> order(utterances.size());
+  std::iota(order.begin(), order.end(), 0);
+  TerminalProgress progress("SOM", s.som_cycles);
+  for (int cycle = 0; cycle < s.som_cycles; ++cycle) {
+    std::shuffle(order.begin(), order.end(), rng);
+    for (size_t u : order)
+      for (Eigen::Index t = 0; t < utterances[u].patterns.rows(); ++t)
+        som.train(utterances[u].patterns.row(t).transpose());
+    progress.update(cycle + 1, "cycle " + std::to_string(cycle + 1));
+  }
+  return som;
+}
+
+struct WordSequences {
+  std::vector<std::vector<nn::Sequence>> by_word;
+  size_t total = 0;
+};
+
+// One batch epoch with one PB per word: every word's PB moves with the mean PB gradient of
+// its utterances, then the weights move with the mean weight gradient of all utterances.
+double train_rnnpb_epoch(nn::Rnnpb& net, const WordSequences& data,
+                         std::vector<Eigen::VectorXd>& pb_internal, const TrainingSettings& s) {
+  std::vector<Eigen::MatrixXd> total;
+  double squared = 0, values = 0;
+  for (size_t w = 0; w < data.by_word.size(); ++w) {
+    const Eigen::VectorXd pb = nn::activate(nn::Activation::Sigmoid, pb_internal[w]);
+    Eigen::VectorXd pb_gradient = Eigen::VectorXd::Zero(pb.size());
+    double steps = 0;
+    for (const nn::Sequence& sequence : data.by_word[w]) {
+      const nn::RnnpbGradient g = net.gradient(sequence, pb);
+      squared += 2.0 * g.loss;
+      values += static_cast<double>((sequence.rows() - 1) * sequence.cols());
+      steps += static_cast<double>(sequence.rows() - 1);
+      pb_gradient += g.pb;
+      if (total.empty())
+        total = g.weights;
+      else
+        for (size_t l = 0; l < total.size(); ++l) total[l] += g.weights[l];
+    }
+    pb_internal[w] -= s.pb_rate / steps *
+                      pb_gradient.cwiseProduct(nn::activation_slope(nn::Activation::Sigmoid, pb));
+  }
+  for (auto& w : total) w /= static_cast<double>(data.total);
+  net.cell().apply(total, s.learning_rate, s.momentum);
+  return squared / values;
+}
+
+WordSequences group_trajectories(const SpeechModel& untrained,
+                                 const std::vector<LabelledPatterns>& utterances,
+                                 const std::vector<std::string>& labels) {
+  std::map<std::string, size_t> index;
+  for (size_t w = 0; w < labels.size(); ++w) index[labels[w]] = w;
+  WordSequences data;
+  data.by_word.resize(labels.size());
+  for (const auto& u : utterances) {
+    const auto found = index.find(u.label);
+    if (found == index.end())
+      throw std::invalid_argument("training utterance of '" + u.label + "', not in the vocabulary");
+    data.by_word[found->second].push_back(untrained.som_trajectory(u.patterns));
+    ++data.total;
+  }
+  for (size_t w = 0; w < labels.size(); ++w)
+    if (data.by_word[w].empty())
+      throw std::invalid_argument("no training utterance of '" + labels[w] + "'");
+  return data;
+}
+
+double quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  return values[static_cast<size_t>(q * static_cast<double>(values.size() - 1))];
+}
+
+}  // namespace
+
+double som_feature_performance(const nn::SelfOrganisingMap& som,
+                               const std::vector<LabelledPatterns>& utterances) {
+  double sum = 0;
+  long count = 0;
+  for (const auto& u : utterances)
+    for (Eigen::Index t = 0; t < u.patterns.rows(); ++t) {
+      const Eigen::VectorXd x = u.patterns.row(t).transpose();
+      const Eigen::VectorXd w = som.weights().row(som.winner(x)).transpose();
+      sum += x.dot(w) / (x.norm() * w.norm() + 1e-12);
+      ++count;
+    }
+  return count ? sum / static_cast<double>(count) : 0.0;
+}
+
+TrainedSpeech train_speech_model(const std::vector<LabelledPatterns>& utterances,
+                                 const std::vector<std::string>& labels,
+                                 const FeatureConfig& features, const TrainingSettings& s,
+                                 nn::Rng& rng) {
+  if (utterances.empty() || labels.size() < 2)
+    throw std::invalid_argument("speech training needs utterances of at least two words");
+  TrainingRecord record;
+  auto start = Clock::now();
+  nn::SelfOrganisingMap som = train_som(utterances, s, rng);
+  record.som_feature_performance = som_feature_performance(som, utterances);
+  record.som_seconds = seconds_since(start);
+
+  start = Clock::now();
+  nn::Rnnpb net({.features = 2,
+                 .context = s.context,
+                 .parametric_biases = s.parametric_biases,
+                 .hidden = s.hidden},
+                rng);
+  const std::vector<Eigen::VectorXd> start_pbs(labels.size(),
+                                               Eigen::VectorXd::Constant(s.parametric_biases, 0.5));
+  SpeechModel model(features, std::move(som), net, labels, start_pbs, {});
+  const WordSequences data = group_trajectories(model, utterances, labels);
+  std::vector<Eigen::VectorXd> pb_internal(labels.size(),
+                                           Eigen::VectorXd::Zero(s.parametric_biases));
+  TerminalProgress progress("RNNPB", s.epochs);
+  auto word_pbs = [&] {
+    std::vector<Eigen::VectorXd> pbs;
+    for (const auto& u : pb_internal) pbs.push_back(nn::activate(nn::Activation::Sigmoid, u));
+    return pbs;
+  };
+  for (int epoch = 0; epoch < s.epochs; ++epoch) {
+    if (epoch % s.snapshot_every == 0) {
+      record.snapshot_epochs.push_back(epoch);
+      record.pb_snapshots.push_back(word_pbs());
+    }
+    record.epoch_error.push_back(train_rnnpb_epoch(net, data, pb_internal, s));
+    progress.update(epoch + 1, "error " + std::to_string(record.epoch_error.back()));
+  }
+  record.snapshot_epochs.push_back(s.epochs);
+  record.pb_snapshots.push_back(word_pbs());
+  record.rnnpb_seconds = seconds_since(start);
+
+  SpeechModel trained(features, model.som(), net, labels, word_pbs(), {});
+  std::vector<double> errors;
+  for (const auto& u : utterances)
+    errors.push_back(trained.recognise_patterns(u.patterns).prediction_error);
+  trained.recognition().rejection_error =
+      quantile(errors, s.rejection_quantile) * s.rejection_margin;
+  return {std::move(trained), std::move(record)};
+}
+
+}  // namespace cubsim::speech

@@ -1,0 +1,73 @@
+#include "speech/utterance_features.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cubsim::speech {
+namespace {
+
+std::vector<double> frame_energies(const std::vector<float>& samples, size_t frame) {
+  std::vector<double> energies;
+  for (size_t start = 0; start + frame <= samples.size(); start += frame) {
+    double sum = 0;
+    for (size_t i = start; i < start + frame; ++i) sum += double(samples[i]) * samples[i];
+    energies.push_back(sum / static_cast<double>(frame));
+  }
+  return energies;
+}
+
+double quantile(std::vector<double> values, double q) {
+  const auto k = static_cast<size_t>(q * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + static_cast<ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
+}  // namespace
+
+std::optional<SpeechSpan> find_speech(const std::vector<float>& samples, int sample_rate) {
+  const auto frame = static_cast<size_t>(sample_rate / 100);  // 10 ms
+  const std::vector<double> energies = frame_energies(samples, frame);
+  if (energies.size() < 8) return std::nullopt;
+  const double peak = *std::max_element(energies.begin(), energies.end());
+  const double background = quantile(energies, 0.1);
+  // A word must rise well above the clip's quietest tenth; a threshold relative to the peak
+  // alone would call steady noise speech.
+  if (peak < 1e-7 || peak < 10 * background) return std::nullopt;
+  const double threshold = std::max(0.02 * peak, 3 * background);
+  size_t first = energies.size(), last = 0, loud = 0;
+  for (size_t i = 0; i < energies.size(); ++i)
+    if (energies[i] > threshold) {
+      first = std::min(first, i), last = i;
+      ++loud;
+    }
+  if (loud < 8) return std::nullopt;
+  return SpeechSpan{first * frame, (last + 1) * frame};
+}
+
+FeatureExtractor::FeatureExtractor(const FeatureConfig& config)
+    : config_(config),
+      analyser_(config.block_size),
+      bands_(config.bands, config.block_size, config.sample_rate) {}
+
+std::optional<Eigen::MatrixXd> FeatureExtractor::temporal_patterns(
+    const std::vector<float>& samples) {
+  const std::optional<SpeechSpan> span = find_speech(samples, config_.sample_rate);
+  if (!span) return std::nullopt;
+  const int block = config_.block_size;
+  std::vector<float> padded(static_cast<size_t>(block), 0.0f);
+  Eigen::MatrixXd patterns(config_.patterns, config_.bands);
+  const double length = static_cast<double>(span->end - span->begin);
+  for (int p = 0; p < config_.patterns; ++p) {
+    const double centre = static_cast<double>(span->begin) + length * (p + 0.5) / config_.patterns;
+    const auto start = static_cast<long long>(std::llround(centre)) - block / 2;
+    for (int i = 0; i < block; ++i) {
+      const long long at = start + i;
+      const bool inside = at >= 0 && at < static_cast<long long>(samples.size());
+      padded[static_cast<size_t>(i)] = inside ? samples[static_cast<size_t>(at)] : 0.0f;
+    }
+    patterns.row(p) = bands_.features(analyser_.magnitudes(padded.data())).transpose();
+  }
+  return patterns;
+}
+
+}  // namespace cubsim::speech

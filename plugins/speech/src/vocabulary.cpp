@@ -1,0 +1,65 @@
+#include "speech/vocabulary.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace cubsim::speech {
+namespace {
+
+Vocabulary words() {
+  return {
+      "words",
+      {"apple", "ball", "banana", "blue",  "book",  "bottle", "bowl", "brown", "box",   "call",
+       "chair", "cube", "cup",    "glass", "grass", "green",  "pen",  "red",   "table", "yellow"},
+      {"dog", "house", "window", "orange", "seven", "river", "monkey", "lamp", "shoe", "tree"}};
+}
+
+Vocabulary phrases() {
+  return {"phrases",
+          {"small blue ball", "big blue ball", "small red ball", "big red ball", "blue cube",
+           "red cube", "green cube", "big cube", "small cube", "big ball", "small ball", "ball",
+           "cube"},
+          {"yellow box", "green apple", "tall glass", "open the door", "white pen", "chair",
+           "good morning", "teddy bear"}};
+}
+
+Vocabulary commands() {
+  Vocabulary v{"commands",
+               {},
+               {"pick up the pen", "open the window", "orange box", "sit down", "push yellow chair",
+                "hello robot", "throw the apple", "close the door"}};
+  for (const char* object : {"blue ball", "red ball", "green ball", "blue cube", "red cube",
+                             "green cube", "teddy bear"}) {
+    const std::string o = object;
+    for (const std::string& form : {o, "reach " + o, "grasp " + o, "drop " + o + " into basket"})
+      v.labels.push_back(form);
+  }
+  return v;
+}
+
+}  // namespace
+
+std::vector<std::string> vocabulary_names() {
+  return {"words", "phrases", "commands"};
+}
+
+Vocabulary vocabulary(const std::string& name) {
+  if (name == "words") return words();
+  if (name == "phrases") return phrases();
+  if (name == "commands") return commands();
+  throw std::invalid_argument("no vocabulary '" + name + "': use words, phrases or commands");
+}
+
+std::string label_to_file_stem(const std::string& label) {
+  std::string stem = label;
+  std::replace(stem.begin(), stem.end(), ' ', '_');
+  return stem;
+}
+
+std::string file_stem_to_label(const std::string& stem) {
+  std::string label = stem;
+  std::replace(label.begin(), label.end(), '_', ' ');
+  return label;
+}
+
+}  // namespace cubsim::speech

@@ -1,0 +1,52 @@
+// speech_train: trains the speech model of one vocabulary on a corpus's training voices,
+// evaluates it on the held-out voices, saves the model and the training plot, and prints the
+// figures as JSON. The same experiment as worlds/speech_eval.world.xml, without the host.
+//
+//   speech_train --corpus DIR --vocabulary words --model words.speech-model [--plot p.png]
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "speech/speech_evaluation.hpp"
+#include "speech/training_plot.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app("Trains and evaluates the speech model of one vocabulary");
+  std::filesystem::path corpus, model, plot;
+  std::string vocabulary_name = "words";
+  cubsim::speech::EvaluationSettings settings;
+  uint64_t seed = 1;
+  app.add_option("--corpus", corpus, "folder of <label>__<voice>.wav files")->required();
+  app.add_option("--vocabulary", vocabulary_name, "words, phrases or commands");
+  app.add_option("--model", model, "where to save the trained model");
+  app.add_option("--plot", plot, "where to write the PB and error plot (PNG)");
+  app.add_option("--epochs", settings.training.epochs, "RNNPB epochs");
+  app.add_option("--learning-rate", settings.training.learning_rate, "RNNPB learning rate");
+  app.add_option("--pb-rate", settings.training.pb_rate, "PB learning rate");
+  app.add_option("--som-cycles", settings.training.som_cycles, "SOM cycles");
+  app.add_option("--bands", settings.features.bands, "spectral bands fed to the SOM");
+  app.add_option("--rejection-margin", settings.training.rejection_margin, "threshold factor");
+  app.add_option("--test-accents", settings.split.test_accents, "held-out accents")->delimiter(',');
+  app.add_option("--test-variants", settings.split.test_variants, "held-out variants")
+      ->delimiter(',');
+  app.add_option("--seed", seed, "random seed");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    cubsim::nn::Rng rng(seed);
+    const auto vocabulary = cubsim::speech::vocabulary(vocabulary_name);
+    const auto report = cubsim::speech::evaluate_speech(corpus, vocabulary, settings, rng, model);
+    if (!plot.empty())
+      cubsim::speech::write_training_plot(plot, report.record, report.labels,
+                                          "speech: " + vocabulary_name);
+    std::printf("{");
+    const char* separator = "";
+    for (const auto& [key, value] : report.metrics) {
+      std::printf("%s\n  \"%s\": %.6g", separator, key.c_str(), value);
+      separator = ",";
+    }
+    std::printf("\n}\n");
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "speech_train: %s\n", e.what());
+    return 1;
+  }
+}
