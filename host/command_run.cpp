@@ -1,5 +1,6 @@
 #include "commands.hpp"
 #include "json_file.hpp"
+#include "swap_triggers.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -20,6 +21,8 @@ int run_world(const RunCommand& command) {
     std::cerr << "cubsim: " << e.what() << '\n';
     return 1;
   }
+  SwapTriggers triggers(*simulation, command.scheduled_swaps, command.watch);
+  simulation->set_tick_boundary_hook([&triggers](Simulation& s) { triggers.poll(s); });
   const bool ok = simulation->run();
   const nlohmann::json report = simulation->report();
   if (!command.report.empty()) {

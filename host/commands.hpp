@@ -2,6 +2,7 @@
 #pragma once
 
 #include "simulation.hpp"
+#include "swap_triggers.hpp"
 
 #include <filesystem>
 #include <string>
@@ -13,6 +14,8 @@ struct RunCommand {
   std::filesystem::path world;
   RunOptions options;
   std::filesystem::path report;  // empty: none
+  bool watch = false;            // hot-swap plugins whose library file changes
+  std::vector<ScheduledSwap> scheduled_swaps;
 };
 int run_world(const RunCommand& command);
 

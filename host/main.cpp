@@ -6,10 +6,12 @@
 #include <spdlog/spdlog.h>
 
 #include <iostream>
+#include <tuple>
 
 namespace {
 
 using cubsim::host::RunCommand;
+using SwapAt = std::vector<std::tuple<double, std::string, std::string>>;
 
 void setup_logging(bool quiet, bool verbose) {
   auto logger = spdlog::stderr_color_mt("cubsim");
@@ -19,7 +21,8 @@ void setup_logging(bool quiet, bool verbose) {
                             : quiet ? spdlog::level::warn : spdlog::level::info);
 }
 
-void add_run(CLI::App& app, RunCommand& run, uint64_t& steps, double& duration, uint64_t& seed) {
+void add_run(CLI::App& app, RunCommand& run, uint64_t& steps, double& duration, uint64_t& seed,
+             SwapAt& swap_at) {
   CLI::App* cmd = app.add_subcommand("run", "Run a world headless, as fast as the machine allows");
   cmd->add_option("world", run.world, "World file (.world.xml)")->required()->check(CLI::ExistingFile);
   auto* steps_opt = cmd->add_option("--steps", steps, "Number of physics steps to run");
@@ -34,6 +37,9 @@ void add_run(CLI::App& app, RunCommand& run, uint64_t& steps, double& duration, 
   cmd->add_option("--output", run.options.output_dir,
                   "Folder for the plugins' outputs (default cubsim_output/<world name>)");
   cmd->add_flag("--realtime", run.options.realtime, "Pace the simulation to the wall clock");
+  cmd->add_flag("--watch", run.watch, "Hot-swap a plugin when its library file changes");
+  // Hidden: scripted swaps for tests and experiments (TIME INSTANCE LIBRARY, repeatable).
+  cmd->add_option("--swap-at", swap_at)->group("");
 }
 
 }  // namespace
@@ -49,7 +55,8 @@ int main(int argc, char** argv) {
   RunCommand run;
   uint64_t steps = 0, seed = 0;
   double duration = 0;
-  add_run(app, run, steps, duration, seed);
+  SwapAt swap_at;
+  add_run(app, run, steps, duration, seed, swap_at);
 
   cubsim::host::CheckCommand check;
   CLI::App* check_cmd =
@@ -86,6 +93,8 @@ int main(int argc, char** argv) {
     if (cmd->count("--steps")) run.options.steps = steps;
     if (cmd->count("--duration")) run.options.duration = duration;
     if (cmd->count("--seed")) run.options.seed = seed;
+    for (const auto& [time, instance, file] : swap_at)
+      run.scheduled_swaps.push_back({time, instance, file});
     return cubsim::host::run_world(run);
   }
   if (app.got_subcommand(check_cmd)) return cubsim::host::check_world(check);

@@ -92,6 +92,13 @@ void PluginInstance::load_state(const std::vector<uint8_t>& state) {
   check(descriptor().load_state(self_, state.data(), state.size()), "load_state");
 }
 
+void PluginInstance::continue_from(const PluginInstance& retired) {
+  random_ = retired.random_;
+  step_count_ = retired.step_count_;
+  step_seconds_ = retired.step_seconds_;
+  period_ticks = retired.period_ticks;
+}
+
 const char* PluginInstance::param(const char* name) {
   if (name == nullptr) return nullptr;
   read_params_.insert(name);

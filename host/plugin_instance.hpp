@@ -39,6 +39,8 @@ class PluginInstance {
   void stop();
   std::vector<uint8_t> save_state();
   void load_state(const std::vector<uint8_t>& state);
+  // Hot swap: continue `retired`'s random stream, step count and step timing.
+  void continue_from(const PluginInstance& retired);
 
   const PluginSpec& spec() const { return spec_; }
   const PluginLibrary& library() const { return library_; }

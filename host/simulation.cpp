@@ -180,7 +180,7 @@ nlohmann::json Simulation::report() const {
     for (const SwapRecord& swap : swaps_) out["swaps"].push_back(to_json(swap));
     out["swap_refusals"] = nlohmann::json::array();
     for (const SwapRefusal& refusal : swap_refusals_) out["swap_refusals"].push_back(to_json(refusal));
-    out["resident_kib"] = resident_kib();
+    out["resident"] = to_json(resident_memory());
   }
   return out;
 }

@@ -5,6 +5,7 @@
 // round(1 / (r * step)) physics steps.
 #pragma once
 
+#include "hot_swap.hpp"
 #include "plugin_finder.hpp"
 #include "plugin_instance.hpp"
 #include "run_context.hpp"
@@ -15,6 +16,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -57,6 +59,15 @@ class Simulation {
   RunContext& context() { return context_; }
   const std::vector<std::unique_ptr<PluginInstance>>& instances() const { return instances_; }
 
+  // Hot swap (hot_swap.cpp): replaces `instance` by one from `file` now, which must be a tick
+  // boundary. Returns the refusal, empty on success; on refusal the old instance runs on.
+  std::string swap(const std::string& instance, const std::filesystem::path& file);
+  const std::vector<SwapRecord>& swaps() const { return swaps_; }
+  // Called before every tick: where swap triggers run.
+  void set_tick_boundary_hook(std::function<void(Simulation&)> hook) {
+    tick_boundary_hook_ = std::move(hook);
+  }
+
  private:
   void load_plugins(const RunOptions& options);
   void schedule(PluginInstance& instance) const;
@@ -72,6 +83,10 @@ class Simulation {
   double wall_seconds_ = 0;
   bool finished_ = false;
   std::string error_;
+  std::vector<std::shared_ptr<boost::dll::shared_library>> retired_libraries_;
+  std::vector<SwapRecord> swaps_;
+  std::vector<SwapRefusal> swap_refusals_;
+  std::function<void(Simulation&)> tick_boundary_hook_;
 };
 
 // Applies --set overrides and the seed option to a loaded world.
