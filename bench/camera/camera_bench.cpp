@@ -32,9 +32,9 @@ double bare_stereo_ms(camera_bench::BareOsmesa& bare, int frames) {
 // The plugin times its own step (pose queries, both renders, both publishes).
 double plugin_stereo_ms(int frames) {
   const auto report = std::filesystem::temp_directory_path() / "bench_camera_report.json";
-  const std::string command = std::string(CUBSIM_EXE) + " run " + kWorld.string() + " --steps " +
-                              std::to_string(frames) + " --quiet --report " + report.string() +
-                              " 2>&1";
+  const std::string command = std::string(CUBSIM_EXE) + " --quiet run " + kWorld.string() +
+                              " --steps " + std::to_string(frames) + " --report " +
+                              report.string() + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::array<char, 4096> buffer;
   std::string output;
