@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -89,4 +90,31 @@ TEST(ModellingFields, PlottedLengthIsTheThesisVectorLength) {
   Eigen::MatrixXd values(1, 3);
   values << 0.3, 0.4, 5.0;
   EXPECT_NEAR(nmft::row_lengths(values, {0, 1})[0], std::sqrt((0.09 + 0.16) / 2), 1e-15);
+}
+
+// Re-seeding moves a surplus field (one of two coinciding ones) onto the object no field
+// explains, and only when that object is far from every field in units of the fuzziness.
+TEST(ModellingFields, ReseedingMovesASurplusFieldOntoTheWorstExplainedObject) {
+  std::mt19937_64 rng(5);
+  Eigen::MatrixXd objects(3, 1);
+  objects << 0.2, 0.5, 0.8;
+  ModellingFields nmf(objects, 3, rng, {}, 2e-5);
+  nmf.add_feature(0);
+  // Two identical fields stay identical under the dynamics: they can only hold one object.
+  nmf.set_field(0, Eigen::VectorXd::Constant(1, 0.2));
+  nmf.set_field(1, Eigen::VectorXd::Constant(1, 0.5));
+  nmf.set_field(2, Eigen::VectorXd::Constant(1, 0.5));
+  // At the start the fuzziness is ~1: every object is within reach of a field.
+  EXPECT_EQ(nmf.reseed(), 0);
+  nmf.run(20000);  // re-seeding is off while running; s is now ~0.03
+  ASSERT_NEAR(nmf.fields()(1, 0), nmf.fields()(2, 0), 1e-12);
+  EXPECT_EQ(nmf.reseed(), 1);
+  nmf.run(2000);
+  Eigen::VectorXd sorted = nmf.fields().col(0);
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_NEAR(sorted[0], 0.2, 1e-2);
+  EXPECT_NEAR(sorted[1], 0.5, 1e-2);
+  EXPECT_NEAR(sorted[2], 0.8, 1e-2);
+  EXPECT_EQ(nmf.reseed(), 0);  // every object is explained now
+  EXPECT_EQ(nmf.reseeds(), 1);
 }

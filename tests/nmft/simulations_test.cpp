@@ -10,11 +10,12 @@
 using namespace nmft;
 
 namespace {
-SimulationResult run(int number, uint64_t seed) {
+SimulationResult run(int number, uint64_t seed, bool reseed = false) {
   std::mt19937_64 rng(seed);
   const SimulationSpec spec = make_simulation(number, rng);
   RunOptions options;
   options.flow_per_step = default_flow_per_step(number);
+  options.reseeding.enabled = reseed;
   return run_simulation(spec, rng, options);
 }
 }  // namespace
@@ -37,17 +38,46 @@ TEST(Simulations, ModelsAreCountedByDistinctFields) {
 }
 
 // Thesis Figures 12 and 13: red alone gives 4 models (the two 0.5 objects share one);
-// adding green at step 12,500 separates them into 5. The issue asks for 19 of 20 seeds; the
-// thesis's dynamics reach 18 of these 20 (the misses put three fields on the two 0.5 objects).
-TEST(Simulations, OneFindsFourThenFiveModelsInMostSeeds) {
+// adding green at step 12,500 separates them into 5. The thesis's dynamics alone reach this in
+// 18 of these 20 seeds (the misses put three fields on the two 0.5 objects and one between 0.2
+// and 0.3); with re-seeding of surplus fields, in every one (the issue asks for 19 of 20).
+TEST(Simulations, OneFindsFourThenFiveModelsInMostSeedsWithTheThesisDynamics) {
   int four = 0, five = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     const SimulationResult r = run(1, seed);
     four += r.metrics.at("baseline_models_found") == 4;
     five += r.metrics.at("models_found") == 5 && r.metrics.at("matched_fraction") == 1.0;
+    EXPECT_EQ(r.metrics.at("reseeds"), 0);
   }
   EXPECT_GE(four, 17);
   EXPECT_GE(five, 17);
+}
+
+TEST(Simulations, OneFindsFourThenFiveModelsInNineteenOfTwentySeedsWithReseeding) {
+  int four = 0, five = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const SimulationResult r = run(1, seed, true);
+    four += r.metrics.at("baseline_models_found") == 4;
+    five += r.metrics.at("models_found") == 5 && r.metrics.at("matched_fraction") == 1.0;
+  }
+  EXPECT_GE(four, 19);
+  EXPECT_GE(five, 19);
+}
+
+// Simulation 4: 112 actions, 112 fields. The thesis reports 96 % matched; the issue asks for
+// 99 %. The plain dynamics leave surplus fields stranded (about 0.7 matched).
+TEST(Simulations, FourMatchesNinetyNinePercentOfTheActionsWithReseeding) {
+  const SimulationResult r = run(4, 1, true);
+  EXPECT_GE(r.metrics.at("matched_fraction"), 0.99);
+  EXPECT_EQ(r.metrics.at("models_found"), 112);
+  EXPECT_GT(r.metrics.at("reseeds"), 0);
+}
+
+// Simulation 5: the word joins at half-time; every action is then named by its own word.
+TEST(Simulations, FiveNamesEveryActionWithReseeding) {
+  const SimulationResult r = run(5, 1, true);
+  EXPECT_EQ(r.metrics.at("named_fraction"), 1.0);
+  EXPECT_GE(r.metrics.at("matched_fraction"), 0.99);
 }
 
 TEST(Simulations, TwoFindsTheFiveTeacherPostures) {

@@ -1,5 +1,6 @@
 #include "nmft/modelling_fields.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -90,6 +91,58 @@ void ModellingFields::step() {
     }
   }
   ++steps_;
+  if (reseeding_.enabled && reseeding_.every > 0 && steps_ % reseeding_.every == 0) reseed();
+}
+
+int ModellingFields::reseed() {
+  if (active_.empty()) return 0;
+  const Eigen::Index fields = fields_.rows();
+  const Eigen::Index objects = objects_.rows();
+  const double d = static_cast<double>(active_.size());
+  const Eigen::VectorXd variance = active_variances();
+  // Distance between a field and an object in units of the fuzziness (the exponent of their
+  // similarity is minus half its square).
+  auto scaled = [&](Eigen::Index k, Eigen::Index i) {
+    double sum = 0;
+    for (size_t c = 0; c < active_.size(); ++c) {
+      const double diff = fields_(k, active_[c]) - objects_(i, active_[c]);
+      sum += diff * diff / variance[c];
+    }
+    return std::sqrt(sum);
+  };
+  auto rms = [&](Eigen::Index a, Eigen::Index b) {
+    double sum = 0;
+    for (int e : active_) sum += std::pow(fields_(a, e) - fields_(b, e), 2);
+    return std::sqrt(sum / d);
+  };
+
+  const Eigen::VectorXd weight = associations().rowwise().sum();
+  // Surplus fields: idle ones, and all but the heaviest of each group of coinciding fields.
+  std::vector<bool> surplus(static_cast<size_t>(fields), false);
+  for (Eigen::Index k = 0; k < fields; ++k) surplus[k] = weight[k] < reseeding_.idle_weight;
+  for (Eigen::Index a = 0; a < fields; ++a)
+    for (Eigen::Index b = a + 1; b < fields; ++b) {
+      if (surplus[a] || surplus[b] || rms(a, b) >= reseeding_.duplicate_tolerance) continue;
+      surplus[weight[a] < weight[b] ? a : b] = true;
+    }
+
+  // How well each object is explained by the fields that stay.
+  Eigen::VectorXd worst = Eigen::VectorXd::Constant(objects, INFINITY);
+  for (Eigen::Index k = 0; k < fields; ++k)
+    if (!surplus[k])
+      for (Eigen::Index i = 0; i < objects; ++i) worst[i] = std::min(worst[i], scaled(k, i));
+
+  int moved = 0;
+  for (Eigen::Index k = 0; k < fields; ++k) {
+    if (!surplus[k]) continue;
+    Eigen::Index i = 0;
+    if (worst.maxCoeff(&i) <= reseeding_.threshold) break;
+    for (int e : active_) fields_(k, e) = objects_(i, e);
+    for (Eigen::Index j = 0; j < objects; ++j) worst[j] = std::min(worst[j], scaled(k, j));
+    ++moved;
+  }
+  reseeds_ += moved;
+  return moved;
 }
 
 void ModellingFields::run(long steps) {

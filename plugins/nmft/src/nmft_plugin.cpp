@@ -28,6 +28,15 @@ class NmftPlugin : public cubsim::Plugin {
     options_.flow_per_step =
         param<double>("flow_per_step", nmft::default_flow_per_step(simulation_));
     options_.merge_tolerance = param<double>("merge_tolerance", options_.merge_tolerance);
+    // Re-seeding assumes every object is a noiseless exemplar of its own category, as when
+    // there is one field per object (simulations 1, 2, 4–6); simulation 3's noisy objects would
+    // pull surplus fields onto outliers.
+    options_.reseeding.enabled = param<bool>("reseed", simulation_ != 3);
+    options_.reseeding.threshold = param<double>("reseed_threshold", options_.reseeding.threshold);
+    options_.reseeding.every =
+        static_cast<long>(param<long long>("reseed_every", options_.reseeding.every));
+    if (!(options_.reseeding.threshold > 0) || options_.reseeding.every < 1)
+      throw std::runtime_error("parameters 'reseed_threshold' and 'reseed_every' must be positive");
     if (!(options_.flow_per_step > 0) || !(options_.merge_tolerance > 0))
       throw std::runtime_error("parameters 'flow_per_step' and 'merge_tolerance' must be positive");
     plot_name_ =

@@ -206,6 +206,9 @@ namespace {
 SimulationResult run_stages(const SimulationSpec& spec, const std::vector<FeatureStage>& stages,
                             std::mt19937_64& rng, const RunOptions& options) {
   ModellingFields nmf(spec.objects, spec.fields, rng, {}, options.flow_per_step);
+  Reseeding reseeding = options.reseeding;
+  reseeding.duplicate_tolerance = options.merge_tolerance;
+  nmf.set_reseeding(reseeding);
   SimulationResult result;
   result.record_every = options.record_every;
   for (long t = 0; t < spec.steps; ++t) {
@@ -228,6 +231,7 @@ SimulationResult run_stages(const SimulationSpec& spec, const std::vector<Featur
   m["models_found"] = count_models(result.fields, columns, options.merge_tolerance);
   m["matched_fraction"] = matched_fraction(spec, result.fields, columns);
   m["max_prototype_error"] = max_prototype_error(spec, result.fields, columns);
+  m["reseeds"] = static_cast<double>(nmf.reseeds());
   return result;
 }
 
@@ -246,6 +250,7 @@ SimulationResult run_simulation(const SimulationSpec& spec, std::mt19937_64& rng
   m["categories"] = static_cast<double>(spec.prototypes.rows());
   m["fields"] = spec.fields;
   m["steps"] = static_cast<double>(spec.steps);
+  m["reseeding"] = options.reseeding.enabled ? 1.0 : 0.0;
   if (spec.lexicon) m["named_fraction"] = named_fraction(spec, result.fields);
   return result;
 }

@@ -11,6 +11,16 @@
 // so each step moves S_ke exactly along that solution over `flow_per_step` units of flow
 // time. This is unconditionally stable however small the fuzziness gets, which a plain
 // Euler step is not once s^2 reaches sigma_b^2 = 9e-4.
+//
+// Re-seeding (an addition to the thesis, off unless asked for): the equations never move a
+// field away from objects it shares with another field, so when two fields have settled on
+// one model while some object is far from every field, the surplus field stays where it is.
+// With re-seeding on, every `every` steps each surplus field (one of several within
+// `duplicate_tolerance` of each other, or one that no object is associated with) is moved onto
+// the object explained worst, provided that object lies more than `threshold` fuzziness units
+// (sqrt(sum_e (S_ke - O_ie)^2 / s_ke^2) over the active features) from its nearest field. At large
+// fuzziness every object is explained and nothing moves; the thesis's dynamics are otherwise
+// untouched.
 #ifndef NMFT_MODELLING_FIELDS_HPP
 #define NMFT_MODELLING_FIELDS_HPP
 
@@ -28,6 +38,14 @@ struct FuzzinessSchedule {
   double variance(long steps) const;
 };
 
+struct Reseeding {
+  bool enabled = false;
+  long every = 100;                   // steps between checks
+  double threshold = 1.5;             // poorly explained: nearest field this many s_ke away
+  double duplicate_tolerance = 0.05;  // fields closer than this (RMS) hold one model
+  double idle_weight = 1e-3;          // a field with sum_i f(k|i) below this holds nothing
+};
+
 class ModellingFields {
  public:
   // objects: one row per object, one column per feature, values in [0, 1]. The fields start
@@ -40,7 +58,13 @@ class ModellingFields {
   void add_features(int first, int count);
   void step();
   void run(long steps);
+  void set_reseeding(const Reseeding& reseeding) { reseeding_ = reseeding; }
+  // Checks once for surplus fields and poorly explained objects now; returns the moves made.
+  int reseed();
+  long reseeds() const { return reseeds_; }
 
+  // Places field k (every feature) by hand, e.g. to start from known fields.
+  void set_field(int k, const Eigen::VectorXd& values) { fields_.row(k) = values.transpose(); }
   long steps() const { return steps_; }
   const Eigen::MatrixXd& fields() const { return fields_; }
   const Eigen::MatrixXd& objects() const { return objects_; }
@@ -64,6 +88,8 @@ class ModellingFields {
   std::vector<int> active_;
   std::vector<long> added_at_;  // per feature; -1 while absent
   long steps_ = 0;
+  Reseeding reseeding_;
+  long reseeds_ = 0;
 };
 
 // The vector length the thesis plots, over the given columns of each row.

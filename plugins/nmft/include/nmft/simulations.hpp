@@ -43,6 +43,9 @@ struct RunOptions {
   double flow_per_step = 1e-3;
   double merge_tolerance = 0.05;  // fields closer than this (RMS over features) are one model
   long record_every = 50;         // the thesis plots t/50
+  // Off: the thesis's dynamics alone. run_simulation takes the duplicate tolerance from
+  // merge_tolerance, so that "one model" means the same when counting and re-seeding.
+  Reseeding reseeding;
 };
 
 struct SimulationResult {
