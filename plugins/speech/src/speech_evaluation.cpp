@@ -74,7 +74,7 @@ std::vector<float> with_white_noise(const std::vector<float>& samples, int sampl
 }
 
 struct Scores {
-  long correct = 0, nearest_correct = 0, rejected = 0, count = 0;
+  long correct = 0, nearest_correct = 0, nearest_pb_correct = 0, rejected = 0, count = 0;
   double recognition_seconds = 0, audio_seconds = 0;
 };
 
@@ -93,6 +93,7 @@ Scores score(const SpeechModel& model, FeatureExtractor& extractor,
     ++s.count;
     s.rejected += r.rejected;
     s.nearest_correct += r.label == u.entry.label;
+    s.nearest_pb_correct += r.nearest_pb_label == u.entry.label;
     s.correct += !r.rejected && r.label == u.entry.label;
   }
   return s;
@@ -146,6 +147,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["test_voices"] = static_cast<double>(split.test_voices.size());
   m["accuracy"] = fraction(known.correct, known.count);
   m["accuracy_without_rejection"] = fraction(known.nearest_correct, known.count);
+  m["accuracy_nearest_inferred_pb"] = fraction(known.nearest_pb_correct, known.count);
   m["rejected_known_fraction"] = fraction(known.rejected, known.count);
   m["rejected_unknown_fraction"] = fraction(unknown.rejected, unknown.count);
   m["rejected_noise_fraction"] = fraction(noise_rejected, settings.noise_clips);

@@ -33,19 +33,23 @@ Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) con
   const nn::Sequence trajectory = som_trajectory(patterns);
   Recognition result;
   result.pb = rnnpb_.recognise(trajectory, recognition_.iterations, recognition_.pb_rate);
-  double nearest = std::numeric_limits<double>::infinity(), second = nearest;
-  size_t word = 0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (size_t w = 0; w < word_pbs_.size(); ++w)
+    if (const double d = (word_pbs_[w] - result.pb).norm(); d < nearest)
+      nearest = d, result.nearest_pb_label = labels_[w];
+  // The word is the one whose PB predicts the trajectory best: gradient descent on the PB from
+  // (0.5, 0.5) often stops in a local minimum between words, the learned PBs do not.
+  double best = std::numeric_limits<double>::infinity(), second = best;
   for (size_t w = 0; w < word_pbs_.size(); ++w) {
-    const double d = (word_pbs_[w] - result.pb).norm();
-    if (d < nearest)
-      second = nearest, nearest = d, word = w;
-    else if (d < second)
-      second = d;
+    const double error = rnnpb_.prediction_error(trajectory, word_pbs_[w]);
+    if (error < best)
+      second = best, best = error, result.label = labels_[w];
+    else if (error < second)
+      second = error;
   }
-  result.label = labels_[word];
-  result.prediction_error = rnnpb_.prediction_error(trajectory, word_pbs_[word]);
-  result.rejected = result.prediction_error > recognition_.rejection_error;
-  result.confidence = result.rejected ? 0.0 : second / (nearest + second + 1e-12);
+  result.prediction_error = best;
+  result.rejected = best > recognition_.rejection_error;
+  result.confidence = result.rejected ? 0.0 : 1.0 - best / (second + 1e-12);
   return result;
 }
 

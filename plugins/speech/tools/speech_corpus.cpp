@@ -61,7 +61,11 @@ int main(int argc, char** argv) {
     long written = 0;
     for (const CorpusVoice& voice : voices(accents, variants))
       for (const std::string& label : labels) {
-        const auto clip = cubsim::audio::resample(synthesiser.say(label, voice), sample_rate);
+        auto clip = cubsim::audio::resample(synthesiser.say(label, voice), sample_rate);
+        // espeak-ng trims its output; a recording has quiet before and after the word.
+        const std::vector<float> quiet(static_cast<size_t>(sample_rate * 0.3), 0.0f);
+        clip.samples.insert(clip.samples.begin(), quiet.begin(), quiet.end());
+        clip.samples.insert(clip.samples.end(), quiet.begin(), quiet.end());
         cubsim::audio::write_clip(out / cubsim::speech::corpus_file_name(label, voice), clip);
         ++written;
       }

@@ -1,0 +1,18 @@
+add_executable(speech_tests audio_io_test.cpp features_test.cpp speech_model_test.cpp)
+target_link_libraries(speech_tests PRIVATE cubsim_speech_core GTest::gtest_main)
+gtest_discover_tests(speech_tests PROPERTIES LABELS speech)
+
+# The whole chain through the real host: a small corpus from espeak-ng, the evaluation world
+# (shortened training), then the microphone and speech plugins hearing a scheduled word.
+if(TARGET cubsim AND TARGET speech_eval AND TARGET speech_corpus)
+  add_test(NAME speech.world_runs_train_evaluate_and_hear
+           COMMAND ${CMAKE_COMMAND}
+             -DCUBSIM=$<TARGET_FILE:cubsim>
+             -DCORPUS_TOOL=$<TARGET_FILE:speech_corpus>
+             -DEVAL_WORLD=${CMAKE_SOURCE_DIR}/worlds/speech_eval.world.xml
+             -DLISTEN_WORLD=${CMAKE_SOURCE_DIR}/worlds/speech_listen.world.xml
+             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/world_run
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_worlds.cmake)
+  set_tests_properties(speech.world_runs_train_evaluate_and_hear PROPERTIES
+                       LABELS "speech;integration" TIMEOUT 240)
+endif()

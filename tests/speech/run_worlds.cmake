@@ -1,0 +1,46 @@
+# A small corpus (20 words plus unknown words, 4 accents x 3 variants), the evaluation world
+# with shortened training, then the listening world hearing one held-out utterance.
+file(REMOVE_RECURSE ${OUT})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${ARGN} failed (${status}):\n${out}\n${err}")
+  endif()
+  set(last_output "${out}${err}" PARENT_SCOPE)
+endfunction()
+
+run(${CORPUS_TOOL} --out ${OUT}/corpus --vocabulary words
+    --accents en-gb,en-us,en-gb-x-rp,en-029 --variants m1,f2,m3)
+run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+    --set speech_eval.epochs=600 --set speech_eval.som_cycles=20
+    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+    --report ${OUT}/eval.json --output ${OUT}/eval)
+file(READ ${OUT}/eval.json report)
+foreach(key utterances accuracy rejected_unknown_fraction som_feature_performance
+            rnnpb_final_square_error ms_per_second_of_audio accuracy_in_noise)
+  string(JSON ${key} GET ${report} metrics speech_eval ${key})
+endforeach()
+# 9 held-out voices (en-029, or variant m3) x 30 words.
+if(NOT utterances EQUAL 150)
+  message(FATAL_ERROR "evaluated ${utterances} utterances, expected 150")
+endif()
+# Chance is 1/20; the shortened training must still do far better, fast enough for real time.
+if(accuracy LESS 0.15 OR ms_per_second_of_audio GREATER 50 OR som_feature_performance LESS 0.8)
+  message(FATAL_ERROR "accuracy ${accuracy}, ${ms_per_second_of_audio} ms/s, SOM ${som_feature_performance}")
+endif()
+foreach(file speech_words.png speech_words.speech-model)
+  if(NOT EXISTS ${OUT}/eval/${file})
+    message(FATAL_ERROR "no ${file} in ${OUT}/eval")
+  endif()
+endforeach()
+
+file(GLOB heard ${OUT}/corpus/ball__en-029+m1-*.wav)
+run(${CUBSIM} run ${LISTEN_WORLD} --duration 3 --set speech.model=${OUT}/eval/speech_words.speech-model
+    "--set" "microphone.utterances=1.0:${heard}" --report ${OUT}/listen.json --output ${OUT}/listen)
+file(READ ${OUT}/listen.json report)
+string(JSON blocks GET ${report} metrics microphone blocks_published)
+string(JSON utterances GET ${report} metrics speech utterances)
+# 3 s at 8 kHz in blocks of 1,024: 23 blocks; one utterance heard.
+if(NOT blocks EQUAL 23 OR NOT utterances EQUAL 1)
+  message(FATAL_ERROR "microphone published ${blocks} blocks, speech heard ${utterances} utterances")
+endif()

@@ -1,0 +1,17 @@
+<!-- The robot hears: the microphone plays scheduled utterances into /audio/in and the speech
+     plugin recognises them with a trained model (from speech_train or speech_eval), publishing
+     /speech/pb and /speech/word.
+       cubsim run worlds/speech_listen.world.xml --duration 4
+           --set speech.model=words.speech-model
+           --set microphone.utterances="1.0:corpus/words/ball__en-029+f1-s150-p50.wav" -->
+<world name="speech_listen" seed="1" gravity="0 0 -9.81" ground="true">
+  <physics plugin="physics_ode" step="0.01"/>
+  <plugins>
+    <plugin name="microphone" rate="50">
+      <param name="utterances" value=""/>
+    </plugin>
+    <plugin name="speech" rate="50">
+      <param name="model" value="words.speech-model"/>
+    </plugin>
+  </plugins>
+</world>
