@@ -1,10 +1,12 @@
 // The cubsim subcommands. Each returns the process exit code: 0 success, 1 failure.
 #pragma once
 
+#include "batch_runner.hpp"
 #include "simulation.hpp"
 #include "swap_triggers.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,8 +18,24 @@ struct RunCommand {
   std::filesystem::path report;  // empty: none
   bool watch = false;            // hot-swap plugins whose library file changes
   std::vector<ScheduledSwap> scheduled_swaps;
+  std::filesystem::path record_dir;  // empty: record nothing
+  bool record_video = false;         // also an MP4 per image port
 };
 int run_world(const RunCommand& command);
+
+struct BatchCommand {
+  BatchOptions options;  // seed, jobs, shard and a default out are filled in from these:
+  std::optional<uint64_t> seed;
+  std::optional<unsigned> jobs;
+  std::string shard;  // "I/K"; empty: from SLURM_ARRAY_TASK_ID, or the whole batch
+};
+int batch_command(const BatchCommand& command);
+
+struct BatchMergeCommand {
+  std::filesystem::path out;
+  std::vector<std::filesystem::path> inputs;
+};
+int batch_merge_command(const BatchMergeCommand& command);
 
 struct CheckCommand {
   std::filesystem::path world;
