@@ -16,3 +16,7 @@ set_target_properties(cubsim_nmft_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 cubsim_add_plugin(nmft src/nmft_plugin.cpp)
 target_link_libraries(nmft PRIVATE cubsim_nmft_core)
+
+# The teacher–learner imitation experiment (worlds/teacher_learner.world.xml).
+cubsim_add_plugin(nmft_imitation src/imitation_plugin.cpp)
+target_link_libraries(nmft_imitation PRIVATE cubsim_nmft_core)

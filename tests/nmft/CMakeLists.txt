@@ -16,3 +16,13 @@ if(TARGET cubsim AND TARGET nmft)
              -P ${CMAKE_CURRENT_SOURCE_DIR}/run_world.cmake)
   set_tests_properties(nmft.world_run_reports_simulation_2 PROPERTIES LABELS "nmft;integration")
 endif()
+
+if(TARGET cubsim AND TARGET nmft_imitation AND TARGET physics_ode)
+  add_test(NAME nmft.teacher_learner_names_and_imitates
+           COMMAND ${CMAKE_COMMAND}
+             -DCUBSIM=$<TARGET_FILE:cubsim>
+             -DWORLD=${CMAKE_SOURCE_DIR}/worlds/teacher_learner.world.xml
+             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/teacher_learner_run
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_teacher_learner.cmake)
+  set_tests_properties(nmft.teacher_learner_names_and_imitates PROPERTIES LABELS "nmft;integration")
+endif()
