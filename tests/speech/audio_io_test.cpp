@@ -15,7 +15,8 @@ std::filesystem::path temp_file(const std::string& name) {
 cubsim::audio::Clip tone(int rate, double hz, double seconds) {
   cubsim::audio::Clip clip{rate, {}};
   for (int i = 0; i < static_cast<int>(rate * seconds); ++i)
-    clip.samples.push_back(0.5f * static_cast<float>(std::sin(2 * std::numbers::pi * hz * i / rate)));
+    clip.samples.push_back(0.5f *
+                           static_cast<float>(std::sin(2 * std::numbers::pi * hz * i / rate)));
   return clip;
 }
 
@@ -54,10 +55,10 @@ TEST(UtteranceSchedule, PlacesUtterancesOnTheTimeLineWithSilenceAround) {
   const auto path = temp_file("burst8k.wav");
   cubsim::audio::write_clip(path, tone(8000, 500, 0.25));
   cubsim::audio::UtteranceSchedule schedule(8000);
-  schedule.add(cubsim::audio::parse_utterance_cue("0.5:" + path.filename().string(),
-                                                  path.parent_path()));
-  const auto before = schedule.block(0, 1024);       // 0 .. 0.128 s
-  const auto during = schedule.block(4096, 1024);    // 0.512 .. 0.64 s
+  schedule.add(
+      cubsim::audio::parse_utterance_cue("0.5:" + path.filename().string(), path.parent_path()));
+  const auto before = schedule.block(0, 1024);     // 0 .. 0.128 s
+  const auto during = schedule.block(4096, 1024);  // 0.512 .. 0.64 s
   auto energy = [](const std::vector<float>& b) {
     double e = 0;
     for (float s : b) e += s * s;

@@ -20,9 +20,9 @@ foreach(key utterances accuracy rejected_unknown_fraction som_feature_performanc
             rnnpb_final_square_error ms_per_second_of_audio accuracy_in_noise)
   string(JSON ${key} GET ${report} metrics speech_eval ${key})
 endforeach()
-# 9 held-out voices (en-029, or variant m3) x 30 words.
-if(NOT utterances EQUAL 150)
-  message(FATAL_ERROR "evaluated ${utterances} utterances, expected 150")
+# 6 held-out voices (en-029 with any variant, or variant m3) x 30 words.
+if(NOT utterances EQUAL 180)
+  message(FATAL_ERROR "evaluated ${utterances} utterances, expected 180")
 endif()
 # Chance is 1/20; the shortened training must still do far better, fast enough for real time.
 if(accuracy LESS 0.15 OR ms_per_second_of_audio GREATER 50 OR som_feature_performance LESS 0.8)

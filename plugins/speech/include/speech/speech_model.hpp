@@ -3,9 +3,10 @@
 // trajectories, and one learned PB vector per word of the vocabulary.
 //
 // Recognition keeps every weight fixed: the PB of the new trajectory is inferred (published
-// as /speech/pb), and the word whose learned PB predicts the trajectory best is the answer. An utterance is rejected (unknown
-// word or noise) when there is no speech in it, or when even the chosen word's PB predicts the
-// trajectory worse than `rejection_error`, a threshold set from utterances of known voices.
+// as /speech/pb), and the word whose learned PB predicts the trajectory best is the answer. An
+// utterance is rejected (unknown word or noise) when there is no speech in it, or when even the
+// chosen word's PB predicts the trajectory worse than `rejection_error`, a threshold set from
+// utterances of known voices.
 #ifndef CUBSIM_SPEECH_SPEECH_MODEL_HPP
 #define CUBSIM_SPEECH_SPEECH_MODEL_HPP
 
@@ -23,9 +24,9 @@ struct Recognition {
   bool rejected = true;
   std::string label;  // the best-predicting word, also when rejected (empty without speech)
   std::string nearest_pb_label;  // the word whose PB is nearest the inferred PB
-  double confidence = 0;  // 1 - best / second-best prediction error, 0 when rejected
-  Eigen::VectorXd pb;           // the inferred PB (empty without speech)
-  double prediction_error = 0;  // mean squared error under the chosen word's PB
+  double confidence = 0;         // 1 - best / second-best prediction error, 0 when rejected
+  Eigen::VectorXd pb;            // the inferred PB (empty without speech)
+  double prediction_error = 0;   // mean squared error under the chosen word's PB
 };
 
 struct RecognitionSettings {
