@@ -1,5 +1,7 @@
 #include "commands.hpp"
+#include "image_recorder.hpp"
 #include "json_file.hpp"
+#include "run_progress.hpp"
 #include "swap_triggers.hpp"
 
 #include <spdlog/spdlog.h>
@@ -21,9 +23,36 @@ int run_world(const RunCommand& command) {
     std::cerr << "cubsim: " << e.what() << '\n';
     return 1;
   }
+  std::unique_ptr<ImageRecorder> recorder;
+  if (!command.record_dir.empty()) {
+    try {
+      recorder = std::make_unique<ImageRecorder>(command.record_dir, command.record_video);
+    } catch (const std::exception& e) {
+      std::cerr << "cubsim: " << e.what() << '\n';
+      return 1;
+    }
+  }
   SwapTriggers triggers(*simulation, command.scheduled_swaps, command.watch);
-  simulation->set_tick_boundary_hook([&triggers](Simulation& s) { triggers.poll(s); });
-  const bool ok = simulation->run();
+  bool ok = true;
+  {
+    RunProgress progress(simulation->step(), simulation->step_budget());
+    // Before each tick: record what the last tick published, show progress, then swap triggers.
+    simulation->set_tick_boundary_hook([&](Simulation& s) {
+      if (recorder) recorder->record(s.context().bus);
+      progress.update(s.steps_done());
+      triggers.poll(s);
+    });
+    ok = simulation->run();
+  }
+  if (recorder) {
+    try {
+      recorder->record(simulation->context().bus);  // the last tick's images
+      recorder->finish();
+    } catch (const std::exception& e) {
+      std::cerr << "cubsim: " << e.what() << '\n';
+      ok = false;
+    }
+  }
   const nlohmann::json report = simulation->report();
   if (!command.report.empty()) {
     try {
