@@ -1,5 +1,6 @@
 #include "port_bus.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace cubsim::host {
@@ -25,6 +26,10 @@ void check_port_name(const std::string& name) {
     throw std::invalid_argument("port name '" + name +
                                 "' is malformed: use /robot/part/what, e.g. /icub/left_arm/state");
 }
+// Once per instance: a hot-swapped instance reopens its ports under the same name.
+void note_user(std::vector<std::string>& users, const std::string& who) {
+  if (std::find(users.begin(), users.end(), who) == users.end()) users.push_back(who);
+}
 }  // namespace
 
 int32_t PortBus::open(const std::string& name, int32_t type, int32_t direction,
@@ -39,13 +44,13 @@ int32_t PortBus::open(const std::string& name, int32_t type, int32_t direction,
       throw std::invalid_argument("port " + name + " carries " + message_type_name(port.type) +
                                   " messages; " + who + " opened it for " +
                                   message_type_name(type));
-    (direction == CUBSIM_PORT_OUT ? port.publishers : port.readers).push_back(who);
+    note_user(direction == CUBSIM_PORT_OUT ? port.publishers : port.readers, who);
     return static_cast<int32_t>(i);
   }
   auto port = std::make_unique<Port>();
   port->name = name;
   port->type = type;
-  (direction == CUBSIM_PORT_OUT ? port->publishers : port->readers).push_back(who);
+  note_user(direction == CUBSIM_PORT_OUT ? port->publishers : port->readers, who);
   ports_.push_back(std::move(port));
   return static_cast<int32_t>(ports_.size() - 1);
 }

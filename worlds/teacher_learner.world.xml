@@ -8,7 +8,7 @@
      For a quick run, set teacher.actions=16 on the command line (cubsim run WORLD, then the option set with teacher.actions=16).
      The robots are bolted to the world (base="fixed") and there is no ground, so that the arms
      can hang straight down past the wheels (an arm is longer than the shoulders are high). -->
-<world name="teacher_learner" seed="1" gravity="0 0 -9.81" ground="false">
+<world name="teacher_learner" seed="1" gravity="0 0 -9.81" ground="false" duration="600">
   <physics plugin="physics_ode" step="0.005" solver="full" initial_mode="position"/>
   <light position="0 -4 6" color="1 1 1"/>
   <robot name="teacher" urdf="../robots/teacher_learner_robot.urdf" xyz="2.2 0 0.25"
