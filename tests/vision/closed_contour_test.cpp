@@ -38,7 +38,8 @@ TEST(ClosedContour, SmallBreakIsBridgedWideBreakIsOpen) {
   const Scene wide = square_with_gap(9);
   const auto check = vision::check_closed(wide.outline, wide.edges, {});
   EXPECT_FALSE(check.closed);
-  EXPECT_GE(check.widest_break, 9);
+  // Edge pixels count within one pixel, so the ends are gap - 1 apart.
+  EXPECT_GE(check.widest_break, 8);
 }
 
 TEST(ClosedContour, NoEdgesMeansNotClosed) {

@@ -9,15 +9,18 @@ namespace {
 
 TEST(GazeController, TurnsTowardsTheTarget) {
   const vision::GazeController gaze({});
-  const std::array<double, 6> head{-20, 0, 0, -10, 0, 5};
+  const std::array<double, 6> head{-20, 0, 0, 0, 0, 5};  // eyes centred in the head
   // Target right of and below the centre in both eyes, nearer than the eyes verge.
   vision::TargetAngles t{0.1, 0.05, 0.05, 0.05};
   const auto v = gaze.velocities(head, t);
   EXPECT_LT(v[4], 0);  // version turns right
   EXPECT_LT(v[3], 0);  // eyes tilt down
   EXPECT_GT(v[5], 0);  // left eye sees it further right than the right eye: verge more
-  // The neck follows the eyes' offset: eyes tilted down, so the neck pitches down.
-  EXPECT_LT(v[0], 0);
+  // The neck follows the eyes' offset: with the eyes tilted down it pitches down, and the eyes
+  // counter-rotate by as much.
+  const auto follow = gaze.velocities({-20, 0, 0, -10, 0, 5}, vision::TargetAngles{});
+  EXPECT_LT(follow[0], 0);
+  EXPECT_NEAR(follow[3], -follow[0], 1e-9);
 }
 
 TEST(GazeController, GoesHomeWithoutTarget) {
