@@ -1,6 +1,8 @@
 // Stereo frame rate of camera_osmesa inside cubsim against a bare OSMesa program drawing the
-// same scene (bare_osmesa.cpp), measured in the same run, interleaved, best of three rounds.
-//   bench_camera [--frames N] [--json FILE]
+// same scene (bare_osmesa.cpp), measured in the same run: rounds interleaved (bare, plugin,
+// bare, plugin, ...), the median of each side reported, so that a loaded machine slows both alike.
+//   bench_camera [--frames N] [--rounds R] [--json FILE]
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -10,6 +12,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "bare_osmesa.hpp"
 #include "scene.hpp"
@@ -47,38 +50,51 @@ double plugin_stereo_ms(int frames) {
   return nlohmann::json::parse(in)["metrics"]["camera"]["mean_render_ms"].get<double>();
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int frames = 300;
+  int frames = 300, rounds = 5;
   std::string json_file;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--frames")
       frames = std::atoi(argv[i + 1]);
+    else if (flag == "--rounds")
+      rounds = std::max(1, std::atoi(argv[i + 1]));
     else if (flag == "--json")
       json_file = argv[i + 1];
     else
-      return std::cerr << "usage: bench_camera [--frames N] [--json FILE]\n", 2;
+      return std::cerr << "usage: bench_camera [--frames N] [--rounds R] [--json FILE]\n", 2;
   }
   setenv("LP_NUM_THREADS", "0", 0);
   try {
     const cubsim::host::WorldSpec world = cubsim::host::load_world(kWorld);
     const cubsim::host::Scene scene(world);
     camera_bench::BareOsmesa bare(scene.c());
-    double best_bare = 1e9, best_plugin = 1e9;
-    for (int round = 0; round < 3; ++round) {
-      best_bare = std::min(best_bare, bare_stereo_ms(bare, frames));
-      best_plugin = std::min(best_plugin, plugin_stereo_ms(frames));
+    std::vector<double> bare_ms, plugin_ms;
+    for (int round = 0; round < rounds; ++round) {
+      bare_ms.push_back(bare_stereo_ms(bare, frames));
+      plugin_ms.push_back(plugin_stereo_ms(frames));
     }
-    const double bare_fps = 1000 / best_bare, plugin_fps = 1000 / best_plugin;
+    const double bare_fps = 1000 / median(bare_ms), plugin_fps = 1000 / median(plugin_ms);
     const double ratio = plugin_fps / bare_fps;
-    std::printf("stereo 320x240, %d frames, best of 3\n", frames);
-    std::printf("  bare OSMesa : %7.3f ms  %7.1f fps\n", best_bare, bare_fps);
-    std::printf("  camera_osmesa: %7.3f ms  %7.1f fps\n", best_plugin, plugin_fps);
+    std::printf("stereo 320x240, %d frames, median of %d interleaved rounds\n", frames, rounds);
+    std::printf("  bare OSMesa  : %7.3f ms  %7.1f fps  (best %.3f ms)\n", median(bare_ms), bare_fps,
+                *std::min_element(bare_ms.begin(), bare_ms.end()));
+    std::printf("  camera_osmesa: %7.3f ms  %7.1f fps  (best %.3f ms)\n", median(plugin_ms),
+                plugin_fps, *std::min_element(plugin_ms.begin(), plugin_ms.end()));
     std::printf("  ratio plugin/bare: %.3f (goal >= 0.8)\n", ratio);
     if (!json_file.empty()) {
       std::ofstream(json_file) << nlohmann::json{{"frames", frames},
+                                                 {"rounds", rounds},
+                                                 {"bare_stereo_ms", bare_ms},
+                                                 {"plugin_stereo_ms", plugin_ms},
                                                  {"bare_stereo_fps", bare_fps},
                                                  {"plugin_stereo_fps", plugin_fps},
                                                  {"ratio", ratio},

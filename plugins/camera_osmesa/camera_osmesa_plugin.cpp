@@ -1,7 +1,10 @@
-// camera_osmesa: the robot's eye cameras (and an optional free "wide" camera), rendered
-// offscreen with OSMesa and published as RGB images with intrinsics, world pose and stamp.
-// The host calls step at the rate of the <plugin> element; every call renders every camera.
+// camera_osmesa: the robot's eye cameras (and an optional free "wide" camera),
+// rendered offscreen with OSMesa and published as RGB images with intrinsics,
+// world pose and stamp. The host calls step at the rate of the <plugin>
+// element; every call renders every camera.
+#include <bit>
 #include <chrono>
+#include <cstring>
 #include <cubsim/plugin.hpp>
 #include <memory>
 #include <optional>
@@ -26,7 +29,6 @@ struct Camera {
   Mount mount;
   Intrinsics intrinsics;
   cubsim::Output<cubsim::Image> port;
-  std::vector<uint8_t> rgba;
   cubsim::Image image;
 };
 
@@ -37,19 +39,30 @@ Eigen::Isometry3d pose_param(const std::vector<double>& v, const char* name) {
   return from_xyz_rpy({v[0], v[1], v[2]}, {v[3], v[4], v[5]});
 }
 
-// A camera placed like a robot link (x forward, z up) to its optical frame (z forward, y down).
+// A camera placed like a robot link (x forward, z up) to its optical frame (z
+// forward, y down).
 Eigen::Isometry3d optical_from_link() {
   return from_xyz_rpy({0, 0, 0}, {-EIGEN_PI / 2, 0, -EIGEN_PI / 2});
 }
 
+// Drops the alpha byte, four pixels (16 bytes in, 12 out) at a time in 32-bit
+// words.
 void rgba_to_rgb(const std::vector<uint8_t>& rgba, std::vector<uint8_t>& rgb) {
+  static_assert(std::endian::native == std::endian::little,
+                "the word shuffle assumes little endian");
   const size_t pixels = rgba.size() / 4;
   rgb.resize(pixels * 3);
-  for (size_t i = 0; i < pixels; ++i) {
-    rgb[3 * i] = rgba[4 * i];
-    rgb[3 * i + 1] = rgba[4 * i + 1];
-    rgb[3 * i + 2] = rgba[4 * i + 2];
+  const uint8_t* in = rgba.data();
+  uint8_t* out = rgb.data();
+  size_t i = 0;
+  for (; i + 4 <= pixels; i += 4, in += 16, out += 12) {
+    uint32_t p[4];
+    std::memcpy(p, in, sizeof p);
+    const uint32_t w[3] = {(p[0] & 0xffffffu) | (p[1] << 24), (p[1] >> 8 & 0xffffu) | (p[2] << 16),
+                           (p[2] >> 16 & 0xffu) | (p[3] << 8)};
+    std::memcpy(out, w, sizeof w);
   }
+  for (; i < pixels; ++i, in += 4, out += 3) std::memcpy(out, in, 3);
 }
 
 }  // namespace
@@ -73,7 +86,7 @@ class CameraOsmesa : public cubsim::Plugin {
 
   void start() override {
     context_ = std::make_unique<OsmesaContext>();
-    context_->draw_into(cameras_.front()->rgba, cameras_.front()->intrinsics.width,
+    context_->draw_into(rgba_, cameras_.front()->intrinsics.width,
                         cameras_.front()->intrinsics.height);
     std::vector<std::string> warnings;
     renderer_ = std::make_unique<SceneRenderer>(host().scene(), detail_, Look{}, warnings);
@@ -86,8 +99,11 @@ class CameraOsmesa : public cubsim::Plugin {
   void step(double sim_time, double) override {
     const auto begin = std::chrono::steady_clock::now();
     read_body_poses();
+    renderer_->pose_bodies(body_poses_);
     for (auto& camera : cameras_) {
-      context_->draw_into(camera->rgba, camera->intrinsics.width, camera->intrinsics.height);
+      // One colour buffer for all cameras: cameras of one size keep the same
+      // one current.
+      context_->draw_into(rgba_, camera->intrinsics.width, camera->intrinsics.height);
       update_screen(sim_time);
       render(*camera);
     }
@@ -169,13 +185,15 @@ class CameraOsmesa : public cubsim::Plugin {
     }
     if (has_image + has_video + has_port != 1)
       throw std::runtime_error(
-          "camera_osmesa: a screen shows exactly one of 'screen_image', 'screen_video', "
+          "camera_osmesa: a screen shows exactly one of "
+          "'screen_image', 'screen_video', "
           "'screen_port'");
     screen_pose_ = pose_param(param<std::vector<double>>("screen_pose", {}), "screen_pose");
     screen_size_ = param<std::vector<double>>("screen_size", {0.4, 0.3});
     if (screen_size_.size() != 2 || !(screen_size_[0] > 0 && screen_size_[1] > 0))
       throw std::runtime_error(
-          "camera_osmesa: 'screen_size' needs 2 positive numbers: width height");
+          "camera_osmesa: 'screen_size' needs 2 positive "
+          "numbers: width height");
     if (has_image) feed_ = ScreenFeed::still_image(param<std::string>("screen_image", ""));
     if (has_video) feed_ = ScreenFeed::video(param<std::string>("screen_video", ""));
     if (has_port) screen_port_ = input<cubsim::Image>(param<std::string>("screen_port", ""));
@@ -223,8 +241,8 @@ class CameraOsmesa : public cubsim::Plugin {
         camera.mount.body < 0
             ? camera.mount.offset
             : body_poses_[static_cast<size_t>(camera.mount.body)] * camera.mount.offset;
-    renderer_->render(camera.intrinsics, world_from_camera, body_poses_, screen_.get());
-    rgba_to_rgb(camera.rgba, camera.image.pixels);
+    renderer_->render(camera.intrinsics, world_from_camera, screen_.get());
+    rgba_to_rgb(rgba_, camera.image.pixels);
     const PoseArray pose = to_pose(world_from_camera);
     std::copy(pose.begin(), pose.end(), camera.image.pose.begin());
     camera.port.publish(camera.image);
@@ -232,7 +250,8 @@ class CameraOsmesa : public cubsim::Plugin {
 
   std::string robot_;
   Tessellation detail_;
-  std::vector<std::unique_ptr<Camera>> cameras_;  // stable addresses: buffers stay current
+  std::vector<std::unique_ptr<Camera>> cameras_;
+  std::vector<uint8_t> rgba_;  // OSMesa's colour buffer, shared by the cameras
   std::optional<Eigen::Isometry3d> screen_pose_;
   std::vector<double> screen_size_;
   std::optional<ScreenFeed> feed_;
@@ -250,4 +269,5 @@ class CameraOsmesa : public cubsim::Plugin {
 }  // namespace camera_osmesa
 
 CUBSIM_PLUGIN(camera_osmesa::CameraOsmesa, "camera_osmesa", "1.0.0", CUBSIM_KIND_SENSOR,
-              "Eye cameras and a free wide camera rendered offscreen with OSMesa; a screen quad")
+              "Eye cameras and a free wide camera rendered offscreen with "
+              "OSMesa; a screen quad")

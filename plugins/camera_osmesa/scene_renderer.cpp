@@ -5,21 +5,6 @@
 namespace camera_osmesa {
 namespace {
 
-GLuint compile_mesh(const Mesh& mesh, const float rgba[4]) {
-  const GLuint list = glGenLists(1);
-  glNewList(list, GL_COMPILE);
-  glColor3f(rgba[0], rgba[1], rgba[2]);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_NORMAL_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
-  glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.positions.size() / 3));
-  glDisableClientState(GL_NORMAL_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glEndList();
-  return list;
-}
-
 bool mesh_of(const cubsim_geom& geom, const Tessellation& detail, Mesh& mesh) {
   switch (geom.shape) {
     case CUBSIM_SHAPE_BOX:
@@ -42,12 +27,12 @@ SceneRenderer::SceneRenderer(const cubsim_scene& scene, const Tessellation& deta
                              const Look& look, std::vector<std::string>& warnings)
     : scene_(scene), look_(look) {
   for (uint32_t b = 0; b < scene.body_count; ++b) compile_body(scene.bodies[b], detail, warnings);
+  positions_.resize(local_positions_.size());
+  normals_.resize(local_normals_.size());
   if (scene.ground_plane) compile_floor();
 }
 
 SceneRenderer::~SceneRenderer() {
-  for (const auto& body : bodies_)
-    for (const DrawnGeom& geom : body) glDeleteLists(geom.list, 1);
   if (floor_list_ != 0) glDeleteLists(floor_list_, 1);
 }
 
@@ -64,9 +49,36 @@ void SceneRenderer::compile_body(const cubsim_body& body, const Tessellation& de
       continue;
     }
     triangles_ += mesh.triangle_count();
-    drawn.push_back({compile_mesh(mesh, geom.rgba), gl_matrix(to_isometry(geom.pose))});
+    DrawnGeom d;
+    d.first = local_positions_.size() / 3;
+    d.count = mesh.positions.size() / 3;
+    d.pose = to_isometry(geom.pose);
+    local_positions_.insert(local_positions_.end(), mesh.positions.begin(), mesh.positions.end());
+    local_normals_.insert(local_normals_.end(), mesh.normals.begin(), mesh.normals.end());
+    for (size_t v = 0; v < d.count; ++v)
+      colours_.insert(colours_.end(), {geom.rgba[0], geom.rgba[1], geom.rgba[2]});
+    drawn.push_back(d);
   }
   bodies_.push_back(std::move(drawn));
+}
+
+void SceneRenderer::pose_bodies(const std::vector<Eigen::Isometry3d>& body_poses) {
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    for (const DrawnGeom& geom : bodies_[b]) {
+      const Eigen::Isometry3d world = b < body_poses.size() ? body_poses[b] * geom.pose : geom.pose;
+      // In double, as the geometry is placed at load time by a program drawing in world
+      // coordinates; rounded to float once.
+      for (size_t i = 3 * geom.first; i < 3 * (geom.first + geom.count); i += 3) {
+        const Eigen::Vector3d p =
+            world * Eigen::Map<const Eigen::Vector3f>(&local_positions_[i]).cast<double>();
+        const Eigen::Vector3d n =
+            world.linear() * Eigen::Map<const Eigen::Vector3f>(&local_normals_[i]).cast<double>();
+        Eigen::Map<Eigen::Vector3f> position(&positions_[i]), normal(&normals_[i]);
+        position = p.cast<float>();
+        normal = n.cast<float>();
+      }
+    }
+  }
 }
 
 void SceneRenderer::compile_floor() {
@@ -99,7 +111,8 @@ void SceneRenderer::setup_lights() const {
   const float diffuse_share = 1.0f - look_.ambient;
   for (uint32_t i = 0; i < 8; ++i) glDisable(GL_LIGHT0 + i);
   if (count == 0) {
-    // A world without lights still gets shape cues: a sun from above and in front.
+    // A world without lights still gets shape cues: a sun from above and in
+    // front.
     const GLfloat direction[4] = {0.3f, -0.2f, 1.0f, 0.0f};
     const GLfloat diffuse[4] = {diffuse_share, diffuse_share, diffuse_share, 1};
     glLightfv(GL_LIGHT0, GL_POSITION, direction);
@@ -123,8 +136,7 @@ void SceneRenderer::setup_lights() const {
   }
 }
 
-void SceneRenderer::render(const Intrinsics& k, const Eigen::Isometry3d& camera,
-                           const std::vector<Eigen::Isometry3d>& body_poses, Screen* screen) {
+void SceneRenderer::render(const Intrinsics& k, const Eigen::Isometry3d& camera, Screen* screen) {
   glViewport(0, 0, k.width, k.height);
   glClearColor(look_.sky[0], look_.sky[1], look_.sky[2], 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -138,8 +150,9 @@ void SceneRenderer::render(const Intrinsics& k, const Eigen::Isometry3d& camera,
 
   glEnable(GL_CULL_FACE);
   glShadeModel(GL_SMOOTH);
-  // The floor is a background layer: everything above z = 0 is nearer along any ray from a
-  // camera above it, so it needs no depth test, and distant floor cannot z-fight.
+  // The floor is a background layer: everything above z = 0 is nearer along any
+  // ray from a camera above it, so it needs no depth test, and distant floor
+  // cannot z-fight.
   if (floor_list_ != 0) {
     glDisable(GL_LIGHTING);
     glDisable(GL_DEPTH_TEST);
@@ -152,17 +165,17 @@ void SceneRenderer::render(const Intrinsics& k, const Eigen::Isometry3d& camera,
   glEnable(GL_COLOR_MATERIAL);
   glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
   setup_lights();
-  for (size_t b = 0; b < bodies_.size() && b < body_poses.size(); ++b) {
-    if (bodies_[b].empty()) continue;
-    glPushMatrix();
-    glMultMatrixd(gl_matrix(body_poses[b]).data());
-    for (const DrawnGeom& geom : bodies_[b]) {
-      glPushMatrix();
-      glMultMatrixd(geom.pose.data());
-      glCallList(geom.list);
-      glPopMatrix();
-    }
-    glPopMatrix();
+  if (!positions_.empty()) {
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions_.data());
+    glNormalPointer(GL_FLOAT, 0, normals_.data());
+    glColorPointer(3, GL_FLOAT, 0, colours_.data());
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(positions_.size() / 3));
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
   }
   glFinish();
 }

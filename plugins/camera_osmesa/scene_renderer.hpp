@@ -1,5 +1,6 @@
-// Draws the scene (every visible geom at its body's current pose, a floor, a sky, the lights
-// and an optional screen) into the current OSMesa buffer, from one pinhole camera.
+// Draws the scene (every visible geom at its body's current pose, a floor, a
+// sky, the lights and an optional screen) into the current OSMesa buffer, from
+// one pinhole camera.
 #pragma once
 
 #include <GL/gl.h>
@@ -27,22 +28,25 @@ struct Look {
 
 class SceneRenderer {
  public:
-  // Needs a current OpenGL context; compiles one display list per visible geom.
+  // Needs a current OpenGL context; tessellates every visible geom once.
   SceneRenderer(const cubsim_scene& scene, const Tessellation& detail, const Look& look,
                 std::vector<std::string>& warnings);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  // body_poses: the world pose of every scene body, in scene order. screen may be null.
-  void render(const Intrinsics& k, const Eigen::Isometry3d& camera,
-              const std::vector<Eigen::Isometry3d>& body_poses, Screen* screen);
+  // Places every geom in the world, once per frame for all cameras. body_poses: the world pose
+  // of every scene body, in scene order.
+  void pose_bodies(const std::vector<Eigen::Isometry3d>& body_poses);
+  // Draws the scene as last posed. screen may be null.
+  void render(const Intrinsics& k, const Eigen::Isometry3d& camera, Screen* screen);
   size_t triangle_count() const { return triangles_; }
 
  private:
   struct DrawnGeom {
-    GLuint list = 0;
-    std::array<double, 16> pose{};  // relative to the body
+    size_t first = 0;  // first vertex in the vertex arrays
+    size_t count = 0;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // relative to the body
   };
 
   void compile_body(const cubsim_body& body, const Tessellation& detail,
@@ -53,6 +57,10 @@ class SceneRenderer {
   const cubsim_scene& scene_;
   Look look_;
   std::vector<std::vector<DrawnGeom>> bodies_;  // per scene body
+  // Every geom's triangles in its own frame, and as placed in the world by pose_bodies: each
+  // camera then draws them all with one call instead of a matrix change and a call per geom.
+  std::vector<float> local_positions_, local_normals_;
+  std::vector<float> positions_, normals_, colours_;
   GLuint floor_list_ = 0;
   size_t triangles_ = 0;
 };
