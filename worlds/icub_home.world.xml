@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
 <!-- The iCub fixed at the hip, holding its home posture in front of a table with a few
-     objects on it. Table top at 0.55 m; the hands rest a few centimetres above it. -->
+     objects on it, and looking at them through its eye cameras. Table top at 0.55 m; the hands
+     rest a few centimetres above it. -->
 <world name="icub_home" seed="1" gravity="0 0 -9.81" ground="true">
   <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="50"
            erp="0.2" cfm="1e-5" mu="0.8" bounce="0.0"/>
@@ -20,5 +21,7 @@
     <plugin name="icub_control" rate="100">
       <param name="robot" value="icub"/>
     </plugin>
+    <!-- Both eye cameras at 50 Hz: /icub/cam/left and /icub/cam/right (save them with --record). -->
+    <plugin name="camera_osmesa" instance="camera" rate="50"/>
   </plugins>
 </world>
