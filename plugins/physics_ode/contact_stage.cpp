@@ -1,6 +1,7 @@
 #include "contact_stage.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 namespace cubsim::ode {
 namespace {
@@ -33,10 +34,14 @@ void ContactStage::collide(dSpaceID space) {
   dSpaceCollide(space, this, &ContactStage::near_callback);
   // ODE reorders a space's geoms as they move, so the pairs arrive in an order that depends on
   // the history; the solver's result depends on the order of its rows.
-  std::stable_sort(contacts_.begin(), contacts_.end(),
-                   [](const ContactRecord& x, const ContactRecord& y) {
-                     return std::pair(x.a->order, x.b->order) < std::pair(y.a->order, y.b->order);
-                   });
+  // Each pair collides once per step, so (pair, point) is a total order: std::sort needs no
+  // temporary buffer, unlike stable_sort, and this runs every step.
+  const auto before = [](const ContactRecord& x, const ContactRecord& y) {
+    return std::tuple(x.a->order, x.b->order, x.point) < std::tuple(y.a->order, y.b->order, y.point);
+  };
+  // Between steps the order mostly holds: checking is cheaper than moving the records.
+  if (!std::is_sorted(contacts_.begin(), contacts_.end(), before))
+    std::sort(contacts_.begin(), contacts_.end(), before);
 }
 
 void ContactStage::near_callback(void* self, dGeomID g1, dGeomID g2) {
@@ -61,6 +66,7 @@ void ContactStage::collide_pair(dGeomID g1, dGeomID g2) {
     record.contact.surface = surface_parameters;
     record.a = &a;
     record.b = &b;
+    record.point = i;
     set_friction_direction(record.contact);
     contacts_.push_back(record);
   }

@@ -17,6 +17,7 @@ struct ContactRecord {
   const GeomTag* a = nullptr;  // contact.geom.g1's tag
   const GeomTag* b = nullptr;
   double normal_force = 0;  // N, after the step
+  int point = 0;            // its index among the contacts of its pair
 };
 
 class ContactStage {

@@ -145,29 +145,31 @@ class PhysicsOde final : public PhysicsPlugin {
       write_pose(bodies_->frame(static_cast<int32_t>(i)),
                  &poses_message_.poses[i * CUBSIM_POSE_SIZE]);
     poses_port_.publish(poses_message_);
-    contacts_port_.publish(contacts_message());
+    publish_contacts();
     model_ports_->publish(*joints_, contacts_->body_normal_force());
   }
 
-  std::string body_name(const GeomTag* tag) const {
-    return tag->body >= 0 ? (*bodies_)[static_cast<size_t>(tag->body)].name : std::string();
+  const char* body_name(const GeomTag* tag) const {
+    return tag->body >= 0 ? (*bodies_)[static_cast<size_t>(tag->body)].name.c_str() : nullptr;
   }
 
-  Contacts contacts_message() const {
-    Contacts message;
-    message.contacts.reserve(contacts_->contacts().size());
+  // Every step, so it reuses its buffer and points at the bodies' own names: no allocation.
+  void publish_contacts() {
+    contact_items_.clear();
     for (const ContactRecord& record : contacts_->contacts()) {
       const dContactGeom& g = record.contact.geom;
-      Contact c;
+      cubsim_contact c{};
+      c.size = sizeof(c);
       c.body_a = body_name(record.a);
       c.body_b = body_name(record.b);
       // ODE's normal points from g2 towards g1; the message's points from a to b.
       for (int k = 0; k < 3; ++k) c.position[k] = g.pos[k], c.normal[k] = -g.normal[k];
       c.depth = g.depth;
       c.normal_force = record.normal_force;
-      message.contacts.push_back(std::move(c));
+      contact_items_.push_back(c);
     }
-    return message;
+    contacts_port_.publish_c({sizeof(cubsim_contacts), static_cast<uint32_t>(contact_items_.size()),
+                              contact_items_.data()});
   }
 
   nlohmann::json final_positions() const {
@@ -192,6 +194,7 @@ class PhysicsOde final : public PhysicsPlugin {
   std::unique_ptr<ModelPorts> model_ports_;
   Output<Poses> poses_port_;
   Output<Contacts> contacts_port_;
+  std::vector<cubsim_contact> contact_items_;
   Poses poses_message_;
   uint64_t steps_ = 0, ode_steps_ = 0, total_contacts_ = 0;
   double step_time_s_ = 0, collide_time_s_ = 0;

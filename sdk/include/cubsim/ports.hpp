@@ -29,10 +29,12 @@ class Output {
       : host_(&host), name_(name),
         id_(detail::open_port(host, name, Payload::kType, CUBSIM_PORT_OUT)) {}
 
-  void publish(const Payload& message) const {
-    const auto view = message.view();
+  void publish(const Payload& message) const { publish_c(message.view().c); }
+  // Publishes a message already in its C form, for hot paths that keep their own buffers; its
+  // arrays need only live until this returns (the host copies them).
+  void publish_c(const typename Payload::CType& message) const {
     const cubsim_host_services* s = host_->services();
-    if (s->publish(s->host, id_, &view.c) != CUBSIM_OK)
+    if (s->publish(s->host, id_, &message) != CUBSIM_OK)
       throw std::runtime_error("publish on " + name_ + " failed");
   }
   const std::string& name() const { return name_; }
