@@ -21,7 +21,20 @@ void write_vector(const Eigen::Vector3d& v, double out[3]) {
   out[2] = v.z();
 }
 
-// Link frames in the world with every joint at 0: robot pose times the chain of joint origins.
+// The child frame's motion about (or along) the joint axis at the joint's initial position.
+Eigen::Isometry3d joint_motion(const RobotSpec& robot, const Joint& joint) {
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  const auto it = robot.initial_positions.find(joint.name);
+  if (it == robot.initial_positions.end()) return motion;
+  if (joint.type == CUBSIM_JOINT_PRISMATIC)
+    motion.translate(it->second * joint.axis);
+  else if (joint.type != CUBSIM_JOINT_FIXED)
+    motion.rotate(Eigen::AngleAxisd(it->second, joint.axis.normalized()));
+  return motion;
+}
+
+// Link frames in the world with every joint at its initial position (0 unless the world says):
+// robot pose times the chain of joint origins and joint motions.
 std::map<std::string, Eigen::Isometry3d> link_world_poses(const RobotSpec& robot) {
   std::map<std::string, Eigen::Isometry3d> poses;
   poses[robot.model.root_link] = robot.pose.isometry();
@@ -31,7 +44,7 @@ std::map<std::string, Eigen::Isometry3d> link_world_poses(const RobotSpec& robot
     for (const Joint& joint : robot.model.joints) {
       auto parent = poses.find(joint.parent);
       if (parent == poses.end() || poses.count(joint.child)) continue;
-      poses[joint.child] = parent->second * joint.origin.isometry();
+      poses[joint.child] = parent->second * joint.origin.isometry() * joint_motion(robot, joint);
       progress = true;
     }
   }
@@ -191,6 +204,8 @@ class SceneBuilder {
     joint.velocity = spec.velocity;
     joint.damping = spec.damping;
     joint.friction = spec.friction;
+    const auto initial = robot.initial_positions.find(spec.name);
+    joint.initial_position = initial == robot.initial_positions.end() ? 0.0 : initial->second;
     scene_.joints_.push_back(joint);
   }
 

@@ -2,7 +2,10 @@
 #include <cubsim/cubsim.h>
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <set>
+#include <sstream>
 
 #include "world_spec.hpp"
 #include "xml_reading.hpp"
@@ -140,7 +143,7 @@ class WorldReader {
   }
 
   RobotSpec read_robot(const XMLElement& e) {
-    xml_.allow_attributes(e, {"name", "urdf", "xyz", "rpy", "base"});
+    xml_.allow_attributes(e, {"name", "urdf", "xyz", "rpy", "base", "joints"});
     RobotSpec robot;
     robot.where = xml_.where(e);
     const std::string urdf = xml_.required_text(e, "urdf", "give the robot's URDF file");
@@ -161,7 +164,44 @@ class WorldReader {
                        "base=\"free\"");
     }
     robot.fixed_base = base == "fixed";
+    if (auto joints = xml_.text(e, "joints"))
+      robot.initial_positions = read_initial(e, *joints, robot);
     return robot;
+  }
+
+  // joints="neck_pitch=-0.5 eyes_tilt=-0.2": where the robot's joints start, in rad (or m).
+  std::map<std::string, double> read_initial(const XMLElement& e, const std::string& text,
+                                             const RobotSpec& robot) {
+    std::map<std::string, double> positions;
+    std::istringstream items(text);
+    std::string item;
+    while (items >> item) {
+      const auto equals = item.find('=');
+      const std::string name = item.substr(0, equals);
+      const Joint* joint = robot.model.find_joint(name);
+      if (equals == std::string::npos || joint == nullptr || joint->type == CUBSIM_JOINT_FIXED)
+        xml_.fail(e, "joints=\"... " + item +
+                         " ...\": write JOINT=POSITION for a movable joint "
+                         "of " +
+                         robot.urdf.filename().string() + ", e.g. joints=\"" +
+                         first_movable(robot) + "=0.3\"");
+      const std::string value = item.substr(equals + 1);
+      char* end = nullptr;
+      const double q = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0' || !std::isfinite(q))
+        xml_.fail(e, "joint '" + name + "': '" + value + "' is not a number (rad, or m)");
+      if (joint->has_limits && (q < joint->lower || q > joint->upper))
+        xml_.fail(e, "joint '" + name + "' = " + value + " is outside its limits [" +
+                         std::to_string(joint->lower) + ", " + std::to_string(joint->upper) + "]");
+      positions[name] = q;
+    }
+    return positions;
+  }
+
+  static std::string first_movable(const RobotSpec& robot) {
+    for (const Joint& j : robot.model.joints)
+      if (j.type != CUBSIM_JOINT_FIXED) return j.name;
+    return "joint";
   }
 
   ObjectSpec read_object(const XMLElement& e) {

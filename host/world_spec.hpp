@@ -32,6 +32,7 @@ struct RobotSpec {
   std::filesystem::path urdf;  // resolved against the world file's folder
   Transform pose;
   bool fixed_base = true;
+  std::map<std::string, double> initial_positions;  // URDF joint -> rad (or m); others start at 0
   RobotModel model;
   SourceLocation where;
 };

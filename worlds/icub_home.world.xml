@@ -6,7 +6,9 @@
   <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="50"
            erp="0.2" cfm="1e-5" mu="0.8" bounce="0.0"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
-  <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"/>
+  <!-- The head starts, and stays, pitched down at the table: neck pitch -34.4 deg, eye tilt -17.2 deg. -->
+  <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"
+         joints="neck_pitch=-0.6 eyes_tilt=-0.3"/>
 
   <object name="table" shape="box" size="0.6 1.0 0.05" xyz="0.45 0 0.525" rpy="0 0 0" mass="0"
           color="0.6 0.4 0.2 1" static="true"/>
@@ -20,6 +22,7 @@
   <plugins>
     <plugin name="icub_control" rate="100">
       <param name="robot" value="icub"/>
+      <param name="home_head" value="-34.4 0 0 -17.2 0 0"/>
     </plugin>
     <!-- Both eye cameras at 50 Hz: /icub/cam/left and /icub/cam/right (save them with --record). -->
     <plugin name="camera_osmesa" instance="camera" rate="50"/>
