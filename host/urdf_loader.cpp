@@ -117,13 +117,20 @@ class UrdfReader {
     return origin;
   }
 
+  // The element's name attribute, refused when missing or already taken by another `what`.
+  std::string unique_name(const XMLElement& e, const std::string& what,
+                          std::set<std::string>& taken) {
+    const std::string name =
+        xml_.required_text(e, "name", "every <" + what + "> needs a unique name");
+    if (!taken.insert(name).second)
+      xml_.fail(e, "duplicate " + what + " '" + name + "'; " + what + " names must be unique");
+    return name;
+  }
+
   void add_link(const XMLElement& e) {
     Link link;
     link.where = xml_.where(e);
-    link.name = xml_.required_text(e, "name", "every <link> needs a unique name");
-    if (!link_names_.insert(link.name).second) {
-      xml_.fail(e, "duplicate link '" + link.name + "'; link names must be unique");
-    }
+    link.name = unique_name(e, "link", link_names_);
     if (const XMLElement* inertial = e.FirstChildElement("inertial")) {
       link.inertial = read_inertial(*inertial, link.name);
     }
@@ -257,10 +264,7 @@ class UrdfReader {
   void add_joint(const XMLElement& e) {
     Joint joint;
     joint.where = xml_.where(e);
-    joint.name = xml_.required_text(e, "name", "every <joint> needs a unique name");
-    if (!joint_names_.insert(joint.name).second) {
-      xml_.fail(e, "duplicate joint '" + joint.name + "'; joint names must be unique");
-    }
+    joint.name = unique_name(e, "joint", joint_names_);
     const std::string type =
         xml_.required_text(e, "type", "use revolute, continuous, prismatic or fixed");
     if (type == "floating" || type == "planar") {

@@ -1,13 +1,7 @@
 # Runs the teacher-learner world on 16 of the 112 actions and checks that the learner names
 # every action and imitates each posture within 2 degrees (the issue's goal).
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${CUBSIM} run ${WORLD} --set teacher.actions=16 --duration 100
-                        --report ${OUT}/r.json --output ${OUT}
-                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "cubsim run failed (${status}):\n${out}\n${err}")
-endif()
-file(READ ${OUT}/r.json report)
+include(${CMAKE_CURRENT_LIST_DIR}/run_cubsim.cmake)
+run_cubsim_for_report(--set teacher.actions=16 --duration 100)
 string(JSON tested GET ${report} metrics teacher tested)
 string(JSON worst GET ${report} metrics teacher imitation_max_error_deg)
 string(JSON named GET ${report} metrics teacher named_fraction)

@@ -1,12 +1,6 @@
 # Runs the NMFT world with simulation 2 and checks the report's figures and the plot.
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${CUBSIM} run ${WORLD} --set nmft.simulation=2 --report ${OUT}/r.json
-                        --output ${OUT}
-                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "cubsim run failed (${status}):\n${out}\n${err}")
-endif()
-file(READ ${OUT}/r.json report)
+include(${CMAKE_CURRENT_LIST_DIR}/run_cubsim.cmake)
+run_cubsim_for_report(--set nmft.simulation=2)
 string(JSON models GET ${report} metrics nmft models_found)
 string(JSON matched GET ${report} metrics nmft matched_fraction)
 string(JSON objects GET ${report} metrics nmft objects)
