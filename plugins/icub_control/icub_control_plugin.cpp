@@ -11,6 +11,9 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "hand_skin.hpp"
 #include "inertial_sensor.hpp"
@@ -35,6 +38,13 @@ const std::map<std::string, std::vector<double>>& default_home() {
   return home;
 }
 
+std::vector<std::string> split_words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> words;
+  for (std::string word; in >> word;) words.push_back(word);
+  return words;
+}
+
 std::string hand_of(const std::string& sensor) {
   if (sensor.starts_with("left_")) return "left_hand";
   if (sensor.starts_with("right_")) return "right_hand";
@@ -56,10 +66,11 @@ class IcubControl : public cubsim::Plugin {
       throw std::runtime_error(
           "icub_control: ref_speed must be > 0 deg/s, home_time >= 0 s, touch_threshold >= 0 N");
 
+    const std::vector<std::string> clients = split_words(param<std::string>("command_clients", ""));
     const cubsim_scene& scene = host().scene();
     map_ = std::make_unique<MotorMap>(scene, robot_);
     for (const PartInfo& part : map_->parts()) {
-      parts_.emplace_back(*this, robot_, part, *map_, settings_);
+      parts_.emplace_back(*this, robot_, part, *map_, settings_, clients);
       home_.push_back(read_home(part));
     }
     joint_state_ = input<cubsim::JointState>("/" + robot_ + "/state");

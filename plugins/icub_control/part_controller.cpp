@@ -13,14 +13,17 @@ constexpr const char* kFields[] = {"position", "velocity", "torque", "done"};
 
 PartController::PartController(cubsim::Plugin& plugin, const std::string& robot,
                                const PartInfo& part, const MotorMap& map,
-                               const ControlSettings& settings)
+                               const ControlSettings& settings,
+                               const std::vector<std::string>& clients)
     : host_(plugin.host()),
       part_(part),
       map_(map),
       settings_(settings),
-      command_name_("/" + robot + "/" + part.name + "/command"),
-      command_(plugin.input<cubsim::JointCommand>(command_name_)),
       state_(plugin.output<cubsim::Vector>("/" + robot + "/" + part.name + "/state")) {
+  const std::string base = "/" + robot + "/" + part.name + "/command";
+  commands_.push_back({base, plugin.input<cubsim::JointCommand>(base)});
+  for (const std::string& client : clients)
+    commands_.push_back({base + "/" + client, plugin.input<cubsim::JointCommand>(base + "/" + client)});
   for (const char* field : kFields)
     for (size_t m : part_.motors) message_.names.push_back(map_.motors()[m].name + "." + field);
   message_.values.assign(message_.names.size(), 0.0);
@@ -28,12 +31,14 @@ PartController::PartController(cubsim::Plugin& plugin, const std::string& robot,
 
 void PartController::take_command(std::vector<MotorGoal>& goals, const Eigen::VectorXd& measured,
                                   double t) {
-  auto received = command_.take_new();
-  if (!received) return;
-  try {
-    apply(received->payload, goals, measured, t);
-  } catch (const std::exception& e) {
-    host_.warn("icub_control: ignored a command on " + command_name_ + ": " + e.what());
+  for (CommandPort& port : commands_) {
+    auto received = port.input.take_new();
+    if (!received) continue;
+    try {
+      apply(received->payload, goals, measured, t);
+    } catch (const std::exception& e) {
+      host_.warn("icub_control: ignored a command on " + port.name + ": " + e.what());
+    }
   }
 }
 

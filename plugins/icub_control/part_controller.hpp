@@ -1,5 +1,8 @@
 // One control board of the robot (head, torso, left_arm, ...): its command port
 // /<robot>/<part>/command and its state port /<robot>/<part>/state, in motor units of degrees.
+// Each name in `clients` adds a command port /<robot>/<part>/command/<client>, so that several
+// plugins (say reaching for the arm joints and grasping for the fingers) can command one part
+// in the same tick without one's message hiding the other's.
 //
 // Command (JointCommand): names empty = the part's motors in order, else motor names; per
 // motor a mode: POSITION (value: target in deg; ref_speed: mean speed in deg/s, <= 0 or absent
@@ -26,11 +29,12 @@ struct ControlSettings {
 class PartController {
  public:
   PartController(cubsim::Plugin& plugin, const std::string& robot, const PartInfo& part,
-                 const MotorMap& map, const ControlSettings& settings);
+                 const MotorMap& map, const ControlSettings& settings,
+                 const std::vector<std::string>& clients);
 
   const PartInfo& part() const { return part_; }
 
-  // Applies the command that arrived since the last call, if any. A malformed command is
+  // Applies the commands that arrived since the last call on any of the part's ports. A malformed command is
   // refused with a warning naming the port; the motors keep their goals.
   void take_command(std::vector<MotorGoal>& goals, const Eigen::VectorXd& measured, double t);
   void publish(const std::vector<MotorGoal>& goals, const Eigen::VectorXd& position,
@@ -49,8 +53,11 @@ class PartController {
   PartInfo part_;
   const MotorMap& map_;
   ControlSettings settings_;
-  std::string command_name_;
-  cubsim::Input<cubsim::JointCommand> command_;
+  struct CommandPort {
+    std::string name;
+    cubsim::Input<cubsim::JointCommand> input;
+  };
+  std::vector<CommandPort> commands_;
   cubsim::Output<cubsim::Vector> state_;
   cubsim::Vector message_;
 };
