@@ -48,6 +48,6 @@ int list_plugins(const std::vector<std::filesystem::path>& plugin_path, bool jso
 
 int describe_robot_command(const std::filesystem::path& urdf, bool json);
 
-std::string version_line();  // "cubsim 0.1.0 (plugin ABI 1.0)"
+std::string version_line();  // "cubsim 0.1.0 (plugin ABI 1.1)"
 
 }  // namespace cubsim::host

@@ -1,26 +1,38 @@
 // The C host-services table: each entry recovers its PluginInstance from the opaque pointer and
 // never lets a C++ exception cross into plugin code.
-#include "plugin_instance.hpp"
-
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <exception>
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+#include "plugin_instance.hpp"
 
 namespace cubsim::host {
 
 namespace {
 
-PluginInstance& of(void* host) { return *static_cast<PluginInstance*>(host); }
+PluginInstance& of(void* host) {
+  return *static_cast<PluginInstance*>(host);
+}
 
 void log(void* host, int32_t level, const char* message) {
   const std::string& who = of(host).spec().instance;
   const char* text = message ? message : "";
   switch (level) {
-    case CUBSIM_LOG_DEBUG: spdlog::debug("[{}] {}", who, text); break;
-    case CUBSIM_LOG_INFO: spdlog::info("[{}] {}", who, text); break;
-    case CUBSIM_LOG_WARN: spdlog::warn("[{}] {}", who, text); break;
-    default: spdlog::error("[{}] {}", who, text); break;
+    case CUBSIM_LOG_DEBUG:
+      spdlog::debug("[{}] {}", who, text);
+      break;
+    case CUBSIM_LOG_INFO:
+      spdlog::info("[{}] {}", who, text);
+      break;
+    case CUBSIM_LOG_WARN:
+      spdlog::warn("[{}] {}", who, text);
+      break;
+    default:
+      spdlog::error("[{}] {}", who, text);
+      break;
   }
 }
 
@@ -52,12 +64,24 @@ int32_t read(void* host, int32_t port, const cubsim_message** out) {
   return message ? 1 : 0;
 }
 
-const char* param(void* host, const char* name) { return of(host).param(name); }
-const char* instance_name(void* host) { return of(host).spec().instance.c_str(); }
-double sim_time(void* host) { return of(host).context().sim_time; }
-uint64_t random_u64(void* host) { return of(host).random().next_u64(); }
-double random_uniform(void* host) { return of(host).random().uniform(); }
-double random_normal(void* host) { return of(host).random().normal(); }
+const char* param(void* host, const char* name) {
+  return of(host).param(name);
+}
+const char* instance_name(void* host) {
+  return of(host).spec().instance.c_str();
+}
+double sim_time(void* host) {
+  return of(host).context().sim_time;
+}
+uint64_t random_u64(void* host) {
+  return of(host).random().next_u64();
+}
+double random_uniform(void* host) {
+  return of(host).random().uniform();
+}
+double random_normal(void* host) {
+  return of(host).random().normal();
+}
 
 const cubsim_scene* scene(void* host) {
   const Scene* s = of(host).context().scene;
@@ -72,7 +96,9 @@ int32_t find_joint(void* host, const char* name) {
   return s && name ? s->find_joint(name) : -1;
 }
 
-PluginInstance* physics_of(void* host) { return of(host).context().physics; }
+PluginInstance* physics_of(void* host) {
+  return of(host).context().physics;
+}
 
 int32_t body_pose(void* host, int32_t body, double pose[CUBSIM_POSE_SIZE]) {
   PluginInstance* physics = physics_of(host);
@@ -90,6 +116,20 @@ int32_t joint_state(void* host, int32_t joint, double* q, double* v, double* e) 
   return physics->descriptor().physics->joint_state(physics->self(), joint, q, v, e);
 }
 
+int32_t place_body(void* host, int32_t body, const double pose[CUBSIM_POSE_SIZE]) {
+  PluginInstance* physics = physics_of(host);
+  if (physics == nullptr || physics->self() == nullptr) return CUBSIM_NOT_SUPPORTED;
+  const Scene* s = of(host).context().scene;
+  if (s == nullptr || pose == nullptr || body < 0 ||
+      static_cast<uint32_t>(body) >= s->c().body_count)
+    return CUBSIM_BAD_ARGUMENT;
+  const cubsim_body& b = s->c().bodies[body];
+  if (std::string_view(b.name) != std::string_view(b.link)) return CUBSIM_BAD_ARGUMENT;
+  for (int i = 0; i < CUBSIM_POSE_SIZE; ++i)
+    if (!std::isfinite(pose[i])) return CUBSIM_BAD_ARGUMENT;
+  return physics->descriptor().physics->set_body_pose(physics->self(), body, pose);
+}
+
 int32_t report(void* host, const char* key, const char* value_json) {
   PluginInstance& self = of(host);
   try {
@@ -98,8 +138,8 @@ int32_t report(void* host, const char* key, const char* value_json) {
         nlohmann::json::parse(value_json ? value_json : "null");
     return CUBSIM_OK;
   } catch (const std::exception& e) {
-    spdlog::error("[{}] metric '{}' is not valid JSON: {}", self.spec().instance,
-                  key ? key : "", e.what());
+    spdlog::error("[{}] metric '{}' is not valid JSON: {}", self.spec().instance, key ? key : "",
+                  e.what());
     return CUBSIM_ERROR;
   }
 }
@@ -146,6 +186,7 @@ cubsim_host_services make_host_services(PluginInstance& instance) {
   s.report = &report;
   s.output_dir = &output_dir;
   s.request_stop = &request_stop;
+  s.place_body = &place_body;
   return s;
 }
 

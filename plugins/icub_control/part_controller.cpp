@@ -23,7 +23,8 @@ PartController::PartController(cubsim::Plugin& plugin, const std::string& robot,
   const std::string base = "/" + robot + "/" + part.name + "/command";
   commands_.push_back({base, plugin.input<cubsim::JointCommand>(base)});
   for (const std::string& client : clients)
-    commands_.push_back({base + "/" + client, plugin.input<cubsim::JointCommand>(base + "/" + client)});
+    commands_.push_back(
+        {base + "/" + client, plugin.input<cubsim::JointCommand>(base + "/" + client)});
   for (const char* field : kFields)
     for (size_t m : part_.motors) message_.names.push_back(map_.motors()[m].name + "." + field);
   message_.values.assign(message_.names.size(), 0.0);

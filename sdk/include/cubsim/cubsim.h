@@ -1,5 +1,5 @@
 /*
- * cubsim plugin ABI 1.0 — the whole contract between the cubsim host and a plugin.
+ * cubsim plugin ABI 1.1 — the whole contract between the cubsim host and a plugin.
  *
  * Rules (see docs/sdk.md):
  *  - Only C crosses this boundary: fixed-width integers, double, float, const char*, and
@@ -22,7 +22,7 @@ extern "C" {
 #endif
 
 #define CUBSIM_ABI_MAJOR 1
-#define CUBSIM_ABI_MINOR 0
+#define CUBSIM_ABI_MINOR 1
 
 #define CUBSIM_ENTRY_POINT cubsim_plugin_entry
 #define CUBSIM_ENTRY_POINT_NAME "cubsim_plugin_entry"
@@ -37,6 +37,7 @@ extern "C" {
 #define CUBSIM_OK 0
 #define CUBSIM_ERROR 1          /* details via last_error */
 #define CUBSIM_NOT_SUPPORTED 2  /* the optional callback or feature is absent */
+#define CUBSIM_BAD_ARGUMENT 3   /* ABI 1.1: an argument the call refuses (see the call) */
 
 /* ---------------------------------------------------------------- plugin kinds */
 #define CUBSIM_KIND_PHYSICS 1   /* steps the scene; provides cubsim_physics_api */
@@ -328,6 +329,13 @@ typedef struct cubsim_host_services {
   /* Ask the host to end the run after the current tick (an experiment is finished, or an
    * error the plugin cannot recover from: pass a reason, which the host prints). */
   void (*request_stop)(void* host, int32_t failed, const char* reason);
+
+  /* ---- ABI 1.1 ---- (check size before calling: a 1.0 host's table ends above) */
+  /* Put an object (never a robot link) at a world pose, at rest: experiments use it to lay
+   * out a scene or to put an object back under the hand. Call it from step; it takes effect
+   * before the physics step of the same tick. CUBSIM_OK, CUBSIM_BAD_ARGUMENT for a robot link
+   * or a pose that is not finite, CUBSIM_NOT_SUPPORTED without a physics backend. */
+  int32_t (*place_body)(void* host, int32_t body, const double pose[CUBSIM_POSE_SIZE]);
 } cubsim_host_services;
 
 /* ---------------------------------------------------------------- physics backends */

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -126,6 +127,19 @@ class Host {
     if (s_->body_pose(s_->host, body, p.data()) != CUBSIM_OK)
       throw std::runtime_error("no pose for body " + std::to_string(body));
     return p;
+  }
+
+  // Puts an object at a world pose, at rest (host ABI >= 1.1).
+  void place_body(int32_t body, const Pose& pose) const {
+    if (s_->size < offsetof(cubsim_host_services, place_body) + sizeof(s_->place_body) ||
+        s_->place_body == nullptr)
+      throw std::runtime_error("place_body needs a host of plugin ABI 1.1 or newer");
+    const int32_t status = s_->place_body(s_->host, body, pose.data());
+    if (status != CUBSIM_OK)
+      throw std::runtime_error("cannot place body " + std::to_string(body) +
+                               (status == CUBSIM_NOT_SUPPORTED
+                                    ? ": the world has no physics backend"
+                                    : ": it is a robot link, unknown, or the pose is not finite"));
   }
 
   // Store a JSON value under metrics.<instance>.<key> in the run's report.
