@@ -1,8 +1,10 @@
 // Flattens a WorldSpec into the ABI's cubsim_scene: world poses at all joints = 0.
 #include "scene.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 
 namespace cubsim::host {
 
@@ -84,6 +86,48 @@ std::array<double, 6> solid_inertia(const Geometry& g, double mass) {
   }
 }
 
+double solid_volume(const Geometry& g) {
+  const auto& d = g.dims;
+  switch (g.shape) {
+    case CUBSIM_SHAPE_BOX:
+      return d[0] * d[1] * d[2];
+    case CUBSIM_SHAPE_SPHERE:
+      return 4.0 / 3.0 * std::numbers::pi * d[0] * d[0] * d[0];
+    default:
+      return std::numbers::pi * d[0] * d[0] * d[1];
+  }
+}
+
+struct MassProperties {
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  // in the object's frame
+  std::array<double, 6> inertia{};                // about the com, object-frame axes
+};
+
+// Uniform density over all solids (overlaps counted twice, as a modeller would expect of
+// stacked primitives): mass shares by volume, the parallel-axis theorem about the common centre.
+MassProperties compound_mass(const std::vector<ObjectGeom>& solids, double mass) {
+  MassProperties result;
+  double volume = 0;
+  for (const ObjectGeom& s : solids) volume += solid_volume(s.geometry);
+  if (mass <= 0 || volume <= 0) return result;
+  for (const ObjectGeom& s : solids)
+    result.com += mass * solid_volume(s.geometry) / volume * s.origin.position;
+  result.com /= mass;
+  Eigen::Matrix3d total = Eigen::Matrix3d::Zero();
+  for (const ObjectGeom& s : solids) {
+    const double m = mass * solid_volume(s.geometry) / volume;
+    const std::array<double, 6> i = solid_inertia(s.geometry, m);
+    Eigen::Matrix3d own;
+    own << i[0], i[1], i[2], i[1], i[3], i[4], i[2], i[4], i[5];
+    const Eigen::Matrix3d r = s.origin.rotation.toRotationMatrix();
+    const Eigen::Vector3d d = s.origin.position - result.com;
+    total += r * own * r.transpose() +
+             m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  result.inertia = {total(0, 0), total(0, 1), total(0, 2), total(1, 1), total(1, 2), total(2, 2)};
+  return result;
+}
+
 cubsim_geom make_geom(const Geometry& geometry, const Transform& origin, bool collides,
                       bool visible) {
   cubsim_geom geom{};
@@ -119,13 +163,18 @@ class SceneBuilder {
     cubsim_body body = new_body(object.name, object.name, object.name, object.pose.isometry());
     body.is_static = object.is_static ? 1 : 0;
     body.mass = object.is_static ? 0 : object.mass;
-    const std::array<double, 6> inertia = solid_inertia(object.geometry, body.mass);
-    std::copy(inertia.begin(), inertia.end(), body.inertia);
-    cubsim_geom geom = make_geom(object.geometry, Transform{}, true, true);
-    std::copy(object.rgba.begin(), object.rgba.end(), geom.rgba);
-    geom.mu = object.mu;
-    geom.bounce = object.bounce;
-    scene_.geoms_.push_back({geom});
+    const MassProperties mass = compound_mass(object.geoms, body.mass);
+    write_vector(mass.com, body.com);
+    std::copy(mass.inertia.begin(), mass.inertia.end(), body.inertia);
+    std::vector<cubsim_geom> geoms;
+    for (const ObjectGeom& solid : object.geoms) {
+      cubsim_geom geom = make_geom(solid.geometry, solid.origin, true, true);
+      std::copy(solid.rgba.begin(), solid.rgba.end(), geom.rgba);
+      geom.mu = object.mu;
+      geom.bounce = object.bounce;
+      geoms.push_back(geom);
+    }
+    scene_.geoms_.push_back(std::move(geoms));
     scene_.bodies_.push_back(body);
   }
 

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <set>
 #include <sstream>
+#include <string_view>
+#include <vector>
 
 #include "world_spec.hpp"
 #include "xml_reading.hpp"
@@ -208,7 +210,13 @@ class WorldReader {
     ObjectSpec object;
     object.where = xml_.where(e);
     object.name = xml_.required_text(e, "name", "name the object");
-    read_object_shape(e, object);
+    read_object_surface(e, object);
+    if (xml_.text(e, "shape")) {
+      object.geoms.push_back(read_solid(e, object.name, object_attributes()));
+      object.geoms.back().rgba = object.rgba;
+    } else {
+      read_compound(e, object);
+    }
     claim_model_name(object.name, e);
     object.pose = read_pose(e);
     object.is_static = xml_.boolean_or(e, "static", false);
@@ -221,31 +229,56 @@ class WorldReader {
     if (mass && (object.mass <= 0 && !object.is_static)) {
       xml_.fail(e, "object '" + object.name + "' needs a mass > 0 kg");
     }
-    read_object_surface(e, object);
     return object;
   }
 
-  void read_object_shape(const XMLElement& e, ObjectSpec& object) {
+  // <object name=.. xyz=.. mass=..> <geom shape=.. xyz=.. rpy=.. color=../> ... </object>
+  void read_compound(const XMLElement& e, ObjectSpec& object) {
+    xml_.allow_attributes(e, {"name", "xyz", "rpy", "mass", "color", "static", "mu", "bounce"});
+    for (const XMLElement* g = e.FirstChildElement(); g; g = g->NextSiblingElement()) {
+      if (std::string(g->Name()) != "geom")
+        xml_.fail(*g, "<" + std::string(g->Name()) + "> inside <object>; only <geom> may be here");
+      ObjectGeom geom = read_solid(*g, object.name, geom_attributes());
+      geom.origin = read_pose(*g);
+      geom.rgba = object.rgba;
+      if (auto colour = read_colour(*g)) geom.rgba = *colour;
+      object.geoms.push_back(geom);
+    }
+    if (object.geoms.empty())
+      xml_.fail(e, "object '" + object.name +
+                       "' has no shape: give shape=\"box|sphere|cylinder\" or <geom> children");
+  }
+
+  // Attributes an <object> with shape= and a <geom> may carry besides the shape's sizes.
+  static std::vector<std::string_view> object_attributes() {
+    return {"name", "shape", "xyz", "rpy", "mass", "color", "static", "mu", "bounce"};
+  }
+  static std::vector<std::string_view> geom_attributes() {
+    return {"shape", "xyz", "rpy", "color"};
+  }
+
+  // The shape and sizes of an <object> or a <geom>; `allowed` are its other attributes.
+  ObjectGeom read_solid(const XMLElement& e, const std::string& object,
+                        std::vector<std::string_view> allowed) {
     const std::string shape =
         xml_.required_text(e, "shape", "use shape=\"box\", \"sphere\" or \"cylinder\"");
-    Geometry& geometry = object.geometry;
+    if (shape == "box") allowed.push_back("size");
+    if (shape == "sphere" || shape == "cylinder") allowed.push_back("radius");
+    if (shape == "cylinder") allowed.push_back("length");
+    xml_.allow_attributes(e, allowed);
+    ObjectGeom solid;
+    Geometry& geometry = solid.geometry;
     size_t used = 1;
     if (shape == "box") {
-      xml_.allow_attributes(
-          e, {"name", "shape", "size", "xyz", "rpy", "mass", "color", "static", "mu", "bounce"});
       geometry.shape = CUBSIM_SHAPE_BOX;
       std::optional<std::vector<double>> size = xml_.numbers(e, "size", 3);
-      if (!size) xml_.fail(e, "box '" + object.name + "' needs size=\"x y z\" in metres");
+      if (!size) xml_.fail(e, "box of '" + object + "' needs size=\"x y z\" in metres");
       std::copy(size->begin(), size->end(), geometry.dims.begin());
       used = 3;
     } else if (shape == "sphere") {
-      xml_.allow_attributes(
-          e, {"name", "shape", "radius", "xyz", "rpy", "mass", "color", "static", "mu", "bounce"});
       geometry.shape = CUBSIM_SHAPE_SPHERE;
       geometry.dims[0] = xml_.required_number(e, "radius");
     } else if (shape == "cylinder") {
-      xml_.allow_attributes(e, {"name", "shape", "radius", "length", "xyz", "rpy", "mass", "color",
-                                "static", "mu", "bounce"});
       geometry.shape = CUBSIM_SHAPE_CYLINDER;
       geometry.dims[0] = xml_.required_number(e, "radius");
       geometry.dims[1] = xml_.required_number(e, "length");
@@ -254,17 +287,24 @@ class WorldReader {
       xml_.fail(e, "unknown shape '" + shape + "'; use box, sphere or cylinder");
     }
     for (size_t i = 0; i < used; ++i) {
-      if (geometry.dims[i] <= 0) xml_.fail(e, "object '" + object.name + "' sizes must be > 0 m");
+      if (!(geometry.dims[i] > 0)) xml_.fail(e, "object '" + object + "' sizes must be > 0 m");
     }
+    return solid;
+  }
+
+  std::optional<std::array<float, 4>> read_colour(const XMLElement& e) {
+    auto colour = xml_.numbers(e, "color", 3, 4);
+    if (!colour) return std::nullopt;
+    std::array<float, 4> rgba{0, 0, 0, 1};
+    for (size_t i = 0; i < colour->size(); ++i) {
+      if ((*colour)[i] < 0 || (*colour)[i] > 1) xml_.fail(e, "color components must lie in 0..1");
+      rgba[i] = static_cast<float>((*colour)[i]);
+    }
+    return rgba;
   }
 
   void read_object_surface(const XMLElement& e, ObjectSpec& object) {
-    if (auto colour = xml_.numbers(e, "color", 3, 4)) {
-      for (size_t i = 0; i < colour->size(); ++i) {
-        if ((*colour)[i] < 0 || (*colour)[i] > 1) xml_.fail(e, "color components must lie in 0..1");
-        object.rgba[i] = static_cast<float>((*colour)[i]);
-      }
-    }
+    if (auto colour = read_colour(e)) object.rgba = *colour;
     object.mu = xml_.number_or(e, "mu", -1);
     if (xml_.text(e, "mu") && object.mu < 0) xml_.fail(e, "mu must be >= 0");
     object.bounce = xml_.number_or(e, "bounce", -1);

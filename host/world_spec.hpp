@@ -37,9 +37,18 @@ struct RobotSpec {
   SourceLocation where;
 };
 
+// One solid of an object: its shape, where it sits in the object's frame, its colour.
+struct ObjectGeom {
+  Geometry geometry;
+  Transform origin;
+  std::array<float, 4> rgba{0.7f, 0.7f, 0.7f, 1.0f};
+};
+
+// A rigid object: one solid (shape= on <object>) or several (<geom> children: a basket, a
+// teddy bear), moving as one body.
 struct ObjectSpec {
   std::string name;
-  Geometry geometry;
+  std::vector<ObjectGeom> geoms;
   Transform pose;
   double mass = 0;
   std::array<float, 4> rgba{0.7f, 0.7f, 0.7f, 1.0f};

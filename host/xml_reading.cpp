@@ -174,6 +174,11 @@ bool XmlFile::boolean_or(const tinyxml2::XMLElement& e, const char* name, bool f
 
 void XmlFile::allow_attributes(const tinyxml2::XMLElement& e,
                                std::initializer_list<std::string_view> allowed) const {
+  allow_attributes(e, std::vector<std::string_view>(allowed));
+}
+
+void XmlFile::allow_attributes(const tinyxml2::XMLElement& e,
+                               const std::vector<std::string_view>& allowed) const {
   for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
     bool known = false;
     for (std::string_view name : allowed) known = known || name == a->Name();

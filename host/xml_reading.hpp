@@ -59,6 +59,8 @@ class XmlFile {
   // Fails on any attribute not in `allowed`, listing the allowed ones.
   void allow_attributes(const tinyxml2::XMLElement& e,
                         std::initializer_list<std::string_view> allowed) const;
+  void allow_attributes(const tinyxml2::XMLElement& e,
+                        const std::vector<std::string_view>& allowed) const;
   [[noreturn]] void fail_unknown_element(const tinyxml2::XMLElement& e,
                                          const std::string& allowed) const;
 

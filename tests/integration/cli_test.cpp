@@ -58,6 +58,19 @@ TEST(Cli, PlaceBodyPutsAnObjectAtRestAndRefusesRobotLinks) {
   EXPECT_EQ(m["link_refused"].get<double>(), 1.0);
 }
 
+TEST(Cli, CompoundObjectsComeToRestOnTheirSolids) {
+  const auto dir = scratch("compound");
+  const Outcome o =
+      run_cubsim("-q run " + kTestWorlds + "/compound_drop.world.xml --duration 3 --report " +
+                 (dir / "r.json").string() + " --output " + dir.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const auto report = read_json(dir / "r.json");
+  const auto& at = report["metrics"]["physics"]["final_positions"];
+  EXPECT_NEAR(at["dumbbell"][2].get<double>(), 0.1, 2e-3);
+  EXPECT_NEAR(at["dumbbell"][0].get<double>(), 0.0, 1e-2) << "it falls straight, without rolling";
+  EXPECT_NEAR(at["tower"][2].get<double>(), 0.05, 2e-3);
+}
+
 TEST(Cli, SameSeedGivesByteIdenticalTrajectories) {
   std::string digests[3];
   const char* seeds[3] = {"5", "5", "6"};

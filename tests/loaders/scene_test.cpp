@@ -147,3 +147,50 @@ TEST(Scene, AddsOneLightWhenTheWorldHasNone) {
 
 }  // namespace
 }  // namespace cubsim::host
+
+namespace cubsim::host {
+namespace {
+
+class CompoundScene : public ::testing::Test {
+ protected:
+  WorldSpec world = load_world(test::data_file("compound.world.xml"));
+  Scene scene{world};
+  const cubsim_body& body(const char* name) { return scene.c().bodies[scene.find_body(name)]; }
+};
+
+TEST_F(CompoundScene, EachGeomKeepsItsPlaceAndColour) {
+  const cubsim_body& b = body("dumbbell");
+  ASSERT_EQ(b.geom_count, 3u);
+  EXPECT_DOUBLE_EQ(b.geoms[0].pose[0], -0.2);
+  EXPECT_DOUBLE_EQ(b.geoms[1].pose[0], 0.2);
+  EXPECT_FLOAT_EQ(b.geoms[0].rgba[2], 1.0f) << "the object's colour by default";
+  EXPECT_FLOAT_EQ(b.geoms[1].rgba[0], 1.0f) << "a geom's own colour wins";
+  EXPECT_EQ(b.geoms[2].shape, CUBSIM_SHAPE_CYLINDER);
+  for (uint32_t g = 0; g < b.geom_count; ++g) EXPECT_TRUE(b.geoms[g].collides);
+}
+
+TEST_F(CompoundScene, MassIsSharedByVolumeAboutTheCommonCentre) {
+  const cubsim_body& b = body("dumbbell");
+  EXPECT_DOUBLE_EQ(b.mass, 2.0);
+  EXPECT_NEAR(b.com[0], 0.0, 1e-12);
+  // Analytic: spheres m_s = 2 V_s / V, rod m_r; Ixx = 2 (0.4 m_s r^2) + m_r r_rod^2 / 2 (rod
+  // along x); Iyy = Izz = 2 (0.4 m_s r^2 + m_s 0.2^2) + m_r (3 r_rod^2 + L^2) / 12.
+  const double vs = 4.0 / 3.0 * M_PI * 1e-3, vr = M_PI * 1e-4 * 0.3, v = 2 * vs + vr;
+  const double ms = 2 * vs / v, mr = 2 * vr / v;
+  EXPECT_NEAR(b.inertia[0], 2 * 0.4 * ms * 0.01 + mr * 1e-4 / 2, 1e-12);
+  const double side = 2 * (0.4 * ms * 0.01 + ms * 0.04) + mr * (3e-4 + 0.09) / 12;
+  EXPECT_NEAR(b.inertia[3], side, 1e-12);
+  EXPECT_NEAR(b.inertia[5], side, 1e-12);
+  EXPECT_NEAR(b.inertia[1], 0.0, 1e-12);
+}
+
+TEST_F(CompoundScene, TheCentreOfMassLiesBetweenUnequalParts) {
+  const cubsim_body& b = body("lopsided");
+  EXPECT_NEAR(b.com[2], 0.15, 1e-12);
+  // Two 0.5 kg cubes 0.15 m from the centre: I = 2 (m a^2 / 6 + m d^2) about x and y.
+  EXPECT_NEAR(b.inertia[0], 2 * (0.5 * 0.01 / 6 + 0.5 * 0.0225), 1e-12);
+  EXPECT_NEAR(b.inertia[5], 2 * 0.5 * 0.01 / 6, 1e-12);
+}
+
+}  // namespace
+}  // namespace cubsim::host

@@ -40,8 +40,8 @@ TEST_F(WorldLoader, ReadsRobotsObjectsAndLights) {
   EXPECT_TRUE(world.robots[0].pose.position.isApprox(Eigen::Vector3d(1, 2, 0)));
   ASSERT_EQ(world.objects.size(), 4u);
   const ObjectSpec& box = world.objects[0];
-  EXPECT_EQ(box.geometry.shape, CUBSIM_SHAPE_BOX);
-  EXPECT_EQ(box.geometry.dims, (std::array<double, 3>{0.1, 0.2, 0.3}));
+  EXPECT_EQ(box.geoms[0].geometry.shape, CUBSIM_SHAPE_BOX);
+  EXPECT_EQ(box.geoms[0].geometry.dims, (std::array<double, 3>{0.1, 0.2, 0.3}));
   EXPECT_DOUBLE_EQ(box.mass, 0.6);
   EXPECT_DOUBLE_EQ(box.mu, 0.5);
   EXPECT_DOUBLE_EQ(box.bounce, 0.1);
