@@ -155,8 +155,9 @@ std::string Simulation::swap(const std::string& instance, const fs::path& file) 
   } else {
     PreparedSwap prepared = prepare_swap(**it, file);
     if (prepared.replacement) {
-      // Retired code stays mapped: the host never relies on unloading a library.
-      retired_libraries_.push_back((*it)->library().library);
+      // The retired instance is destroyed here and its library released: the loader may unmap
+      // it (it keeps it when, say, live thread-local destructors still point into it). Nothing
+      // the host keeps points into a retired library, so correctness never depends on either.
       *it = std::move(prepared.replacement);
       prepared.record.memory = resident_memory();
       spdlog::info("swapped '{}' ({} {} -> {}), {} bytes of state moved at t = {} s", instance,

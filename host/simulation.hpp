@@ -83,7 +83,6 @@ class Simulation {
   double wall_seconds_ = 0;
   bool finished_ = false;
   std::string error_;
-  std::vector<std::shared_ptr<boost::dll::shared_library>> retired_libraries_;
   std::vector<SwapRecord> swaps_;
   std::vector<SwapRefusal> swap_refusals_;
   std::function<void(Simulation&)> tick_boundary_hook_;
