@@ -72,16 +72,16 @@ TEST(HotSwap, HundredSwapsKeepMemoryFlat) {
   ASSERT_EQ(swapped["swaps"].size(), 100u);
   EXPECT_TRUE(swapped["swap_refusals"].empty());
   EXPECT_EQ(learned(plain), learned(swapped));
-  // Retired copies stay mapped, so each swap may add the pages of one more copy of the
-  // library's code (file-backed) and of its relocated data; the heap must not grow with swaps.
-  // The first ten swaps warm the allocator and fault in the kit's shared pages.
+  // Retired copies are released, so neither the heap nor the mapped code may grow with swaps
+  // (one more mapped copy of the library would be about 80 KiB). The first ten swaps warm the
+  // allocator and fault in the kit's shared pages.
   const auto memory = [&](int swap, const char* kind) {
     return swapped["swaps"][swap]["resident"][kind].get<int64_t>();
   };
   const int64_t anonymous_growth = memory(99, "anonymous_kib") - memory(9, "anonymous_kib");
   const int64_t file_growth = memory(99, "file_kib") - memory(9, "file_kib");
-  EXPECT_LT(anonymous_growth, 90 * 16) << "KiB of heap and library data over 90 swaps";
-  EXPECT_LT(file_growth, 90 * 96) << "KiB of mapped library code over 90 swaps";
+  EXPECT_LT(anonymous_growth, 512) << "KiB of heap and library data over 90 swaps";
+  EXPECT_LT(file_growth, 256) << "KiB of mapped library code over 90 swaps";
   std::cout << "90 swaps: resident anonymous +" << anonymous_growth << " KiB, file-backed +"
             << file_growth << " KiB\n";
 }
@@ -116,7 +116,10 @@ TEST(HotSwap, WatchSwapsInALibraryReplacedOnDisk) {
   const nlohmann::json plain = run_learning(dir, "plain", "");
 
   std::thread rebuild([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    // Replace the file only once the run has loaded it, however slow the machine is.
+    for (int i = 0; i < 600 && !fs::exists(dir / "watched" / "started"); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
     // As a linker does: write a new file, then move it over the old name.
     fs::copy_file(kV2, watched / "swap_learner.so.new");
     fs::rename(watched / "swap_learner.so.new", watched / "swap_learner.so");

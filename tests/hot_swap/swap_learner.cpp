@@ -10,6 +10,7 @@
 #include <cubsim/nn/mlp.hpp>
 #include <cubsim/plugin.hpp>
 #include <cubsim/state.hpp>
+#include <fstream>
 #include <optional>
 #include <string>
 
@@ -36,6 +37,10 @@ class SwapLearner : public cubsim::Plugin {
     mlp_.emplace(std::vector<int>{1, hidden_, 1}, cubsim::nn::Activation::Tanh,
                  cubsim::nn::Activation::Linear, rng);
   }
+
+  // Tells a test watching the run that the library is loaded (a loaded machine may take a
+  // while to get here, and a file replaced before this point is simply the one loaded).
+  void start() override { std::ofstream(host().output_dir() + "/started") << "1\n"; }
 
   void step(double, double) override {
     const double x = 2 * M_PI * (host().random_uniform() - 0.5);
