@@ -14,4 +14,5 @@ target_compile_features(cubsim_audio_io PUBLIC cxx_std_20)
 set_target_properties(cubsim_audio_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 cubsim_add_plugin(microphone src/microphone_plugin.cpp)
-target_link_libraries(microphone PRIVATE cubsim_audio_io)
+# The speech plugin's espeak-ng synthesiser speaks the `say` cues.
+target_link_libraries(microphone PRIVATE cubsim_audio_io cubsim_speech_synthesis)

@@ -8,14 +8,17 @@ find_path(ESPEAK_NG_INCLUDE_DIR espeak-ng/speak_lib.h REQUIRED)
 
 add_library(cubsim_speech_core STATIC
   src/corpus.cpp
+  src/mixed_feedback.cpp
   src/spectral_bands.cpp
   src/spectrum.cpp
+  src/spoken_cue.cpp
   src/speech_evaluation.cpp
   src/speech_model.cpp
   src/speech_trainer.cpp
   src/terminal_progress.cpp
   src/training_plot.cpp
   src/utterance_features.cpp
+  src/utterance_segmenter.cpp
   src/vocabulary.cpp)
 target_include_directories(cubsim_speech_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cubsim_speech_core PUBLIC cubsim_nnkit cubsim_audio_io
@@ -27,6 +30,7 @@ set_target_properties(cubsim_speech_core PROPERTIES POSITION_INDEPENDENT_CODE ON
 add_library(cubsim_speech_synthesis STATIC src/espeak_synthesiser.cpp)
 target_include_directories(cubsim_speech_synthesis SYSTEM PRIVATE ${ESPEAK_NG_INCLUDE_DIR})
 target_link_libraries(cubsim_speech_synthesis PUBLIC cubsim_speech_core PRIVATE ${ESPEAK_NG_LIBRARY})
+set_target_properties(cubsim_speech_synthesis PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(speech_corpus tools/speech_corpus.cpp)
 target_link_libraries(speech_corpus PRIVATE cubsim_speech_synthesis CLI11::CLI11)

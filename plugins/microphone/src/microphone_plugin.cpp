@@ -1,5 +1,7 @@
 // The microphone plugin: a continuous 8 kHz audio stream on /audio/in in blocks of 1,024
-// samples, made of the utterances a world file or --set schedules, silence in between.
+// samples, made of the utterances a world file or --set schedules, silence in between. The
+// utterances are WAV files (`utterances`) or text spoken by espeak-ng when the run starts
+// (`say`, see speech/spoken_cue.hpp).
 //
 // The stream follows the simulation clock, not the plugin's rate: every step publishes all the
 // blocks that have been completely "recorded" by then, so a listener sees every block in order
@@ -8,6 +10,8 @@
 #include <cubsim/plugin.hpp>
 
 #include "microphone/utterance_schedule.hpp"
+#include "speech/espeak_synthesiser.hpp"
+#include "speech/spoken_cue.hpp"
 
 namespace {
 
@@ -24,13 +28,14 @@ class MicrophonePlugin : public cubsim::Plugin {
     schedule_.emplace(sample_rate);
     for (const std::string& text : param<std::vector<std::string>>("utterances", {}))
       schedule_->add(cubsim::audio::parse_utterance_cue(text, folder));
+    schedule_spoken(param<std::string>("say", ""));
     audio_ = output<cubsim::Audio>(param<std::string>("port", "/audio/in"));
   }
 
   void start() override {
     for (const auto& utterance : schedule_->utterances())
       host().info("at t = " + std::to_string(utterance.cue.start_time) +
-                  " s: " + utterance.cue.file.string() + " (" +
+                  " s: " + utterance.source + " (" +
                   std::to_string(utterance.clip.seconds()) + " s)");
   }
 
@@ -65,6 +70,26 @@ class MicrophonePlugin : public cubsim::Plugin {
   }
 
  private:
+  // Synthesised once, before the run: espeak-ng takes tens of milliseconds per phrase, too
+  // long to spend inside a tick.
+  void schedule_spoken(const std::string& say) {
+    std::vector<cubsim::speech::SpokenCue> cues;
+    try {
+      cues = cubsim::speech::parse_spoken_cues(say);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("parameter 'say': ") + e.what());
+    }
+    if (cues.empty()) return;
+    try {
+      cubsim::speech::EspeakSynthesiser synthesiser;
+      for (const auto& cue : cues)
+        schedule_->add(cue.start_time, synthesiser.say(cue.text, cue.voice),
+                       "say '" + cue.text + "' (" + cue.voice.name() + ")");
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(std::string("parameter 'say': ") + e.what());
+    }
+  }
+
   std::optional<cubsim::audio::UtteranceSchedule> schedule_;
   int block_size_ = 1024;
   cubsim::Output<cubsim::Audio> audio_;
@@ -75,4 +100,4 @@ class MicrophonePlugin : public cubsim::Plugin {
 }  // namespace
 
 CUBSIM_PLUGIN(MicrophonePlugin, "microphone", "1.0.0", CUBSIM_KIND_SENSOR,
-              "Scheduled WAV utterances as an 8 kHz stream of 1,024-sample blocks on /audio/in")
+              "Scheduled WAV files or spoken text as an 8 kHz stream of 1,024-sample blocks on /audio/in")

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "microphone/resampler.hpp"
+
 namespace cubsim::audio {
 
 UtteranceCue parse_utterance_cue(const std::string& text, const std::filesystem::path& folder) {
@@ -28,7 +30,12 @@ UtteranceCue parse_utterance_cue(const std::string& text, const std::filesystem:
 }
 
 void UtteranceSchedule::add(const UtteranceCue& cue) {
-  utterances_.push_back({cue, read_clip_at(cue.file, sample_rate_)});
+  utterances_.push_back({cue, read_clip_at(cue.file, sample_rate_), cue.file.string()});
+}
+
+void UtteranceSchedule::add(double start_time, const Clip& clip, std::string source) {
+  if (!(start_time >= 0)) throw std::invalid_argument(source + ": start time must be >= 0");
+  utterances_.push_back({{start_time, {}}, resample(clip, sample_rate_), std::move(source)});
 }
 
 std::vector<float> UtteranceSchedule::block(int64_t first, int count) const {

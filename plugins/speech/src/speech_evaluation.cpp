@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cubsim/nn/model_file.hpp>
 #include <cubsim/nn/random.hpp>
 #include <microphone/wav_file.hpp>
@@ -115,6 +116,34 @@ long noise_rejections(const SpeechModel& model, FeatureExtractor& extractor, int
   return rejected;
 }
 
+// How much of the word the SOM trajectories carry at all, whatever the RNNPB makes of them:
+// the share of held-out utterances whose nearest training trajectory (Euclidean, all 20
+// steps) is of the same word.
+double nearest_trajectory_accuracy(const SpeechModel& model, FeatureExtractor& extractor,
+                                   const std::vector<Utterance>& training,
+                                   const std::vector<Utterance>& test) {
+  const auto trajectories = [&](const std::vector<Utterance>& utterances) {
+    std::vector<nn::Sequence> out;
+    for (const Utterance& u : utterances) {
+      const auto patterns = extractor.temporal_patterns(u.samples);
+      out.push_back(patterns ? model.som_trajectory(*patterns) : nn::Sequence());
+    }
+    return out;
+  };
+  const std::vector<nn::Sequence> known = trajectories(training), heard = trajectories(test);
+  long correct = 0;
+  for (size_t t = 0; t < heard.size(); ++t) {
+    double nearest = std::numeric_limits<double>::infinity();
+    const std::string* label = nullptr;
+    for (size_t k = 0; k < known.size(); ++k)
+      if (heard[t].size() == known[k].size())
+        if (const double d = (heard[t] - known[k]).squaredNorm(); d < nearest)
+          nearest = d, label = &training[k].entry.label;
+    correct += label && *label == test[t].entry.label;
+  }
+  return fraction(correct, static_cast<long>(heard.size()));
+}
+
 }  // namespace
 
 bool VoiceSplit::held_out(const std::string& voice) const {
@@ -133,6 +162,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   if (!model_out.empty()) nn::save_model(model_out, trained.model);
   const int rate = settings.features.sample_rate;
   const Scores known = score(trained.model, extractor, split.test_known, rate, 0, nullptr);
+  const Scores trained_voices =
+      score(trained.model, extractor, split.training, rate, 0, nullptr);
   const Scores unknown = score(trained.model, extractor, split.test_unknown, rate, 0, nullptr);
   const Scores noisy =
       score(trained.model, extractor, split.test_known, rate, settings.snr_db, &rng);
@@ -146,6 +177,9 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["training_voices"] = static_cast<double>(split.training_voices.size());
   m["test_voices"] = static_cast<double>(split.test_voices.size());
   m["accuracy"] = fraction(known.correct, known.count);
+  m["accuracy_training_voices"] = fraction(trained_voices.correct, trained_voices.count);
+  m["accuracy_nearest_training_trajectory"] =
+      nearest_trajectory_accuracy(trained.model, extractor, split.training, split.test_known);
   m["accuracy_without_rejection"] = fraction(known.nearest_correct, known.count);
   m["accuracy_nearest_inferred_pb"] = fraction(known.nearest_pb_correct, known.count);
   m["rejected_known_fraction"] = fraction(known.rejected, known.count);

@@ -1,7 +1,11 @@
 #include "speech/speech_model.hpp"
 
+#include <algorithm>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
+
+#include "speech/mixed_feedback.hpp"
 
 namespace cubsim::speech {
 
@@ -20,33 +24,53 @@ SpeechModel::SpeechModel(FeatureConfig features, nn::SelfOrganisingMap som, nn::
 
 nn::Sequence SpeechModel::som_trajectory(const Eigen::MatrixXd& patterns) const {
   nn::Sequence trajectory(patterns.rows(), 2);
-  const auto scale = [](int cell, int cells) { return 0.1 + 0.8 * cell / double(cells - 1); };
+  const auto scale = [](double cell, int cells) { return 0.1 + 0.8 * cell / double(cells - 1); };
+  const int units = std::clamp(recognition_.trajectory_units, 1, som_.neurons());
+  std::vector<int> order(static_cast<size_t>(som_.neurons()));
   for (Eigen::Index t = 0; t < patterns.rows(); ++t) {
-    const int unit = som_.winner(patterns.row(t).transpose());
-    trajectory(t, 0) = scale(som_.col_of(unit), som_.cols());
-    trajectory(t, 1) = scale(som_.row_of(unit), som_.rows());
+    const Eigen::VectorXd distances = som_.distances(patterns.row(t).transpose());
+    std::iota(order.begin(), order.end(), 0);
+    std::partial_sort(order.begin(), order.begin() + units, order.end(),
+                      [&](int a, int b) { return distances(a) < distances(b); });
+    double col = 0, row = 0, total = 0;
+    for (int k = 0; k < units; ++k) {
+      const int unit = order[static_cast<size_t>(k)];
+      const double weight = 1.0 / (distances(unit) * distances(unit) + 1e-9);
+      col += weight * som_.col_of(unit), row += weight * som_.row_of(unit), total += weight;
+    }
+    trajectory(t, 0) = scale(col / total, som_.cols());
+    trajectory(t, 1) = scale(row / total, som_.rows());
   }
   return trajectory;
+}
+
+double SpeechModel::prediction_error(const nn::Sequence& trajectory,
+                                     const Eigen::VectorXd& pb) const {
+  return mixed_feedback_error(rnnpb_, trajectory, pb, recognition_.feedback);
 }
 
 Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) const {
   const nn::Sequence trajectory = som_trajectory(patterns);
   Recognition result;
-  result.pb = rnnpb_.recognise(trajectory, recognition_.iterations, recognition_.pb_rate);
+  // The word is the one whose learned PB predicts the trajectory best. Gradient descent on
+  // the PB from (0.5, 0.5) often stops in a local minimum between words; started from the
+  // best word's PB it settles in that word's basin, which gives /speech/pb its meaning.
+  double best = std::numeric_limits<double>::infinity(), second = best;
+  size_t best_word = 0;
+  for (size_t w = 0; w < word_pbs_.size(); ++w) {
+    const double error = prediction_error(trajectory, word_pbs_[w]);
+    if (error < best)
+      second = best, best = error, best_word = w;
+    else if (error < second)
+      second = error;
+  }
+  result.label = labels_[best_word];
+  result.pb = infer_pb(rnnpb_, trajectory, word_pbs_[best_word], recognition_.iterations,
+                       recognition_.pb_rate, recognition_.feedback);
   double nearest = std::numeric_limits<double>::infinity();
   for (size_t w = 0; w < word_pbs_.size(); ++w)
     if (const double d = (word_pbs_[w] - result.pb).norm(); d < nearest)
       nearest = d, result.nearest_pb_label = labels_[w];
-  // The word is the one whose PB predicts the trajectory best: gradient descent on the PB from
-  // (0.5, 0.5) often stops in a local minimum between words, the learned PBs do not.
-  double best = std::numeric_limits<double>::infinity(), second = best;
-  for (size_t w = 0; w < word_pbs_.size(); ++w) {
-    const double error = rnnpb_.prediction_error(trajectory, word_pbs_[w]);
-    if (error < best)
-      second = best, best = error, result.label = labels_[w];
-    else if (error < second)
-      second = error;
-  }
   result.prediction_error = best;
   result.rejected = best > recognition_.rejection_error;
   result.confidence = result.rejected ? 0.0 : 1.0 - best / (second + 1e-12);
@@ -63,6 +87,7 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(static_cast<int32_t>(features_.block_size));
   out.put(static_cast<int32_t>(features_.patterns));
   out.put(static_cast<int32_t>(features_.bands));
+  out.put(static_cast<int32_t>(features_.utterance_normalised));
   som_.save(out);
   rnnpb_.save(out);
   out.put(static_cast<uint64_t>(labels_.size()));
@@ -73,6 +98,8 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(static_cast<int32_t>(recognition_.iterations));
   out.put(recognition_.pb_rate);
   out.put(recognition_.rejection_error);
+  out.put(recognition_.feedback);
+  out.put(static_cast<int32_t>(recognition_.trajectory_units));
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -81,6 +108,7 @@ SpeechModel SpeechModel::load(StateReader& in) {
   features.block_size = in.get<int32_t>();
   features.patterns = in.get<int32_t>();
   features.bands = in.get<int32_t>();
+  features.utterance_normalised = in.get<int32_t>() != 0;
   nn::SelfOrganisingMap som = nn::SelfOrganisingMap::load(in);
   nn::Rnnpb rnnpb = nn::Rnnpb::load(in);
   const auto words = in.get<uint64_t>();
@@ -97,6 +125,11 @@ SpeechModel SpeechModel::load(StateReader& in) {
   recognition.iterations = in.get<int32_t>();
   recognition.pb_rate = in.get<double>();
   recognition.rejection_error = in.get<double>();
+  recognition.feedback = in.get<double>();
+  recognition.trajectory_units = in.get<int32_t>();
+  if (!(recognition.feedback >= 0 && recognition.feedback <= 1) ||
+      recognition.trajectory_units < 1)
+    throw std::runtime_error("implausible recognition settings in a speech model");
   return {features,          std::move(som), std::move(rnnpb),
           std::move(labels), std::move(pbs), recognition};
 }

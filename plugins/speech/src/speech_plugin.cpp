@@ -1,4 +1,4 @@
-// The speech plugin: listens to /audio/in, cuts the stream into utterances by their energy,
+// The speech plugin: listens to /audio/in, cuts the stream into utterances by their loudness,
 // recognises each with a trained model (a file written by speech_train or speech_eval) and
 // publishes the inferred PB vector on /speech/pb and the word on /speech/word as
 // {"word": "...", "confidence": c} (word "" when rejected as unknown or noise).
@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "speech/speech_model.hpp"
+#include "speech/utterance_segmenter.hpp"
 
 namespace {
 
@@ -19,14 +20,23 @@ class SpeechPlugin : public cubsim::Plugin {
     model_.emplace(
         cubsim::nn::load_model<cubsim::speech::SpeechModel>(required_param<std::string>("model")));
     extractor_.emplace(model_->features());
-    loudness_ = param<double>("loudness", 0.01);
+    const double loudness = param<double>("loudness", 0.01);
+    const int closing_quiet_blocks = param<int>("closing_quiet_blocks", 2);
+    const double longest = param<double>("longest_utterance", 6.0);
+    if (!(loudness > 0) || closing_quiet_blocks < 1 || !(longest > 0))
+      throw std::runtime_error(
+          "parameters 'loudness' (RMS), 'closing_quiet_blocks' and 'longest_utterance' (s) must "
+          "be positive");
+    segmenter_.emplace(loudness, closing_quiet_blocks,
+                       static_cast<size_t>(longest * model_->features().sample_rate));
     audio_ = input<cubsim::Audio>(param<std::string>("audio", "/audio/in"));
     pb_ = output<cubsim::Vector>("/speech/pb");
     word_ = output<cubsim::Text>("/speech/word");
   }
 
   void step(double /*sim_time*/, double /*dt*/) override {
-    while (auto block = audio_.take_new()) listen(block->payload.samples);
+    while (auto block = audio_.take_new())
+      if (auto utterance = segmenter_->feed(block->payload.samples)) recognise(*utterance);
   }
 
   void stop() override {
@@ -35,19 +45,6 @@ class SpeechPlugin : public cubsim::Plugin {
   }
 
  private:
-  // A block louder than `loudness` (RMS) opens or extends an utterance; the first quiet block
-  // after it closes it.
-  void listen(const std::vector<float>& samples) {
-    double power = 0;
-    for (float s : samples) power += double(s) * s;
-    const bool loud = std::sqrt(power / std::max<size_t>(samples.size(), 1)) > loudness_;
-    if (loud || !heard_.empty()) heard_.insert(heard_.end(), samples.begin(), samples.end());
-    if (!loud && !heard_.empty()) {
-      recognise(heard_);
-      heard_.clear();
-    }
-  }
-
   void recognise(const std::vector<float>& samples) {
     ++utterances_;
     const auto r = model_->recognise(extractor_->temporal_patterns(samples));
@@ -61,11 +58,10 @@ class SpeechPlugin : public cubsim::Plugin {
 
   std::optional<cubsim::speech::SpeechModel> model_;
   std::optional<cubsim::speech::FeatureExtractor> extractor_;
-  double loudness_ = 0.01;
+  std::optional<cubsim::speech::UtteranceSegmenter> segmenter_;
   cubsim::Input<cubsim::Audio> audio_;
   cubsim::Output<cubsim::Vector> pb_;
   cubsim::Output<cubsim::Text> word_;
-  std::vector<float> heard_;
   long utterances_ = 0, recognised_ = 0;
 };
 

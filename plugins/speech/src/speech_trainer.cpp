@@ -8,6 +8,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "speech/mixed_feedback.hpp"
 #include "speech/terminal_progress.hpp"
 
 namespace cubsim::speech {
@@ -50,25 +51,25 @@ struct WordSequences {
 // One batch epoch with one PB per word: every word's PB moves with the mean PB gradient of
 // its utterances, then the weights move with the mean weight gradient of all utterances.
 double train_rnnpb_epoch(nn::Rnnpb& net, const WordSequences& data,
-                         std::vector<Eigen::VectorXd>& pb_internal, const TrainingSettings& s) {
+                         std::vector<Eigen::VectorXd>& pb_internal, const TrainingSettings& s,
+                         double feedback) {
   std::vector<Eigen::MatrixXd> total;
   double squared = 0, values = 0;
   for (size_t w = 0; w < data.by_word.size(); ++w) {
     const Eigen::VectorXd pb = nn::activate(nn::Activation::Sigmoid, pb_internal[w]);
     Eigen::VectorXd pb_gradient = Eigen::VectorXd::Zero(pb.size());
-    double steps = 0;
     for (const nn::Sequence& sequence : data.by_word[w]) {
-      const nn::RnnpbGradient g = net.gradient(sequence, pb);
+      const nn::RnnpbGradient g = mixed_feedback_gradient(net, sequence, pb, feedback);
       squared += 2.0 * g.loss;
       values += static_cast<double>((sequence.rows() - 1) * sequence.cols());
-      steps += static_cast<double>(sequence.rows() - 1);
       pb_gradient += g.pb;
       if (total.empty())
         total = g.weights;
       else
         for (size_t l = 0; l < total.size(); ++l) total[l] += g.weights[l];
     }
-    pb_internal[w] -= s.pb_rate / steps *
+    const auto utterances = static_cast<double>(data.by_word[w].size());
+    pb_internal[w] -= s.pb_rate / utterances *
                       pb_gradient.cwiseProduct(nn::activation_slope(nn::Activation::Sigmoid, pb));
   }
   for (auto& w : total) w /= static_cast<double>(data.total);
@@ -137,7 +138,10 @@ TrainedSpeech train_speech_model(const std::vector<LabelledPatterns>& utterances
                 rng);
   const std::vector<Eigen::VectorXd> start_pbs(labels.size(),
                                                Eigen::VectorXd::Constant(s.parametric_biases, 0.5));
-  SpeechModel model(features, std::move(som), net, labels, start_pbs, {});
+  RecognitionSettings recognition;
+  recognition.feedback = s.feedback;
+  recognition.trajectory_units = s.trajectory_units;
+  SpeechModel model(features, std::move(som), net, labels, start_pbs, recognition);
   const WordSequences data = group_trajectories(model, utterances, labels);
   std::vector<Eigen::VectorXd> pb_internal(labels.size(),
                                            Eigen::VectorXd::Zero(s.parametric_biases));
@@ -152,14 +156,16 @@ TrainedSpeech train_speech_model(const std::vector<LabelledPatterns>& utterances
       record.snapshot_epochs.push_back(epoch);
       record.pb_snapshots.push_back(word_pbs());
     }
-    record.epoch_error.push_back(train_rnnpb_epoch(net, data, pb_internal, s));
+    const double ramp = std::max(1.0, s.feedback_ramp * s.epochs);
+    const double feedback = s.feedback * std::min(1.0, epoch / ramp);
+    record.epoch_error.push_back(train_rnnpb_epoch(net, data, pb_internal, s, feedback));
     progress.update(epoch + 1, "error " + std::to_string(record.epoch_error.back()));
   }
   record.snapshot_epochs.push_back(s.epochs);
   record.pb_snapshots.push_back(word_pbs());
   record.rnnpb_seconds = seconds_since(start);
 
-  SpeechModel trained(features, model.som(), net, labels, word_pbs(), {});
+  SpeechModel trained(features, model.som(), net, labels, word_pbs(), recognition);
   std::vector<double> errors;
   for (const auto& u : utterances)
     errors.push_back(trained.recognise_patterns(u.patterns).prediction_error);

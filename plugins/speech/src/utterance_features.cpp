@@ -22,6 +22,17 @@ double quantile(std::vector<double> values, double q) {
   return values[k];
 }
 
+// Every pattern minus the utterance's mean, then again zero mean and unit variance over bands.
+void normalise_over_utterance(Eigen::MatrixXd& patterns) {
+  patterns.rowwise() -= patterns.colwise().mean();
+  for (Eigen::Index p = 0; p < patterns.rows(); ++p) {
+    auto row = patterns.row(p);
+    row.array() -= row.mean();
+    const double sd = std::sqrt(row.squaredNorm() / static_cast<double>(row.size()));
+    if (sd > 1e-9) row /= sd;
+  }
+}
+
 }  // namespace
 
 std::optional<SpeechSpan> find_speech(const std::vector<float>& samples, int sample_rate) {
@@ -67,6 +78,7 @@ std::optional<Eigen::MatrixXd> FeatureExtractor::temporal_patterns(
     }
     patterns.row(p) = bands_.features(analyser_.magnitudes(padded.data())).transpose();
   }
+  if (config_.utterance_normalised) normalise_over_utterance(patterns);
   return patterns;
 }
 

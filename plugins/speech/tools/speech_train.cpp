@@ -22,6 +22,16 @@ int main(int argc, char** argv) {
   app.add_option("--epochs", settings.training.epochs, "RNNPB epochs");
   app.add_option("--learning-rate", settings.training.learning_rate, "RNNPB learning rate");
   app.add_option("--pb-rate", settings.training.pb_rate, "PB learning rate");
+  app.add_option("--feedback", settings.training.feedback,
+                 "share of its own prediction the RNNPB is fed back, 0 = teacher forcing");
+  app.add_option("--feedback-ramp", settings.training.feedback_ramp,
+                 "share of the epochs over which the feedback rises to --feedback");
+  app.add_option("--trajectory-units", settings.training.trajectory_units,
+                 "SOM units whose mean position is the trajectory's (x, y); 1 = the winner");
+  app.add_option("--utterance-normalised", settings.features.utterance_normalised,
+                 "subtract each utterance's mean spectrum (1) or not (0)");
+  app.add_option("--rejection-quantile", settings.training.rejection_quantile,
+                 "quantile of the training errors the threshold starts from");
   app.add_option("--som-cycles", settings.training.som_cycles, "SOM cycles");
   app.add_option("--bands", settings.features.bands, "spectral bands fed to the SOM");
   app.add_option("--rejection-margin", settings.training.rejection_margin, "threshold factor");

@@ -23,8 +23,9 @@ struct UtteranceCue {
 UtteranceCue parse_utterance_cue(const std::string& text, const std::filesystem::path& folder);
 
 struct ScheduledUtterance {
-  UtteranceCue cue;
-  Clip clip;  // at the schedule's sample rate
+  UtteranceCue cue;  // for a clip made at run time, `file` is empty
+  Clip clip;         // at the schedule's sample rate
+  std::string source;  // the file, or what made the clip (e.g. the text spoken)
 };
 
 class UtteranceSchedule {
@@ -33,6 +34,8 @@ class UtteranceSchedule {
 
   // Reads the cue's file (resampled to the schedule's rate) and places it on the time line.
   void add(const UtteranceCue& cue);
+  // Places a clip made at run time (resampled to the schedule's rate) on the time line.
+  void add(double start_time, const Clip& clip, std::string source);
   // Samples [first, first + count) of the mixed time line, clipped to [-1, 1].
   std::vector<float> block(int64_t first, int count) const;
 

@@ -30,24 +30,32 @@ struct Recognition {
 };
 
 struct RecognitionSettings {
-  int iterations = 150;
+  int iterations = 30;   // PB inference steps, from the best-predicting word's PB
   double pb_rate = 2.0;
   double rejection_error = 1.0;
+  // How much of its own prediction the RNNPB is fed back (speech/mixed_feedback.hpp), as in
+  // the last epochs of training.
+  double feedback = 0.0;
+  // The trajectory's (x, y) is the mean position of the `trajectory_units` units nearest the
+  // spectrum, weighted by closeness; 1 is the thesis's most active unit alone.
+  int trajectory_units = 1;
 };
 
 class SpeechModel {
  public:
   static constexpr const char* kKind = "speech.model";
-  static constexpr uint32_t kVersion = 1;
+  static constexpr uint32_t kVersion = 2;
 
   SpeechModel(FeatureConfig features, nn::SelfOrganisingMap som, nn::Rnnpb rnnpb,
               std::vector<std::string> labels, std::vector<Eigen::VectorXd> word_pbs,
               RecognitionSettings recognition);
 
-  // The trajectory of most active SOM units, coordinates scaled into [0.1, 0.9].
+  // The trajectory of the most active SOM units, coordinates scaled into [0.1, 0.9].
   nn::Sequence som_trajectory(const Eigen::MatrixXd& patterns) const;
   Recognition recognise_patterns(const Eigen::MatrixXd& patterns) const;
   Recognition recognise(const std::optional<Eigen::MatrixXd>& patterns) const;
+  // Mean squared error of the trajectory's prediction under one PB.
+  double prediction_error(const nn::Sequence& trajectory, const Eigen::VectorXd& pb) const;
 
   const FeatureConfig& features() const { return features_; }
   const nn::SelfOrganisingMap& som() const { return som_; }

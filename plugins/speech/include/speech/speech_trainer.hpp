@@ -20,7 +20,14 @@ struct TrainingSettings {
   double som_sigma0 = 5.0, som_sigma_end = 0.5, som_eta0 = 0.5, som_eta_end = 0.01;
   int context = 10, hidden = 10, parametric_biases = 2;
   int epochs = 2000;
-  double learning_rate = 0.2, momentum = 0.9, pb_rate = 2.0;
+  double learning_rate = 0.2, momentum = 0.9;
+  // A word's PB moves with the mean PB gradient of its utterances (summed over their steps)
+  // times this rate: averaging over steps as well would leave the PBs near (0.5, 0.5).
+  double pb_rate = 0.1;
+  // The prediction fed back (speech/mixed_feedback.hpp) rises linearly from 0 to `feedback`
+  // over the first `feedback_ramp` of the epochs, then stays.
+  double feedback = 0.0, feedback_ramp = 0.5;
+  int trajectory_units = 1;  // RecognitionSettings::trajectory_units
   int snapshot_every = 20;  // epochs between two records of the PB vectors
   double rejection_quantile = 0.95, rejection_margin = 1.5;
 };

@@ -19,6 +19,9 @@ struct FeatureConfig {
   int block_size = 1024;
   int patterns = 20;
   int bands = 24;
+  // Subtract the utterance's mean band spectrum from every pattern: what stays the same over a
+  // whole utterance is the speaker's vocal tract and the channel, not the word.
+  bool utterance_normalised = true;
 };
 
 struct SpeechSpan {
