@@ -40,7 +40,7 @@ TEST(SpeechModel, LearnsGlidesAndAnswersTheSameAfterReloading) {
   cubsim::speech::TrainingSettings settings;
   settings.epochs = 400;
   settings.som_cycles = 20;
-  settings.pb_rate = 50;
+  settings.pb_rate = 1;
   cubsim::nn::Rng rng(5);
   const auto trained =
       cubsim::speech::train_speech_model(training, kLabels, extractor.config(), settings, rng);

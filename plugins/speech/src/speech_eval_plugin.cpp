@@ -27,6 +27,15 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.training.learning_rate = param("learning_rate", s.training.learning_rate);
     s.training.pb_rate = param("pb_rate", s.training.pb_rate);
     s.training.rejection_margin = param("rejection_margin", s.training.rejection_margin);
+    s.training.rejection_quantile = param("rejection_quantile", s.training.rejection_quantile);
+    s.training.feedback = param("feedback", s.training.feedback);
+    s.training.feedback_ramp = param("feedback_ramp", s.training.feedback_ramp);
+    s.training.trajectory_units = param("trajectory_units", s.training.trajectory_units);
+    s.training.update_after_each_word =
+        param("update_after_each_word", s.training.update_after_each_word);
+    s.training.per_word_rejection = param("per_word_rejection", s.training.per_word_rejection);
+    s.features.utterance_normalised =
+        param("utterance_normalised", s.features.utterance_normalised);
     s.features.bands = param("bands", s.features.bands);
     s.snr_db = param("snr_db", s.snr_db);
     seed_ = host().random_u64();

@@ -116,10 +116,15 @@ long noise_rejections(const SpeechModel& model, FeatureExtractor& extractor, int
   return rejected;
 }
 
+struct TrajectoryBounds {
+  double nearest_trajectory = 0, nearest_word_mean = 0;
+};
+
 // How much of the word the SOM trajectories carry at all, whatever the RNNPB makes of them:
 // the share of held-out utterances whose nearest training trajectory (Euclidean, all 20
-// steps) is of the same word.
-double nearest_trajectory_accuracy(const SpeechModel& model, FeatureExtractor& extractor,
+// steps) is of the same word, and whose nearest word-mean trajectory is (what one prototype
+// per word, as one PB per word, can reach without a learned metric).
+TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& extractor,
                                    const std::vector<Utterance>& training,
                                    const std::vector<Utterance>& test) {
   const auto trajectories = [&](const std::vector<Utterance>& utterances) {
@@ -131,7 +136,13 @@ double nearest_trajectory_accuracy(const SpeechModel& model, FeatureExtractor& e
     return out;
   };
   const std::vector<nn::Sequence> known = trajectories(training), heard = trajectories(test);
-  long correct = 0;
+  std::map<std::string, std::pair<nn::Sequence, int>> means;
+  for (size_t k = 0; k < known.size(); ++k) {
+    auto& [sum, count] = means[training[k].entry.label];
+    sum = count ? Eigen::MatrixXd(sum + known[k]) : known[k];
+    ++count;
+  }
+  long correct = 0, mean_correct = 0;
   for (size_t t = 0; t < heard.size(); ++t) {
     double nearest = std::numeric_limits<double>::infinity();
     const std::string* label = nullptr;
@@ -140,8 +151,16 @@ double nearest_trajectory_accuracy(const SpeechModel& model, FeatureExtractor& e
         if (const double d = (heard[t] - known[k]).squaredNorm(); d < nearest)
           nearest = d, label = &training[k].entry.label;
     correct += label && *label == test[t].entry.label;
+    nearest = std::numeric_limits<double>::infinity();
+    label = nullptr;
+    for (const auto& [word, mean] : means)
+      if (heard[t].size() == mean.first.size())
+        if (const double d = (heard[t] - mean.first / mean.second).squaredNorm(); d < nearest)
+          nearest = d, label = &word;
+    mean_correct += label && *label == test[t].entry.label;
   }
-  return fraction(correct, static_cast<long>(heard.size()));
+  return {fraction(correct, static_cast<long>(heard.size())),
+          fraction(mean_correct, static_cast<long>(heard.size()))};
 }
 
 }  // namespace
@@ -178,8 +197,10 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["test_voices"] = static_cast<double>(split.test_voices.size());
   m["accuracy"] = fraction(known.correct, known.count);
   m["accuracy_training_voices"] = fraction(trained_voices.correct, trained_voices.count);
-  m["accuracy_nearest_training_trajectory"] =
-      nearest_trajectory_accuracy(trained.model, extractor, split.training, split.test_known);
+  const TrajectoryBounds bounds =
+      trajectory_bounds(trained.model, extractor, split.training, split.test_known);
+  m["accuracy_nearest_training_trajectory"] = bounds.nearest_trajectory;
+  m["accuracy_nearest_word_mean_trajectory"] = bounds.nearest_word_mean;
   m["accuracy_without_rejection"] = fraction(known.nearest_correct, known.count);
   m["accuracy_nearest_inferred_pb"] = fraction(known.nearest_pb_correct, known.count);
   m["rejected_known_fraction"] = fraction(known.rejected, known.count);

@@ -20,6 +20,11 @@ SpeechModel::SpeechModel(FeatureConfig features, nn::SelfOrganisingMap som, nn::
       recognition_(recognition) {
   if (labels_.size() != word_pbs_.size() || labels_.size() < 2)
     throw std::invalid_argument("a speech model needs at least two words, each with its PB");
+  const auto& thresholds = recognition_.word_rejection_error;
+  if (!(recognition_.rejection_error > 0) ||
+      (!thresholds.empty() && thresholds.size() != labels_.size()) ||
+      std::any_of(thresholds.begin(), thresholds.end(), [](double t) { return !(t > 0); }))
+    throw std::invalid_argument("a speech model needs positive rejection thresholds");
 }
 
 nn::Sequence SpeechModel::som_trajectory(const Eigen::MatrixXd& patterns) const {
@@ -55,14 +60,19 @@ Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) con
   // The word is the one whose learned PB predicts the trajectory best. Gradient descent on
   // the PB from (0.5, 0.5) often stops in a local minimum between words; started from the
   // best word's PB it settles in that word's basin, which gives /speech/pb its meaning.
+  // Scores are errors relative to the rejection threshold, the word's own when there is one.
+  const auto threshold = [&](size_t w) {
+    return recognition_.word_rejection_error.empty() ? recognition_.rejection_error
+                                                     : recognition_.word_rejection_error[w];
+  };
   double best = std::numeric_limits<double>::infinity(), second = best;
   size_t best_word = 0;
   for (size_t w = 0; w < word_pbs_.size(); ++w) {
-    const double error = prediction_error(trajectory, word_pbs_[w]);
-    if (error < best)
-      second = best, best = error, best_word = w;
-    else if (error < second)
-      second = error;
+    const double score = prediction_error(trajectory, word_pbs_[w]) / threshold(w);
+    if (score < best)
+      second = best, best = score, best_word = w;
+    else if (score < second)
+      second = score;
   }
   result.label = labels_[best_word];
   result.pb = infer_pb(rnnpb_, trajectory, word_pbs_[best_word], recognition_.iterations,
@@ -71,8 +81,8 @@ Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) con
   for (size_t w = 0; w < word_pbs_.size(); ++w)
     if (const double d = (word_pbs_[w] - result.pb).norm(); d < nearest)
       nearest = d, result.nearest_pb_label = labels_[w];
-  result.prediction_error = best;
-  result.rejected = best > recognition_.rejection_error;
+  result.prediction_error = best * threshold(best_word);
+  result.rejected = best > 1.0;
   result.confidence = result.rejected ? 0.0 : 1.0 - best / (second + 1e-12);
   return result;
 }
@@ -100,6 +110,7 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(recognition_.rejection_error);
   out.put(recognition_.feedback);
   out.put(static_cast<int32_t>(recognition_.trajectory_units));
+  out.put(recognition_.word_rejection_error);
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -127,6 +138,9 @@ SpeechModel SpeechModel::load(StateReader& in) {
   recognition.rejection_error = in.get<double>();
   recognition.feedback = in.get<double>();
   recognition.trajectory_units = in.get<int32_t>();
+  recognition.word_rejection_error = in.get_vector<double>();
+  if (!recognition.word_rejection_error.empty() && recognition.word_rejection_error.size() != words)
+    throw std::runtime_error("a speech model needs one rejection threshold per word or none");
   if (!(recognition.feedback >= 0 && recognition.feedback <= 1) ||
       recognition.trajectory_units < 1)
     throw std::runtime_error("implausible recognition settings in a speech model");

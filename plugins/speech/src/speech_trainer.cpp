@@ -48,14 +48,26 @@ struct WordSequences {
   size_t total = 0;
 };
 
-// One batch epoch with one PB per word: every word's PB moves with the mean PB gradient of
-// its utterances, then the weights move with the mean weight gradient of all utterances.
+// One epoch with one PB per word: every word's PB moves with the mean PB gradient of its
+// utterances; the weights move with the mean weight gradient of all utterances, once per epoch
+// or, with `update_after_each_word`, after each word (in a new random order every epoch),
+// which takes as many steps per epoch as there are words.
 double train_rnnpb_epoch(nn::Rnnpb& net, const WordSequences& data,
                          std::vector<Eigen::VectorXd>& pb_internal, const TrainingSettings& s,
-                         double feedback) {
+                         double feedback, nn::Rng& rng) {
   std::vector<Eigen::MatrixXd> total;
   double squared = 0, values = 0;
-  for (size_t w = 0; w < data.by_word.size(); ++w) {
+  long gathered = 0;
+  const auto apply = [&] {
+    for (auto& w : total) w /= static_cast<double>(gathered);
+    net.cell().apply(total, s.learning_rate, s.momentum);
+    total.clear();
+    gathered = 0;
+  };
+  std::vector<size_t> order(data.by_word.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (s.update_after_each_word) std::shuffle(order.begin(), order.end(), rng);
+  for (size_t w : order) {
     const Eigen::VectorXd pb = nn::activate(nn::Activation::Sigmoid, pb_internal[w]);
     Eigen::VectorXd pb_gradient = Eigen::VectorXd::Zero(pb.size());
     for (const nn::Sequence& sequence : data.by_word[w]) {
@@ -67,13 +79,14 @@ double train_rnnpb_epoch(nn::Rnnpb& net, const WordSequences& data,
         total = g.weights;
       else
         for (size_t l = 0; l < total.size(); ++l) total[l] += g.weights[l];
+      ++gathered;
     }
     const auto utterances = static_cast<double>(data.by_word[w].size());
     pb_internal[w] -= s.pb_rate / utterances *
                       pb_gradient.cwiseProduct(nn::activation_slope(nn::Activation::Sigmoid, pb));
+    if (s.update_after_each_word) apply();
   }
-  for (auto& w : total) w /= static_cast<double>(data.total);
-  net.cell().apply(total, s.learning_rate, s.momentum);
+  if (!total.empty()) apply();
   return squared / values;
 }
 
@@ -100,6 +113,22 @@ WordSequences group_trajectories(const SpeechModel& untrained,
 double quantile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
   return values[static_cast<size_t>(q * static_cast<double>(values.size() - 1))];
+}
+
+// From each training utterance's error under its own word's PB: one threshold for all words,
+// and, with `per_word_rejection`, one per word from that word's utterances alone.
+void set_rejection_thresholds(SpeechModel& model, const WordSequences& data,
+                              const TrainingSettings& s) {
+  std::vector<double> all, per_word;
+  for (size_t w = 0; w < data.by_word.size(); ++w) {
+    std::vector<double> errors;
+    for (const nn::Sequence& sequence : data.by_word[w])
+      errors.push_back(model.prediction_error(sequence, model.word_pbs()[w]));
+    all.insert(all.end(), errors.begin(), errors.end());
+    per_word.push_back(quantile(errors, s.rejection_quantile) * s.rejection_margin + 1e-9);
+  }
+  model.recognition().rejection_error = quantile(all, s.rejection_quantile) * s.rejection_margin;
+  if (s.per_word_rejection) model.recognition().word_rejection_error = per_word;
 }
 
 }  // namespace
@@ -158,7 +187,7 @@ TrainedSpeech train_speech_model(const std::vector<LabelledPatterns>& utterances
     }
     const double ramp = std::max(1.0, s.feedback_ramp * s.epochs);
     const double feedback = s.feedback * std::min(1.0, epoch / ramp);
-    record.epoch_error.push_back(train_rnnpb_epoch(net, data, pb_internal, s, feedback));
+    record.epoch_error.push_back(train_rnnpb_epoch(net, data, pb_internal, s, feedback, rng));
     progress.update(epoch + 1, "error " + std::to_string(record.epoch_error.back()));
   }
   record.snapshot_epochs.push_back(s.epochs);
@@ -166,11 +195,7 @@ TrainedSpeech train_speech_model(const std::vector<LabelledPatterns>& utterances
   record.rnnpb_seconds = seconds_since(start);
 
   SpeechModel trained(features, model.som(), net, labels, word_pbs(), recognition);
-  std::vector<double> errors;
-  for (const auto& u : utterances)
-    errors.push_back(trained.recognise_patterns(u.patterns).prediction_error);
-  trained.recognition().rejection_error =
-      quantile(errors, s.rejection_quantile) * s.rejection_margin;
+  set_rejection_thresholds(trained, data, s);
   return {std::move(trained), std::move(record)};
 }
 

@@ -32,6 +32,12 @@ int main(int argc, char** argv) {
                  "subtract each utterance's mean spectrum (1) or not (0)");
   app.add_option("--rejection-quantile", settings.training.rejection_quantile,
                  "quantile of the training errors the threshold starts from");
+  app.add_option("--update-after-each-word", settings.training.update_after_each_word,
+                 "move the weights after each word (1) or once per epoch (0)");
+  app.add_option("--per-word-rejection", settings.training.per_word_rejection,
+                 "one rejection threshold per word (1) or one for all (0)");
+  app.add_option("--hidden", settings.training.hidden, "RNNPB hidden units (thesis 10)");
+  app.add_option("--context", settings.training.context, "RNNPB context units (thesis 10)");
   app.add_option("--som-cycles", settings.training.som_cycles, "SOM cycles");
   app.add_option("--bands", settings.features.bands, "spectral bands fed to the SOM");
   app.add_option("--rejection-margin", settings.training.rejection_margin, "threshold factor");

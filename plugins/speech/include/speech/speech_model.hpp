@@ -39,6 +39,9 @@ struct RecognitionSettings {
   // The trajectory's (x, y) is the mean position of the `trajectory_units` units nearest the
   // spectrum, weighted by closeness; 1 is the thesis's most active unit alone.
   int trajectory_units = 1;
+  // When set, one threshold per word (from its own training utterances' errors): the answer is
+  // the word whose PB predicts best relative to its threshold, rejected when above it.
+  std::vector<double> word_rejection_error;
 };
 
 class SpeechModel {

@@ -4,7 +4,7 @@
 //  2. the RNNPB (2 inputs, 2 PB, 10 context, 10 hidden, 2 outputs) by BPTT over the SOM
 //     trajectories for 2,000 epochs. All utterances of one word share that word's PB vector,
 //     which starts at (0.5, 0.5) and self-organises with the weights;
-//  3. the rejection threshold, from how well the learned PBs predict the training utterances.
+//  3. the rejection thresholds, from how well the learned PBs predict the training utterances.
 #ifndef CUBSIM_SPEECH_SPEECH_TRAINER_HPP
 #define CUBSIM_SPEECH_SPEECH_TRAINER_HPP
 
@@ -28,6 +28,8 @@ struct TrainingSettings {
   // over the first `feedback_ramp` of the epochs, then stays.
   double feedback = 0.0, feedback_ramp = 0.5;
   int trajectory_units = 1;  // RecognitionSettings::trajectory_units
+  bool update_after_each_word = false;  // weight steps per word instead of per epoch
+  bool per_word_rejection = false;       // RecognitionSettings::word_rejection_error
   int snapshot_every = 20;  // epochs between two records of the PB vectors
   double rejection_quantile = 0.95, rejection_margin = 1.5;
 };
