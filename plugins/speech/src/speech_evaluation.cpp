@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <cubsim/nn/model_file.hpp>
 #include <cubsim/nn/random.hpp>
 #include <microphone/wav_file.hpp>
@@ -174,10 +175,18 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
                                  const EvaluationSettings& settings, nn::Rng& rng,
                                  const std::filesystem::path& model_out) {
   const CorpusSplit split = split_corpus(corpus, vocabulary, settings);
-  FeatureExtractor extractor(settings.features);
-  const auto trained =
-      train_speech_model(training_patterns(split.training, extractor), vocabulary.labels,
-                         settings.features, settings.training, rng);
+  std::optional<SpeechModel> given;
+  if (!settings.trained_model.empty()) given = nn::load_model<SpeechModel>(settings.trained_model);
+  FeatureExtractor extractor(given ? given->features() : settings.features);
+  auto trained = given ? TrainedSpeech{*given, {}}
+                       : train_speech_model(training_patterns(split.training, extractor),
+                                            vocabulary.labels, settings.features,
+                                            settings.training, rng);
+  if (trained.model.labels() != vocabulary.labels)
+    throw std::runtime_error(settings.trained_model.string() + ": not a model of the '" +
+                             vocabulary.name + "' vocabulary");
+  if (settings.recognition_feedback >= 0)
+    trained.model.recognition().feedback = settings.recognition_feedback;
   if (!model_out.empty()) nn::save_model(model_out, trained.model);
   const int rate = settings.features.sample_rate;
   const Scores known = score(trained.model, extractor, split.test_known, rate, 0, nullptr);
@@ -209,7 +218,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["accuracy_at_snr_db"] = settings.snr_db;
   m["accuracy_in_noise"] = fraction(noisy.correct, noisy.count);
   m["som_feature_performance"] = trained.record.som_feature_performance;
-  m["rnnpb_final_square_error"] = trained.record.epoch_error.back();
+  if (!trained.record.epoch_error.empty())
+    m["rnnpb_final_square_error"] = trained.record.epoch_error.back();
   m["ms_per_second_of_audio"] = 1000 * known.recognition_seconds / known.audio_seconds;
   m["som_training_seconds"] = trained.record.som_seconds;
   m["rnnpb_training_seconds"] = trained.record.rnnpb_seconds;

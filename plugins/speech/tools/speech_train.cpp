@@ -38,6 +38,10 @@ int main(int argc, char** argv) {
                  "one rejection threshold per word (1) or one for all (0)");
   app.add_option("--hidden", settings.training.hidden, "RNNPB hidden units (thesis 10)");
   app.add_option("--context", settings.training.context, "RNNPB context units (thesis 10)");
+  app.add_option("--evaluate", settings.trained_model,
+                 "evaluate this trained model instead of training one");
+  app.add_option("--recognition-feedback", settings.recognition_feedback,
+                 "recognise with this feedback instead of the model's");
   app.add_option("--som-cycles", settings.training.som_cycles, "SOM cycles");
   app.add_option("--bands", settings.features.bands, "spectral bands fed to the SOM");
   app.add_option("--rejection-margin", settings.training.rejection_margin, "threshold factor");

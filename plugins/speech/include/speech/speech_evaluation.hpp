@@ -29,6 +29,9 @@ struct EvaluationSettings {
   FeatureConfig features;
   double snr_db = 10;
   int noise_clips = 20;
+  // Evaluate this model instead of training one (its own features are used).
+  std::filesystem::path trained_model;
+  double recognition_feedback = -1;  // >= 0: recognise with this feedback instead of the model's
 };
 
 struct EvaluationReport {

@@ -23,11 +23,11 @@ struct TrainingSettings {
   double learning_rate = 0.2, momentum = 0.9;
   // A word's PB moves with the mean PB gradient of its utterances (summed over their steps)
   // times this rate: averaging over steps as well would leave the PBs near (0.5, 0.5).
-  double pb_rate = 0.1;
+  double pb_rate = 0.5;
   // The prediction fed back (speech/mixed_feedback.hpp) rises linearly from 0 to `feedback`
   // over the first `feedback_ramp` of the epochs, then stays.
-  double feedback = 0.0, feedback_ramp = 0.5;
-  int trajectory_units = 1;  // RecognitionSettings::trajectory_units
+  double feedback = 0.5, feedback_ramp = 0.5;
+  int trajectory_units = 3;  // RecognitionSettings::trajectory_units
   bool update_after_each_word = false;  // weight steps per word instead of per epoch
   bool per_word_rejection = false;       // RecognitionSettings::word_rejection_error
   int snapshot_every = 20;  // epochs between two records of the PB vectors
