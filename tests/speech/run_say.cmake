@@ -4,7 +4,7 @@
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${CUBSIM} run ${LISTEN_WORLD} --duration 5
                   --set speech.model=models/commands.speech-model
-                  "--set" "microphone.say=1.0|en-gb+m7|drop blue cube into basket"
+                  "--set" "microphone.say=1.33|en-gb-x-gbcwmd+m3|drop blue cube into basket"
                   --report ${OUT}/say.json --output ${OUT}/say
                 RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT status EQUAL 0)

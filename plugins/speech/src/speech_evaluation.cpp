@@ -187,6 +187,11 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
                              vocabulary.name + "' vocabulary");
   if (settings.recognition_feedback >= 0)
     trained.model.recognition().feedback = settings.recognition_feedback;
+  if (settings.rejection_scale != 1.0) {
+    auto& r = trained.model.recognition();
+    r.rejection_error *= settings.rejection_scale;
+    for (double& t : r.word_rejection_error) t *= settings.rejection_scale;
+  }
   if (!model_out.empty()) nn::save_model(model_out, trained.model);
   const int rate = settings.features.sample_rate;
   const Scores known = score(trained.model, extractor, split.test_known, rate, 0, nullptr);

@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
                  "evaluate this trained model instead of training one");
   app.add_option("--recognition-feedback", settings.recognition_feedback,
                  "recognise with this feedback instead of the model's");
+  app.add_option("--rejection-scale", settings.rejection_scale,
+                 "multiply the rejection thresholds by this before testing");
   app.add_option("--som-cycles", settings.training.som_cycles, "SOM cycles");
   app.add_option("--bands", settings.features.bands, "spectral bands fed to the SOM");
   app.add_option("--rejection-margin", settings.training.rejection_margin, "threshold factor");

@@ -32,6 +32,7 @@ struct EvaluationSettings {
   // Evaluate this model instead of training one (its own features are used).
   std::filesystem::path trained_model;
   double recognition_feedback = -1;  // >= 0: recognise with this feedback instead of the model's
+  double rejection_scale = 1.0;      // multiplies the model's rejection thresholds
 };
 
 struct EvaluationReport {
