@@ -10,14 +10,14 @@
 
 namespace {
 
-const std::filesystem::path kModel = std::filesystem::path(CUBSIM_SOURCE_DIR) / "models" /
-                                     "commands.speech-model";
+const std::filesystem::path kModel =
+    std::filesystem::path(CUBSIM_SOURCE_DIR) / "models" / "commands.speech-model";
 
 cubsim::speech::Recognition hear(const cubsim::speech::SpeechModel& model,
                                  cubsim::speech::EspeakSynthesiser& synthesiser,
                                  const std::string& text, const std::string& voice) {
-  auto clip = cubsim::audio::resample(
-      synthesiser.say(text, cubsim::speech::parse_voice(voice)), model.features().sample_rate);
+  auto clip = cubsim::audio::resample(synthesiser.say(text, cubsim::speech::parse_voice(voice)),
+                                      model.features().sample_rate);
   const std::vector<float> quiet(static_cast<size_t>(model.features().sample_rate * 0.3), 0.0f);
   clip.samples.insert(clip.samples.begin(), quiet.begin(), quiet.end());
   clip.samples.insert(clip.samples.end(), quiet.begin(), quiet.end());
@@ -37,8 +37,8 @@ TEST(ShippedCommandsModel, KnowsTheTwentyEightCommands) {
 TEST(ShippedCommandsModel, HearsDropBlueCubeIntoBasketInHeldOutVoices) {
   const auto model = cubsim::nn::load_model<cubsim::speech::SpeechModel>(kModel);
   cubsim::speech::EspeakSynthesiser synthesiser;
-  for (const char* voice : {"en-gb-x-gbcwmd+m3-s150-p45", "en-gb-x-gbcwmd+m1-s160-p50",
-                            "en-gb+m3-s160-p50"}) {
+  for (const char* voice :
+       {"en-gb-x-gbcwmd+m3-s150-p45", "en-gb-x-gbcwmd+m1-s160-p50", "en-gb+m3-s160-p50"}) {
     const auto heard = hear(model, synthesiser, "drop blue cube into basket", voice);
     EXPECT_FALSE(heard.rejected) << voice;
     EXPECT_EQ(heard.label, "drop blue cube into basket") << voice;

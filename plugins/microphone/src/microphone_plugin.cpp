@@ -34,9 +34,8 @@ class MicrophonePlugin : public cubsim::Plugin {
 
   void start() override {
     for (const auto& utterance : schedule_->utterances())
-      host().info("at t = " + std::to_string(utterance.cue.start_time) +
-                  " s: " + utterance.source + " (" +
-                  std::to_string(utterance.clip.seconds()) + " s)");
+      host().info("at t = " + std::to_string(utterance.cue.start_time) + " s: " + utterance.source +
+                  " (" + std::to_string(utterance.clip.seconds()) + " s)");
   }
 
   void step(double sim_time, double /*dt*/) override {
@@ -99,5 +98,6 @@ class MicrophonePlugin : public cubsim::Plugin {
 
 }  // namespace
 
-CUBSIM_PLUGIN(MicrophonePlugin, "microphone", "1.0.0", CUBSIM_KIND_SENSOR,
-              "Scheduled WAV files or spoken text as an 8 kHz stream of 1,024-sample blocks on /audio/in")
+CUBSIM_PLUGIN(
+    MicrophonePlugin, "microphone", "1.0.0", CUBSIM_KIND_SENSOR,
+    "Scheduled WAV files or spoken text as an 8 kHz stream of 1,024-sample blocks on /audio/in")

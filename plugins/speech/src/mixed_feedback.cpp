@@ -34,7 +34,8 @@ nn::RnnpbGradient mixed_feedback_gradient(const nn::Rnnpb& net, const nn::Sequen
     x = (1 - feedback) * sequence.row(t + 1).transpose() + feedback * out.head(n);
   }
   g.pb = Eigen::VectorXd::Zero(pb.size());
-  for (const auto& w : cell.weights()) g.weights.push_back(Eigen::MatrixXd::Zero(w.rows(), w.cols()));
+  for (const auto& w : cell.weights())
+    g.weights.push_back(Eigen::MatrixXd::Zero(w.rows(), w.cols()));
   // From step t + 1 back to step t: dLoss/d(context out) and dLoss/d(prediction fed back).
   Eigen::VectorXd context_grad = Eigen::VectorXd::Zero(m);
   Eigen::VectorXd fed_back_grad = Eigen::VectorXd::Zero(n);
@@ -42,9 +43,9 @@ nn::RnnpbGradient mixed_feedback_gradient(const nn::Rnnpb& net, const nn::Sequen
     const Eigen::VectorXd& out = traces[static_cast<size_t>(t)].output();
     Eigen::VectorXd out_grad(n + m);
     out_grad << out.head(n) - sequence.row(t + 1).transpose() + fed_back_grad, context_grad;
-    const nn::MlpGradients step = cell.backward(
-        traces[static_cast<size_t>(t)],
-        out_grad.cwiseProduct(nn::activation_slope(nn::Activation::Sigmoid, out)));
+    const nn::MlpGradients step =
+        cell.backward(traces[static_cast<size_t>(t)],
+                      out_grad.cwiseProduct(nn::activation_slope(nn::Activation::Sigmoid, out)));
     for (size_t l = 0; l < g.weights.size(); ++l) g.weights[l] += step.weights[l];
     fed_back_grad = feedback * step.input.head(n);
     context_grad = step.input.segment(n, m);

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
-#include <optional>
 #include <cubsim/nn/model_file.hpp>
 #include <cubsim/nn/random.hpp>
+#include <limits>
 #include <microphone/wav_file.hpp>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -178,10 +178,10 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   std::optional<SpeechModel> given;
   if (!settings.trained_model.empty()) given = nn::load_model<SpeechModel>(settings.trained_model);
   FeatureExtractor extractor(given ? given->features() : settings.features);
-  auto trained = given ? TrainedSpeech{*given, {}}
-                       : train_speech_model(training_patterns(split.training, extractor),
-                                            vocabulary.labels, settings.features,
-                                            settings.training, rng);
+  auto trained =
+      given ? TrainedSpeech{*given, {}}
+            : train_speech_model(training_patterns(split.training, extractor), vocabulary.labels,
+                                 settings.features, settings.training, rng);
   if (trained.model.labels() != vocabulary.labels)
     throw std::runtime_error(settings.trained_model.string() + ": not a model of the '" +
                              vocabulary.name + "' vocabulary");
@@ -195,8 +195,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   if (!model_out.empty()) nn::save_model(model_out, trained.model);
   const int rate = settings.features.sample_rate;
   const Scores known = score(trained.model, extractor, split.test_known, rate, 0, nullptr);
-  const Scores trained_voices =
-      score(trained.model, extractor, split.training, rate, 0, nullptr);
+  const Scores trained_voices = score(trained.model, extractor, split.training, rate, 0, nullptr);
   const Scores unknown = score(trained.model, extractor, split.test_unknown, rate, 0, nullptr);
   const Scores noisy =
       score(trained.model, extractor, split.test_known, rate, settings.snr_db, &rng);

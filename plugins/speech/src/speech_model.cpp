@@ -141,8 +141,7 @@ SpeechModel SpeechModel::load(StateReader& in) {
   recognition.word_rejection_error = in.get_vector<double>();
   if (!recognition.word_rejection_error.empty() && recognition.word_rejection_error.size() != words)
     throw std::runtime_error("a speech model needs one rejection threshold per word or none");
-  if (!(recognition.feedback >= 0 && recognition.feedback <= 1) ||
-      recognition.trajectory_units < 1)
+  if (!(recognition.feedback >= 0 && recognition.feedback <= 1) || recognition.trajectory_units < 1)
     throw std::runtime_error("implausible recognition settings in a speech model");
   return {features,          std::move(som), std::move(rnnpb),
           std::move(labels), std::move(pbs), recognition};

@@ -49,8 +49,7 @@ SpokenCue parse_cue(const std::string& cue) {
   }
   spoken.text = trimmed(fields[2]);
   if (spoken.text.empty())
-    throw std::invalid_argument("spoken cue '" + cue + "' has no text to say (form " + kForm +
-                                ")");
+    throw std::invalid_argument("spoken cue '" + cue + "' has no text to say (form " + kForm + ")");
   return spoken;
 }
 

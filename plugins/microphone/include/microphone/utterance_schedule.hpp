@@ -23,8 +23,8 @@ struct UtteranceCue {
 UtteranceCue parse_utterance_cue(const std::string& text, const std::filesystem::path& folder);
 
 struct ScheduledUtterance {
-  UtteranceCue cue;  // for a clip made at run time, `file` is empty
-  Clip clip;         // at the schedule's sample rate
+  UtteranceCue cue;    // for a clip made at run time, `file` is empty
+  Clip clip;           // at the schedule's sample rate
   std::string source;  // the file, or what made the clip (e.g. the text spoken)
 };
 

@@ -30,7 +30,7 @@ struct Recognition {
 };
 
 struct RecognitionSettings {
-  int iterations = 30;   // PB inference steps, from the best-predicting word's PB
+  int iterations = 30;  // PB inference steps, from the best-predicting word's PB
   double pb_rate = 2.0;
   double rejection_error = 1.0;
   // How much of its own prediction the RNNPB is fed back (speech/mixed_feedback.hpp), as in

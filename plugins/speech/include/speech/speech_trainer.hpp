@@ -27,10 +27,10 @@ struct TrainingSettings {
   // The prediction fed back (speech/mixed_feedback.hpp) rises linearly from 0 to `feedback`
   // over the first `feedback_ramp` of the epochs, then stays.
   double feedback = 0.5, feedback_ramp = 0.5;
-  int trajectory_units = 3;  // RecognitionSettings::trajectory_units
+  int trajectory_units = 3;             // RecognitionSettings::trajectory_units
   bool update_after_each_word = false;  // weight steps per word instead of per epoch
-  bool per_word_rejection = false;       // RecognitionSettings::word_rejection_error
-  int snapshot_every = 20;  // epochs between two records of the PB vectors
+  bool per_word_rejection = false;      // RecognitionSettings::word_rejection_error
+  int snapshot_every = 20;              // epochs between two records of the PB vectors
   double rejection_quantile = 0.95, rejection_margin = 1.5;
 };
 
