@@ -164,6 +164,16 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
           fraction(mean_correct, static_cast<long>(heard.size()))};
 }
 
+// The smallest distance between two words' learned PBs: how far apart /speech/pb puts them.
+double smallest_pb_separation(const SpeechModel& model) {
+  double smallest = std::numeric_limits<double>::infinity();
+  const auto& pbs = model.word_pbs();
+  for (size_t a = 0; a < pbs.size(); ++a)
+    for (size_t b = a + 1; b < pbs.size(); ++b)
+      smallest = std::min(smallest, (pbs[a] - pbs[b]).norm());
+  return smallest;
+}
+
 }  // namespace
 
 bool VoiceSplit::held_out(const std::string& voice) const {
@@ -228,6 +238,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["som_training_seconds"] = trained.record.som_seconds;
   m["rnnpb_training_seconds"] = trained.record.rnnpb_seconds;
   m["rejection_error"] = trained.model.recognition().rejection_error;
+  m["smallest_pb_separation"] = smallest_pb_separation(trained.model);
   return report;
 }
 
