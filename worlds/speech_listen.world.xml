@@ -3,7 +3,11 @@
      /speech/pb and /speech/word.
        cubsim run worlds/speech_listen.world.xml --duration 4
            --set speech.model=words.speech-model
-           --set microphone.utterances="1.0:corpus/words/ball__en-029+f1-s150-p50.wav" -->
+           --set microphone.utterances="1.0:corpus/words/ball__en-029+f1-s150-p50.wav"
+     or, with no audio file, the shipped commands model and a spoken command:
+       cubsim run worlds/speech_listen.world.xml --duration 5
+           --set speech.model=models/commands.speech-model
+           --set "microphone.say=1.0|en-gb+m3|drop blue cube into basket" -->
 <world name="speech_listen" seed="1" gravity="0 0 -9.81" ground="true">
   <physics plugin="physics_ode" step="0.01"/>
   <plugins>
