@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cubsim/nn/model_file.hpp>
 #include <cubsim/nn/random.hpp>
+#include <limits>
 #include <microphone/wav_file.hpp>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -115,6 +117,63 @@ long noise_rejections(const SpeechModel& model, FeatureExtractor& extractor, int
   return rejected;
 }
 
+struct TrajectoryBounds {
+  double nearest_trajectory = 0, nearest_word_mean = 0;
+};
+
+// How much of the word the SOM trajectories carry at all, whatever the RNNPB makes of them:
+// the share of held-out utterances whose nearest training trajectory (Euclidean, all 20
+// steps) is of the same word, and whose nearest word-mean trajectory is (what one prototype
+// per word, as one PB per word, can reach without a learned metric).
+TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& extractor,
+                                   const std::vector<Utterance>& training,
+                                   const std::vector<Utterance>& test) {
+  const auto trajectories = [&](const std::vector<Utterance>& utterances) {
+    std::vector<nn::Sequence> out;
+    for (const Utterance& u : utterances) {
+      const auto patterns = extractor.temporal_patterns(u.samples);
+      out.push_back(patterns ? model.som_trajectory(*patterns) : nn::Sequence());
+    }
+    return out;
+  };
+  const std::vector<nn::Sequence> known = trajectories(training), heard = trajectories(test);
+  std::map<std::string, std::pair<nn::Sequence, int>> means;
+  for (size_t k = 0; k < known.size(); ++k) {
+    auto& [sum, count] = means[training[k].entry.label];
+    sum = count ? Eigen::MatrixXd(sum + known[k]) : known[k];
+    ++count;
+  }
+  long correct = 0, mean_correct = 0;
+  for (size_t t = 0; t < heard.size(); ++t) {
+    double nearest = std::numeric_limits<double>::infinity();
+    const std::string* label = nullptr;
+    for (size_t k = 0; k < known.size(); ++k)
+      if (heard[t].size() == known[k].size())
+        if (const double d = (heard[t] - known[k]).squaredNorm(); d < nearest)
+          nearest = d, label = &training[k].entry.label;
+    correct += label && *label == test[t].entry.label;
+    nearest = std::numeric_limits<double>::infinity();
+    label = nullptr;
+    for (const auto& [word, mean] : means)
+      if (heard[t].size() == mean.first.size())
+        if (const double d = (heard[t] - mean.first / mean.second).squaredNorm(); d < nearest)
+          nearest = d, label = &word;
+    mean_correct += label && *label == test[t].entry.label;
+  }
+  return {fraction(correct, static_cast<long>(heard.size())),
+          fraction(mean_correct, static_cast<long>(heard.size()))};
+}
+
+// The smallest distance between two words' learned PBs: how far apart /speech/pb puts them.
+double smallest_pb_separation(const SpeechModel& model) {
+  double smallest = std::numeric_limits<double>::infinity();
+  const auto& pbs = model.word_pbs();
+  for (size_t a = 0; a < pbs.size(); ++a)
+    for (size_t b = a + 1; b < pbs.size(); ++b)
+      smallest = std::min(smallest, (pbs[a] - pbs[b]).norm());
+  return smallest;
+}
+
 }  // namespace
 
 bool VoiceSplit::held_out(const std::string& voice) const {
@@ -126,13 +185,27 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
                                  const EvaluationSettings& settings, nn::Rng& rng,
                                  const std::filesystem::path& model_out) {
   const CorpusSplit split = split_corpus(corpus, vocabulary, settings);
-  FeatureExtractor extractor(settings.features);
-  const auto trained =
-      train_speech_model(training_patterns(split.training, extractor), vocabulary.labels,
-                         settings.features, settings.training, rng);
+  std::optional<SpeechModel> given;
+  if (!settings.trained_model.empty()) given = nn::load_model<SpeechModel>(settings.trained_model);
+  FeatureExtractor extractor(given ? given->features() : settings.features);
+  auto trained =
+      given ? TrainedSpeech{*given, {}}
+            : train_speech_model(training_patterns(split.training, extractor), vocabulary.labels,
+                                 settings.features, settings.training, rng);
+  if (trained.model.labels() != vocabulary.labels)
+    throw std::runtime_error(settings.trained_model.string() + ": not a model of the '" +
+                             vocabulary.name + "' vocabulary");
+  if (settings.recognition_feedback >= 0)
+    trained.model.recognition().feedback = settings.recognition_feedback;
+  if (settings.rejection_scale != 1.0) {
+    auto& r = trained.model.recognition();
+    r.rejection_error *= settings.rejection_scale;
+    for (double& t : r.word_rejection_error) t *= settings.rejection_scale;
+  }
   if (!model_out.empty()) nn::save_model(model_out, trained.model);
   const int rate = settings.features.sample_rate;
   const Scores known = score(trained.model, extractor, split.test_known, rate, 0, nullptr);
+  const Scores trained_voices = score(trained.model, extractor, split.training, rate, 0, nullptr);
   const Scores unknown = score(trained.model, extractor, split.test_unknown, rate, 0, nullptr);
   const Scores noisy =
       score(trained.model, extractor, split.test_known, rate, settings.snr_db, &rng);
@@ -146,6 +219,11 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["training_voices"] = static_cast<double>(split.training_voices.size());
   m["test_voices"] = static_cast<double>(split.test_voices.size());
   m["accuracy"] = fraction(known.correct, known.count);
+  m["accuracy_training_voices"] = fraction(trained_voices.correct, trained_voices.count);
+  const TrajectoryBounds bounds =
+      trajectory_bounds(trained.model, extractor, split.training, split.test_known);
+  m["accuracy_nearest_training_trajectory"] = bounds.nearest_trajectory;
+  m["accuracy_nearest_word_mean_trajectory"] = bounds.nearest_word_mean;
   m["accuracy_without_rejection"] = fraction(known.nearest_correct, known.count);
   m["accuracy_nearest_inferred_pb"] = fraction(known.nearest_pb_correct, known.count);
   m["rejected_known_fraction"] = fraction(known.rejected, known.count);
@@ -154,11 +232,13 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["accuracy_at_snr_db"] = settings.snr_db;
   m["accuracy_in_noise"] = fraction(noisy.correct, noisy.count);
   m["som_feature_performance"] = trained.record.som_feature_performance;
-  m["rnnpb_final_square_error"] = trained.record.epoch_error.back();
+  if (!trained.record.epoch_error.empty())
+    m["rnnpb_final_square_error"] = trained.record.epoch_error.back();
   m["ms_per_second_of_audio"] = 1000 * known.recognition_seconds / known.audio_seconds;
   m["som_training_seconds"] = trained.record.som_seconds;
   m["rnnpb_training_seconds"] = trained.record.rnnpb_seconds;
   m["rejection_error"] = trained.model.recognition().rejection_error;
+  m["smallest_pb_separation"] = smallest_pb_separation(trained.model);
   return report;
 }
 
