@@ -92,29 +92,70 @@ TEST(ModellingFields, PlottedLengthIsTheThesisVectorLength) {
   EXPECT_NEAR(nmft::row_lengths(values, {0, 1})[0], std::sqrt((0.09 + 0.16) / 2), 1e-15);
 }
 
-// Re-seeding moves a surplus field (one of two coinciding ones) onto the object no field
-// explains, and only when that object is far from every field in units of the fuzziness.
-TEST(ModellingFields, ReseedingMovesASurplusFieldOntoTheWorstExplainedObject) {
+namespace {
+ModellingFields settled_fields(const std::vector<double>& objects,
+                               const std::vector<double>& fields) {
   std::mt19937_64 rng(5);
-  Eigen::MatrixXd objects(3, 1);
-  objects << 0.2, 0.5, 0.8;
-  ModellingFields nmf(objects, 3, rng, {}, 2e-5);
+  Eigen::MatrixXd o = Eigen::Map<const Eigen::VectorXd>(objects.data(), objects.size());
+  ModellingFields nmf(o, static_cast<int>(fields.size()), rng, {}, 2e-5);
   nmf.add_feature(0);
-  // Two identical fields stay identical under the dynamics: they can only hold one object.
-  nmf.set_field(0, Eigen::VectorXd::Constant(1, 0.2));
-  nmf.set_field(1, Eigen::VectorXd::Constant(1, 0.5));
-  nmf.set_field(2, Eigen::VectorXd::Constant(1, 0.5));
-  // At the start the fuzziness is ~1: every object is within reach of a field.
-  EXPECT_EQ(nmf.reseed(), 0);
+  for (size_t k = 0; k < fields.size(); ++k)
+    nmf.set_field(static_cast<int>(k), Eigen::VectorXd::Constant(1, fields[k]));
   nmf.run(20000);  // re-seeding is off while running; s is now ~0.03
+  return nmf;
+}
+
+std::vector<double> sorted_fields(const ModellingFields& nmf) {
+  std::vector<double> v(nmf.fields().col(0).begin(), nmf.fields().col(0).end());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+}  // namespace
+
+// Two identical fields stay identical under the dynamics; when the model they form holds two
+// distinct objects, re-seeding puts the lighter one onto the object the model explains worst.
+TEST(ModellingFields, ReseedingSeparatesCoincidingFieldsOntoTheDistinctObjectsTheyHold) {
+  ModellingFields nmf = settled_fields({0.2, 0.5, 0.8}, {0.2, 0.5, 0.5});
   ASSERT_NEAR(nmf.fields()(1, 0), nmf.fields()(2, 0), 1e-12);
   EXPECT_EQ(nmf.reseed(), 1);
   nmf.run(2000);
-  Eigen::VectorXd sorted = nmf.fields().col(0);
-  std::sort(sorted.begin(), sorted.end());
-  EXPECT_NEAR(sorted[0], 0.2, 1e-2);
-  EXPECT_NEAR(sorted[1], 0.5, 1e-2);
-  EXPECT_NEAR(sorted[2], 0.8, 1e-2);
+  const std::vector<double> fields = sorted_fields(nmf);
+  EXPECT_NEAR(fields[0], 0.2, 1e-2);
+  EXPECT_NEAR(fields[1], 0.5, 1e-2);
+  EXPECT_NEAR(fields[2], 0.8, 1e-2);
   EXPECT_EQ(nmf.reseed(), 0);  // every object is explained now
   EXPECT_EQ(nmf.reseeds(), 1);
+}
+
+// Thesis Figure 12: two fields on the two identical 0.5 objects are one model, and stay so.
+TEST(ModellingFields, ReseedingLeavesTwoFieldsOnTwoIdenticalObjects) {
+  ModellingFields nmf = settled_fields({0.2, 0.5, 0.5}, {0.2, 0.5, 0.5});
+  EXPECT_EQ(nmf.reseed(), 0);
+}
+
+// Three fields on two objects have one too many; a field between 0.1 and 0.2 holds two objects
+// and has one too few. Re-seeding moves the surplus field over, before the fuzziness alone
+// would show that 0.1 or 0.2 is out of reach.
+TEST(ModellingFields, ReseedingMovesAFieldFromAModelWithTooManyToOneWithTooFew) {
+  ModellingFields nmf = settled_fields({0.1, 0.2, 0.5, 0.5}, {0.15, 0.5, 0.5, 0.5});
+  EXPECT_EQ(nmf.reseed(), 1);
+  nmf.run(2000);
+  const std::vector<double> fields = sorted_fields(nmf);
+  EXPECT_NEAR(fields[0], 0.1, 1e-2);
+  EXPECT_NEAR(fields[1], 0.2, 1e-2);
+  EXPECT_NEAR(fields[2], 0.5, 1e-2);
+  EXPECT_NEAR(fields[3], 0.5, 1e-2);
+  EXPECT_EQ(nmf.reseed(), 0);
+}
+
+// While the fuzziness is large every field shares every object with the others: no model holds
+// an object (more than half its association), so nothing moves.
+TEST(ModellingFields, ReseedingWaitsWhileTheFuzzinessIsLarge) {
+  std::mt19937_64 rng(5);
+  Eigen::MatrixXd objects(5, 1);
+  objects << 0.1, 0.2, 0.3, 0.5, 0.5;
+  ModellingFields nmf(objects, 5, rng, {}, 2e-5);
+  nmf.add_feature(0);
+  for (int k = 0; k < 5; ++k) nmf.set_field(k, Eigen::VectorXd::Constant(1, 0.15 + 0.1 * k));
+  EXPECT_EQ(nmf.reseed(), 0);
 }

@@ -94,51 +94,128 @@ void ModellingFields::step() {
   if (reseeding_.enabled && reseeding_.every > 0 && steps_ % reseeding_.every == 0) reseed();
 }
 
+std::vector<int> ModellingFields::models() const {
+  // Single-linkage groups, as simulations.cpp counts models: a field joins the group of any
+  // field closer than the tolerance (RMS over the active features).
+  const double d = static_cast<double>(active_.size());
+  std::vector<int> group(static_cast<size_t>(fields_.rows()));
+  for (size_t k = 0; k < group.size(); ++k) group[k] = static_cast<int>(k);
+  auto root = [&](int k) {
+    while (group[k] != k) k = group[k] = group[group[k]];
+    return k;
+  };
+  for (Eigen::Index a = 0; a < fields_.rows(); ++a)
+    for (Eigen::Index b = a + 1; b < fields_.rows(); ++b) {
+      double sum = 0;
+      for (int e : active_) sum += std::pow(fields_(a, e) - fields_(b, e), 2);
+      if (std::sqrt(sum / d) < reseeding_.duplicate_tolerance)
+        group[root(static_cast<int>(a))] = root(static_cast<int>(b));
+    }
+  for (size_t k = 0; k < group.size(); ++k) group[k] = root(static_cast<int>(k));
+  return group;
+}
+
 int ModellingFields::reseed() {
   if (active_.empty()) return 0;
   const Eigen::Index fields = fields_.rows();
   const Eigen::Index objects = objects_.rows();
   const double d = static_cast<double>(active_.size());
-  const Eigen::VectorXd variance = active_variances();
-  // Distance between a field and an object in units of the fuzziness (the exponent of their
-  // similarity is minus half its square).
-  auto scaled = [&](Eigen::Index k, Eigen::Index i) {
+  auto distance = [&](Eigen::Index k, Eigen::Index i) {  // RMS, as models are told apart
     double sum = 0;
-    for (size_t c = 0; c < active_.size(); ++c) {
-      const double diff = fields_(k, active_[c]) - objects_(i, active_[c]);
-      sum += diff * diff / variance[c];
-    }
-    return std::sqrt(sum);
-  };
-  auto rms = [&](Eigen::Index a, Eigen::Index b) {
-    double sum = 0;
-    for (int e : active_) sum += std::pow(fields_(a, e) - fields_(b, e), 2);
+    for (int e : active_) sum += std::pow(fields_(k, e) - objects_(i, e), 2);
     return std::sqrt(sum / d);
   };
+  const Eigen::VectorXd variance = active_variances();
+  auto scaled = [&](Eigen::Index k, Eigen::Index i) {  // in units of the fuzziness
+    double sum = 0;
+    for (size_t c = 0; c < active_.size(); ++c)
+      sum += std::pow(fields_(k, active_[c]) - objects_(i, active_[c]), 2) / variance[c];
+    return std::sqrt(sum);
+  };
 
-  const Eigen::VectorXd weight = associations().rowwise().sum();
-  // Surplus fields: idle ones, and all but the heaviest of each group of coinciding fields.
-  std::vector<bool> surplus(static_cast<size_t>(fields), false);
-  for (Eigen::Index k = 0; k < fields; ++k) surplus[k] = weight[k] < reseeding_.idle_weight;
-  for (Eigen::Index a = 0; a < fields; ++a)
-    for (Eigen::Index b = a + 1; b < fields; ++b) {
-      if (surplus[a] || surplus[b] || rms(a, b) >= reseeding_.duplicate_tolerance) continue;
-      surplus[weight[a] < weight[b] ? a : b] = true;
-    }
+  const Eigen::MatrixXd f = associations();
+  const Eigen::VectorXd weight = f.rowwise().sum();
+  const std::vector<int> model = models();
 
-  // How well each object is explained by the fields that stay.
-  Eigen::VectorXd worst = Eigen::VectorXd::Constant(objects, INFINITY);
+  // A model should have one field per object it holds (its mass, the sum of f over its fields,
+  // rounded), and at least one.
+  std::vector<double> mass(static_cast<size_t>(fields), 0.0);
+  for (Eigen::Index k = 0; k < fields; ++k) mass[model[k]] += weight[k];
+  std::vector<long> wanted(static_cast<size_t>(fields), 0);
   for (Eigen::Index k = 0; k < fields; ++k)
-    if (!surplus[k])
-      for (Eigen::Index i = 0; i < objects; ++i) worst[i] = std::min(worst[i], scaled(k, i));
+    if (model[k] == k) wanted[k] = std::max(1L, std::lround(mass[k]));
+
+  // The objects a model holds: those whose association summed over its fields exceeds 1/2.
+  // While the fuzziness is large no model holds anything, and nothing moves.
+  std::vector<int> holder(static_cast<size_t>(objects), -1);
+  for (Eigen::Index i = 0; i < objects; ++i) {
+    std::vector<double> held(static_cast<size_t>(fields), 0.0);
+    for (Eigen::Index k = 0; k < fields; ++k) held[model[k]] += f(k, i);
+    const auto best = std::max_element(held.begin(), held.end());
+    if (*best > 0.5) holder[i] = static_cast<int>(best - held.begin());
+  }
+
+  // The heaviest field of each model stays where it is. The model's other fields, up to the
+  // number it wants, are its spares; the rest, and the fields that hold nothing, are surplus.
+  std::vector<Eigen::Index> by_weight(static_cast<size_t>(fields));
+  for (Eigen::Index k = 0; k < fields; ++k) by_weight[k] = k;
+  std::stable_sort(by_weight.begin(), by_weight.end(),
+                   [&](Eigen::Index a, Eigen::Index b) { return weight[a] > weight[b]; });
+  std::vector<long> placed(static_cast<size_t>(fields), 0);
+  std::vector<Eigen::Index> spares, surplus;
+  Eigen::VectorXd worst = Eigen::VectorXd::Constant(objects, INFINITY);
+  Eigen::VectorXd worst_scaled = worst;
+  auto explain = [&](Eigen::Index k) {
+    for (Eigen::Index i = 0; i < objects; ++i) {
+      worst[i] = std::min(worst[i], distance(k, i));
+      worst_scaled[i] = std::min(worst_scaled[i], scaled(k, i));
+    }
+  };
+  for (Eigen::Index k : by_weight) {
+    const int g = model[k];
+    if (weight[k] < reseeding_.idle_weight || placed[g] >= wanted[g]) {
+      surplus.push_back(k);
+    } else if (placed[g]++ == 0) {
+      explain(k);
+    } else {
+      spares.push_back(k);
+    }
+  }
 
   int moved = 0;
-  for (Eigen::Index k = 0; k < fields; ++k) {
-    if (!surplus[k]) continue;
-    Eigen::Index i = 0;
-    if (worst.maxCoeff(&i) <= reseeding_.threshold) break;
-    for (int e : active_) fields_(k, e) = objects_(i, e);
-    for (Eigen::Index j = 0; j < objects; ++j) worst[j] = std::min(worst[j], scaled(k, j));
+  // Places field k on the object of model g explained worst; `only_if_poor`: only when no field
+  // represents that object yet (it is farther than the model tolerance from every placed one).
+  auto place = [&](Eigen::Index k, int g, bool only_if_poor) {
+    Eigen::Index object = -1;
+    for (Eigen::Index i = 0; i < objects; ++i)
+      if (holder[i] == g && (object < 0 || worst[i] > worst[object])) object = i;
+    const bool move = object >= 0 && (!only_if_poor || worst[object] >= reseeding_.duplicate_tolerance);
+    if (move) {
+      for (int e : active_) fields_(k, e) = objects_(object, e);
+      ++moved;
+    }
+    explain(k);
+    return move;
+  };
+  // Spares separate a model's fields onto its distinct objects; they stay when those objects
+  // are all represented already (two identical objects share one model).
+  for (Eigen::Index k : spares) place(k, model[k], true);
+  // Surplus fields, lightest first, go to the models with fewer fields than objects, and
+  // otherwise onto the object explained worst if it is out of reach of every field.
+  for (auto it = surplus.rbegin(); it != surplus.rend(); ++it) {
+    int needy = -1;
+    for (Eigen::Index g = 0; g < fields; ++g)
+      if (placed[g] < wanted[g] &&
+          (needy < 0 || wanted[g] - placed[g] > wanted[needy] - placed[needy]))
+        needy = static_cast<int>(g);
+    if (needy >= 0 && place(*it, needy, false)) {
+      ++placed[needy];
+      continue;
+    }
+    Eigen::Index object = 0;
+    if (worst_scaled.maxCoeff(&object) <= reseeding_.threshold) continue;
+    for (int e : active_) fields_(*it, e) = objects_(object, e);
+    explain(*it);
     ++moved;
   }
   reseeds_ += moved;

@@ -59,8 +59,10 @@ class ModellingFields {
   void step();
   void run(long steps);
   void set_reseeding(const Reseeding& reseeding) { reseeding_ = reseeding; }
-  // Checks once for surplus fields and poorly explained objects now; returns the moves made.
+  // Checks once for surplus fields and models short of fields now; returns the moves made.
   int reseed();
+  // Per field, the model it belongs to: the lowest-numbered... (see .cpp)
+  std::vector<int> models() const;
   long reseeds() const { return reseeds_; }
 
   // Places field k (every feature) by hand, e.g. to start from known fields.
