@@ -15,6 +15,15 @@ if(TARGET cubsim AND TARGET nmft)
              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/world_run
              -P ${CMAKE_CURRENT_SOURCE_DIR}/run_world.cmake)
   set_tests_properties(nmft.world_run_reports_simulation_2 PROPERTIES LABELS "nmft;integration")
+
+  add_test(NAME nmft.batch_simulation_1_finds_four_then_five_models
+           COMMAND ${CMAKE_COMMAND}
+             -DCUBSIM=$<TARGET_FILE:cubsim>
+             -DWORLD=${CMAKE_SOURCE_DIR}/worlds/nmft.world.xml
+             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/batch_simulation_1
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_batch_simulation_1.cmake)
+  set_tests_properties(nmft.batch_simulation_1_finds_four_then_five_models
+                       PROPERTIES LABELS "nmft;integration" TIMEOUT 120)
 endif()
 
 if(TARGET cubsim AND TARGET nmft_imitation AND TARGET physics_ode)

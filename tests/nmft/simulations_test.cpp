@@ -37,10 +37,10 @@ TEST(Simulations, ModelsAreCountedByDistinctFields) {
   EXPECT_EQ(count_models(fields, {1}, 0.05), 2);
 }
 
-// Thesis Figures 12 and 13: red alone gives 4 models (the two 0.5 objects share one);
-// adding green at step 12,500 separates them into 5. The thesis's dynamics alone reach this in
-// 18 of these 20 seeds (the misses put three fields on the two 0.5 objects and one between 0.2
-// and 0.3); with re-seeding of surplus fields, in every one (the issue asks for 19 of 20).
+// Thesis Figures 12 and 13 with the thesis's dynamics alone: after 25,000 steps red alone gives
+// 4 models (the two 0.5 objects share one) and red + green 5 in 18 of these 20 seeds (the
+// misses put three fields on the two 0.5 objects and one between 0.2 and 0.3). When green joins
+// at step 12,500, though, they have 4 models in only 7 of them: see the test below.
 TEST(Simulations, OneFindsFourThenFiveModelsInMostSeedsWithTheThesisDynamics) {
   int four = 0, five = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
@@ -53,15 +53,21 @@ TEST(Simulations, OneFindsFourThenFiveModelsInMostSeedsWithTheThesisDynamics) {
   EXPECT_GE(five, 17);
 }
 
+// The goal as the thesis shows it: 4 models when green joins at step 12,500 (Figure 13's
+// "4 fields initially found"), 4 at the end of the red-only run (Figure 12) and 5 after green.
+// The fuzziness at step 12,500 (0.053) is only just below the spacing of 0.1, 0.2, 0.3, so
+// without re-seeding the fields have separated them in 7 of seeds 1-20 and 8 of 21-40.
 TEST(Simulations, OneFindsFourThenFiveModelsInNineteenOfTwentySeedsWithReseeding) {
-  int four = 0, five = 0;
-  for (uint64_t seed = 1; seed <= 20; ++seed) {
-    const SimulationResult r = run(1, seed, true);
-    four += r.metrics.at("baseline_models_found") == 4;
-    five += r.metrics.at("models_found") == 5 && r.metrics.at("matched_fraction") == 1.0;
+  for (uint64_t first : {1, 21}) {
+    int good = 0;
+    for (uint64_t seed = first; seed < first + 20; ++seed) {
+      const SimulationResult r = run(1, seed, true);
+      good += r.metrics.at("models_before_green") == 4 &&
+              r.metrics.at("baseline_models_found") == 4 && r.metrics.at("models_found") == 5 &&
+              r.metrics.at("matched_fraction") == 1.0;
+    }
+    EXPECT_GE(good, 19) << "seeds " << first << "-" << first + 19;
   }
-  EXPECT_GE(four, 19);
-  EXPECT_GE(five, 19);
 }
 
 // Simulation 4: 112 actions, 112 fields. The thesis reports 96 % matched; the issue asks for

@@ -189,7 +189,8 @@ int ModellingFields::reseed() {
     Eigen::Index object = -1;
     for (Eigen::Index i = 0; i < objects; ++i)
       if (holder[i] == g && (object < 0 || worst[i] > worst[object])) object = i;
-    const bool move = object >= 0 && (!only_if_poor || worst[object] >= reseeding_.duplicate_tolerance);
+    const bool move =
+        object >= 0 && (!only_if_poor || worst[object] >= reseeding_.duplicate_tolerance);
     if (move) {
       for (int e : active_) fields_(k, e) = objects_(object, e);
       ++moved;

@@ -13,14 +13,18 @@
 // Euler step is not once s^2 reaches sigma_b^2 = 9e-4.
 //
 // Re-seeding (an addition to the thesis, off unless asked for): the equations never move a
-// field away from objects it shares with another field, so when two fields have settled on
-// one model while some object is far from every field, the surplus field stays where it is.
-// With re-seeding on, every `every` steps each surplus field (one of several within
-// `duplicate_tolerance` of each other, or one that no object is associated with) is moved onto
-// the object explained worst, provided that object lies more than `threshold` fuzziness units
-// (sqrt(sum_e (S_ke - O_ie)^2 / s_ke^2) over the active features) from its nearest field. At large
-// fuzziness every object is explained and nothing moves; the thesis's dynamics are otherwise
-// untouched.
+// field away from objects it shares with another field, and two identical fields stay identical
+// for ever. With re-seeding on, every `every` steps the fields are grouped into models (closer
+// than `duplicate_tolerance`, as models are counted) and each model is given as many fields as
+// the objects it holds (its mass, sum_i f(k|i) over its fields, rounded; at least one):
+//   - a model's fields beyond its heaviest separate onto the objects it holds that no field
+//     represents yet (farther than the tolerance), so two fields on two identical objects stay;
+//   - fields beyond the number a model wants, and fields that hold nothing, go to the models
+//     short of fields, onto the object such a model explains worst; failing that, onto the object
+//     explained worst if it lies more than `threshold` fuzziness units
+//     (sqrt(sum_e (S_ke - O_ie)^2 / s_ke^2) over the active features) from every field.
+// A model holds an object when their association summed over the model's fields exceeds 1/2,
+// so while the fuzziness is large nothing is held and nothing moves.
 #ifndef NMFT_MODELLING_FIELDS_HPP
 #define NMFT_MODELLING_FIELDS_HPP
 
@@ -40,8 +44,8 @@ struct FuzzinessSchedule {
 
 struct Reseeding {
   bool enabled = false;
-  long every = 100;                   // steps between checks
-  double threshold = 1.5;             // poorly explained: nearest field this many s_ke away
+  long every = 100;        // steps between checks
+  double threshold = 1.5;  // out of reach: nearest field this many s_ke away (last resort)
   double duplicate_tolerance = 0.05;  // fields closer than this (RMS) hold one model
   double idle_weight = 1e-3;          // a field with sum_i f(k|i) below this holds nothing
 };
@@ -61,7 +65,8 @@ class ModellingFields {
   void set_reseeding(const Reseeding& reseeding) { reseeding_ = reseeding; }
   // Checks once for surplus fields and models short of fields now; returns the moves made.
   int reseed();
-  // Per field, the model it belongs to: the lowest-numbered... (see .cpp)
+  // Per field, the model it belongs to (a representative field's index): single-linkage groups
+  // of fields closer than the duplicate tolerance, RMS over the active features.
   std::vector<int> models() const;
   long reseeds() const { return reseeds_; }
 

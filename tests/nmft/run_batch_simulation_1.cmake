@@ -1,0 +1,31 @@
+# Runs simulation 1 of the NMFT world in 20 batch episodes (world seeds 1–20) and requires the
+# thesis's outcome, 4 models before green joins at step 12,500 and 5 after, in 19 of them.
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+execute_process(COMMAND ${CUBSIM} batch ${WORLD} --episodes 20 --jobs 2 --set nmft.simulation=1
+                        --out ${OUT}/results.jsonl
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "cubsim batch failed (${status}):\n${out}\n${err}")
+endif()
+file(STRINGS ${OUT}/results.jsonl episodes)
+set(good 0)
+set(total 0)
+foreach(line IN LISTS episodes)
+  math(EXPR total "${total} + 1")
+  string(JSON state GET "${line}" status)
+  if(NOT state STREQUAL "ok")
+    continue()
+  endif()
+  string(JSON before GET "${line}" metrics nmft models_before_green)
+  string(JSON after GET "${line}" metrics nmft models_found)
+  string(JSON matched GET "${line}" metrics nmft matched_fraction)
+  if(before EQUAL 4 AND after EQUAL 5 AND matched EQUAL 1)
+    math(EXPR good "${good} + 1")
+  endif()
+endforeach()
+message(STATUS "simulation 1: 4 then 5 models in ${good} of ${total} episodes")
+if(NOT total EQUAL 20 OR good LESS 19)
+  message(FATAL_ERROR "simulation 1 gave 4 then 5 models in ${good} of ${total} episodes; "
+                      "the goal is 19 of 20")
+endif()
