@@ -184,13 +184,16 @@ int ModellingFields::reseed() {
 
   int moved = 0;
   // Places field k on the object of model g explained worst; `only_if_poor`: only when no field
-  // represents that object yet (it is farther than the model tolerance from every placed one).
+  // represents that object yet: it is farther than the model tolerance from every placed field,
+  // and out of its reach (more than `reach` fuzziness units), which it is not while the fields
+  // are still fuzzy and have not committed to objects.
   auto place = [&](Eigen::Index k, int g, bool only_if_poor) {
     Eigen::Index object = -1;
     for (Eigen::Index i = 0; i < objects; ++i)
       if (holder[i] == g && (object < 0 || worst[i] > worst[object])) object = i;
     const bool move =
-        object >= 0 && (!only_if_poor || worst[object] >= reseeding_.duplicate_tolerance);
+        object >= 0 && (!only_if_poor || (worst[object] >= reseeding_.duplicate_tolerance &&
+                                          worst_scaled[object] > reseeding_.reach));
     if (move) {
       for (int e : active_) fields_(k, e) = objects_(object, e);
       ++moved;

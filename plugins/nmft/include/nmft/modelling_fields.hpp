@@ -18,7 +18,8 @@
 // than `duplicate_tolerance`, as models are counted) and each model is given as many fields as
 // the objects it holds (its mass, sum_i f(k|i) over its fields, rounded; at least one):
 //   - a model's fields beyond its heaviest separate onto the objects it holds that no field
-//     represents yet (farther than the tolerance), so two fields on two identical objects stay;
+//     represents yet (farther than the tolerance, and than `reach` fuzziness units), so two
+//     fields on two identical objects stay;
 //   - fields beyond the number a model wants, and fields that hold nothing, go to the models
 //     short of fields, onto the object such a model explains worst; failing that, onto the object
 //     explained worst if it lies more than `threshold` fuzziness units
@@ -47,6 +48,7 @@ struct Reseeding {
   long every = 100;        // steps between checks
   double threshold = 1.5;  // out of reach: nearest field this many s_ke away (last resort)
   double duplicate_tolerance = 0.05;  // fields closer than this (RMS) hold one model
+  double reach = 1.0;                 // a field separates onto an object only beyond this many s_ke
   double idle_weight = 1e-3;          // a field with sum_i f(k|i) below this holds nothing
 };
 
