@@ -148,14 +148,17 @@ TEST(ModellingFields, ReseedingMovesAFieldFromAModelWithTooManyToOneWithTooFew) 
   EXPECT_EQ(nmf.reseed(), 0);
 }
 
-// While the fuzziness is large every field shares every object with the others: no model holds
-// an object (more than half its association), so nothing moves.
+// While the fuzziness is large no object is out of a field's reach and no model holds one of
+// its own (more than half its association): nothing moves, whether the five fields are spread
+// or all within the model tolerance of one another.
 TEST(ModellingFields, ReseedingWaitsWhileTheFuzzinessIsLarge) {
   std::mt19937_64 rng(5);
   Eigen::MatrixXd objects(5, 1);
   objects << 0.1, 0.2, 0.3, 0.5, 0.5;
-  ModellingFields nmf(objects, 5, rng, {}, 2e-5);
-  nmf.add_feature(0);
-  for (int k = 0; k < 5; ++k) nmf.set_field(k, Eigen::VectorXd::Constant(1, 0.15 + 0.1 * k));
-  EXPECT_EQ(nmf.reseed(), 0);
+  for (double spacing : {0.1, 0.001}) {
+    ModellingFields nmf(objects, 5, rng, {}, 2e-5);
+    nmf.add_feature(0);
+    for (int k = 0; k < 5; ++k) nmf.set_field(k, Eigen::VectorXd::Constant(1, 0.15 + spacing * k));
+    EXPECT_EQ(nmf.reseed(), 0) << "fields " << spacing << " apart";
+  }
 }
