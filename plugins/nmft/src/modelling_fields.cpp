@@ -146,7 +146,8 @@ int ModellingFields::reseed() {
     if (model[k] == k) wanted[k] = std::max(1L, std::lround(mass[k]));
 
   // The objects a model holds: those whose association summed over its fields exceeds 1/2.
-  // While the fuzziness is large no model holds anything, and nothing moves.
+  // While the fuzziness is large only a model of most fields holds any (and the reach test
+  // below keeps its fields together).
   std::vector<int> holder(static_cast<size_t>(objects), -1);
   for (Eigen::Index i = 0; i < objects; ++i) {
     std::vector<double> held(static_cast<size_t>(fields), 0.0);
