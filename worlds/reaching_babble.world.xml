@@ -3,8 +3,7 @@
      Table 15). No table: the arm babbles in free space in front of the robot; the head looks
      down at where the hand goes, for the vision-based mode.
        cubsim run worlds/reaching_babble.world.xml --output out/babble_gt --report gt.json
-       cubsim run worlds/reaching_babble.world.xml \
-         - -set babble.mode=vision - -set "babble.templates=..." (see plugins/reaching/README.md)
+       (vision-based babbling: worlds/reaching_babble_vision.world.xml)
      Writes babbling_<mode>.csv, reaching_rmse.png (Figure 41), reaching_joints.png (Figure 42)
      and reaching_right.model into the output folder. -->
 <world name="reaching_babble" seed="5" gravity="0 0 -9.81" ground="true" duration="100000">

@@ -23,3 +23,9 @@ set_target_properties(cubsim_reaching_core PROPERTIES POSITION_INDEPENDENT_CODE 
 
 cubsim_add_plugin(reaching_babble src/babble_plugin.cpp)
 target_link_libraries(reaching_babble PRIVATE cubsim_reaching_core)
+
+cubsim_add_plugin(reaching src/reaching_plugin.cpp)
+target_link_libraries(reaching PRIVATE cubsim_reaching_core)
+
+cubsim_add_plugin(reaching_eval src/eval_plugin.cpp)
+target_link_libraries(reaching_eval PRIVATE cubsim_reaching_core)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cubsim/nn/model_file.hpp>
 #include <cubsim/plugin.hpp>
+#include <filesystem>
 #include <memory>
 #include <optional>
 
@@ -33,8 +34,9 @@ class BabblePlugin : public cubsim::Plugin {
     robot_ = param<std::string>("robot", "icub");
     arm_ = reaching::make_arm(param<std::string>("arm", "right"));
     mode_ = param<std::string>("mode", "ground_truth");
-    if (mode_ != "ground_truth" && mode_ != "vision")
-      throw std::runtime_error("parameter 'mode' = '" + mode_ + "': use ground_truth or vision");
+    if (mode_ != "ground_truth" && mode_ != "vision" && mode_ != "templates")
+      throw std::runtime_error("parameter 'mode' = '" + mode_ +
+                               "': use ground_truth, vision or templates");
     postures_ = param<int>("postures", 5000);
     if (postures_ < 2) throw std::runtime_error("parameter 'postures' must be at least 2");
     box_ = reaching::default_babbling_box();
@@ -58,7 +60,24 @@ class BabblePlugin : public cubsim::Plugin {
     settings_.momentum = param<double>("momentum", 0.0);
     settings_.hidden = param<int>("hidden", 10);
     settings_.seed = host().random_u64();
-    if (mode_ == "vision") finder_ = std::make_unique<reaching::HandFinder>(vision_settings());
+    const reaching::HandFinderSettings vision = vision_settings();
+    if (mode_ == "vision") {
+      if (vision.template_files.empty())
+        throw std::runtime_error(
+            "mode vision needs parameter 'templates' (hand template PNGs; cut them with mode "
+            "templates, see plugins/reaching/README.md)");
+      finder_ = std::make_unique<reaching::HandFinder>(vision);
+    }
+    template_dir_ = param<std::string>("template_dir", "");
+    template_size_ = param<int>("template_size", 40);
+    if (mode_ == "templates") {
+      if (template_dir_.empty())
+        throw std::runtime_error("mode templates needs parameter 'template_dir' (a folder)");
+      if (template_size_ < 8 || template_size_ > 200)
+        throw std::runtime_error("parameter 'template_size' must be 8 to 200 pixels");
+      std::filesystem::create_directories(template_dir_);
+      train_ = false;
+    }
 
     command_ = output<cubsim::JointCommand>("/" + robot_ + "/" + arm_.part + "/command/reaching");
     state_ = input<cubsim::Vector>("/" + robot_ + "/" + arm_.part + "/state");
@@ -102,6 +121,7 @@ class BabblePlugin : public cubsim::Plugin {
     host().report("samples", static_cast<double>(samples_.size()));
     host().report("timeouts", timeouts_);
     host().report("hand_not_found", not_found_);
+    if (mode_ == "templates") host().report("templates_written", templates_written_);
     host().report_json("babbling", "\"" + mode_ + "\"");
     if (babble_seconds_ > 0) host().report("babbling_sim_seconds", babble_seconds_);
   }
@@ -128,10 +148,6 @@ class BabblePlugin : public cubsim::Plugin {
   reaching::HandFinderSettings vision_settings() {
     reaching::HandFinderSettings s;
     s.template_files = param<std::vector<std::string>>("templates", {});
-    if (s.template_files.empty())
-      throw std::runtime_error(
-          "mode vision needs parameter 'templates' (hand template PNGs; make them with the "
-          "reaching_templates plugin, see plugins/reaching/README.md)");
     s.scales = param<std::vector<double>>("template_scales", s.scales);
     s.min_score = param<double>("template_min_score", s.min_score);
     s.max_row_offset = param<double>("max_row_offset", s.max_row_offset);
@@ -161,6 +177,7 @@ class BabblePlugin : public cubsim::Plugin {
   void measure(double t, const Eigen::VectorXd& joints) {
     const reaching::HostPose root = host().body_pose(root_);
     const Eigen::Vector3d truth = reaching::point_in_root(root, host().body_pose(hand_), hand_point_);
+    if (mode_ == "templates") return cut_template(t, root, truth);
     std::optional<Eigen::Vector3d> seen = truth;
     if (finder_) {
       const auto left = left_.latest();
@@ -177,14 +194,28 @@ class BabblePlugin : public cubsim::Plugin {
     next_posture(t);
   }
 
+  // Template mode: the left eye's view of the hand, centred on the hand point's projection.
+  void cut_template(double t, const reaching::HostPose& root, const Eigen::Vector3d& truth) {
+    const auto left = left_.latest();
+    if (!left || left->stamp < *settled_at_) return;
+    const auto pixel = reaching::project(left->payload, reaching::root_to_world(root, truth));
+    const std::string file = template_dir_ + "/" + arm_.side + "_hand_" +
+                             std::to_string(templates_written_) + ".png";
+    if (pixel && reaching::save_template(left->payload, *pixel, template_size_, file))
+      ++templates_written_;
+    else
+      ++not_found_;
+    next_posture(t);
+  }
+
   void finish_babbling(double t) {
     babble_seconds_ = t - start_time_;
     progress_.reset();
     host().info("reaching_babble: " + std::to_string(samples_.size()) + " samples from " +
                 std::to_string(attempted_) + " postures in " + std::to_string(babble_seconds_) +
                 " s of simulated time");
-    const std::string csv = host().output_dir() + "/" + samples_out_;
-    reaching::write_samples_csv(csv, samples_);
+    if (mode_ != "templates")
+      reaching::write_samples_csv(host().output_dir() + "/" + samples_out_, samples_);
     report_vision_error();
     finish();
   }
@@ -255,6 +286,8 @@ class BabblePlugin : public cubsim::Plugin {
   std::vector<Eigen::VectorXd> plan_;
   std::vector<BabbleSample> samples_;
   std::unique_ptr<reaching::Progress> progress_;
+  std::string template_dir_;
+  int template_size_ = 40, templates_written_ = 0;
   int attempted_ = 0, timeouts_ = 0, not_found_ = 0;
   bool moving_ = false, finished_ = false;
   double move_started_ = 0, babble_seconds_ = 0;

@@ -1,0 +1,26 @@
+# A short reaching evaluation with the shipped model: targets in, arm commands out, and the
+# hand must end near each object.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${CUBSIM} run worlds/reaching_eval.world.xml --set reaching_eval.trials=4
+                        --report ${OUT}/r.json --output ${OUT}
+                WORKING_DIRECTORY ${ROOT} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "cubsim run failed (${status}):\n${out}\n${err}")
+endif()
+file(READ ${OUT}/r.json report)
+string(JSON trials GET ${report} metrics reaching_eval trials)
+string(JSON median GET ${report} metrics reaching_eval hand_error_median_m)
+string(JSON rmse GET ${report} metrics reaching_eval test_rmse)
+string(JSON targets GET ${report} metrics reaching targets)
+if(NOT trials EQUAL 4 OR NOT targets EQUAL 4)
+  message(FATAL_ERROR "expected 4 reaches and 4 targets, got ${trials} and ${targets}")
+endif()
+if(median GREATER 0.05)
+  message(FATAL_ERROR "median hand-to-object distance ${median} m is above 0.05 m")
+endif()
+if(rmse GREATER 0.182)
+  message(FATAL_ERROR "the shipped model's test RMSE ${rmse} is above the thesis's 0.182")
+endif()
+if(NOT EXISTS ${OUT}/reaching_eval.png OR NOT EXISTS ${OUT}/reaching_eval.csv)
+  message(FATAL_ERROR "no Figure 44 plot or CSV in ${OUT}")
+endif()
