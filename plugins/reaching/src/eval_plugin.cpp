@@ -32,8 +32,8 @@ class EvalPlugin : public cubsim::Plugin {
     if (target_source_ != "ground_truth" && target_source_ != "vision")
       throw std::runtime_error("parameter 'target_source' = '" + target_source_ +
                                "': use ground_truth or vision");
-    region_low_ = xy_param("region_low", {0.17, -0.24});
-    region_high_ = xy_param("region_high", {0.30, -0.06});
+    region_low_ = xy_param("region_low", {0.16, -0.22});
+    region_high_ = xy_param("region_high", {0.24, -0.08});
     table_top_ = param<double>("table_top", -0.06);
     look_time_ = param<double>("look_time", 1.0);
     settle_time_ = param<double>("settle_time", 0.3);

@@ -2,7 +2,9 @@
 //
 // A 3-value Vector on /reaching/target (x, y, z in the robot's root frame, m) becomes one
 // POSITION move of the five arm motors to the network's joint angles; an empty Vector sends
-// the arm home. /reaching/status tells whether the arm is moving and whether the last move is
+// the arm home. The move goes first to approach_height above the target, then down onto it,
+// so that the arm comes to objects on a table from above instead of sweeping through the
+// table's edge. /reaching/status tells whether the arm is moving and whether the last move is
 // done. Keeping the target in view is the vision plugin's gaze; this plugin drives the arm only.
 #include <cmath>
 #include <cubsim/nn/model_file.hpp>
@@ -25,6 +27,9 @@ class ReachingPlugin : public cubsim::Plugin {
     arm_ = reaching::make_arm(param<std::string>("arm", "right"));
     model_path_ = param<std::string>("model", "models/reaching_" + arm_.side + ".model");
     ref_speed_ = param<double>("ref_speed", 40.0);
+    approach_height_ = param<double>("approach_height", 0.08);
+    if (approach_height_ < 0 || approach_height_ > 0.3)
+      throw std::runtime_error("parameter 'approach_height' must be 0 to 0.3 m");
     if (!(ref_speed_ > 0)) throw std::runtime_error("parameter 'ref_speed' (deg/s) must be positive");
     const auto home = param<std::vector<double>>("home", {-30, 30, 0, 45, 0});
     if (home.size() != reaching::kArmJoints)
@@ -52,7 +57,14 @@ class ReachingPlugin : public cubsim::Plugin {
     if (moving_ && t > commanded_at_ + 0.025) {
       const auto state = state_.latest();
       const auto arm = state ? reaching::read_arm_state(arm_, state->payload) : std::nullopt;
-      if (arm && arm->done) moving_ = false, done_ = true;
+      if (arm && arm->done) {
+        if (approaching_) {
+          approaching_ = false;
+          move_to(model_->joints_for(target_xyz_), t);
+        } else {
+          moving_ = false, done_ = true;
+        }
+      }
     }
     publish_status();
   }
@@ -67,6 +79,7 @@ class ReachingPlugin : public cubsim::Plugin {
     out.put(count_);
     out.put(static_cast<uint8_t>(moving_));
     out.put(static_cast<uint8_t>(done_));
+    out.put(static_cast<uint8_t>(approaching_));
     out.put(target_xyz_.x()), out.put(target_xyz_.y()), out.put(target_xyz_.z());
     return out.bytes();
   }
@@ -76,6 +89,7 @@ class ReachingPlugin : public cubsim::Plugin {
     count_ = in.get<int32_t>();
     moving_ = in.get<uint8_t>() != 0;
     done_ = in.get<uint8_t>() != 0;
+    approaching_ = in.get<uint8_t>() != 0;
     const double x = in.get<double>(), y = in.get<double>(), z = in.get<double>();
     target_xyz_ = {x, y, z};
   }
@@ -91,7 +105,10 @@ class ReachingPlugin : public cubsim::Plugin {
   }
 
   void accept(const cubsim::Vector& target, double t) {
-    if (target.values.empty()) return move_to(home_, t);
+    if (target.values.empty()) {
+      approaching_ = false;
+      return move_to(home_, t);
+    }
     if (target.values.size() != 3 || !std::isfinite(target.values[0]) ||
         !std::isfinite(target.values[1]) || !std::isfinite(target.values[2])) {
       host().warn("reaching: ignored a target of " + std::to_string(target.values.size()) +
@@ -100,7 +117,8 @@ class ReachingPlugin : public cubsim::Plugin {
     }
     target_xyz_ = {target.values[0], target.values[1], target.values[2]};
     ++count_;
-    move_to(model_->joints_for(target_xyz_), t);
+    approaching_ = approach_height_ > 0;
+    move_to(model_->joints_for(target_xyz_ + Eigen::Vector3d(0, 0, approach_height_)), t);
   }
 
   void move_to(const Eigen::VectorXd& joints, double t) {
@@ -119,7 +137,8 @@ class ReachingPlugin : public cubsim::Plugin {
 
   std::string robot_, model_path_;
   reaching::Arm arm_;
-  double ref_speed_ = 40;
+  double ref_speed_ = 40, approach_height_ = 0.08;
+  bool approaching_ = false;
   Eigen::VectorXd home_;
   std::optional<reaching::ReachingModel> model_;
   reaching::Range limits_;
