@@ -10,8 +10,10 @@ inline Eigen::Vector3d right_hand_point(const Eigen::VectorXd& degrees) {
   struct Link {
     Eigen::Vector3d origin, axis;
   };
-  const Link chain[] = {{{0, -0.11, 0.1933}, {0, 1, 0}}, {{0, 0, 0}, {-1, 0, 0}},
-                        {{0, 0, 0}, {0, 0, 1}},          {{0, 0, -0.15228}, {0, -1, 0}},
+  const Link chain[] = {{{0, -0.11, 0.1933}, {0, 1, 0}},
+                        {{0, 0, 0}, {-1, 0, 0}},
+                        {{0, 0, 0}, {0, 0, 1}},
+                        {{0, 0, -0.15228}, {0, -1, 0}},
                         {{0, 0, 0}, {0, 0, 1}}};
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   for (int j = 0; j < 5; ++j) {

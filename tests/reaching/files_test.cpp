@@ -1,11 +1,11 @@
 // Model files and sample files: saved and loaded intact, broken ones refused with a reason.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cubsim/nn/model_file.hpp>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <unistd.h>
 
 #include "reaching/arm.hpp"
 #include "reaching/babble_sample.hpp"
@@ -17,14 +17,16 @@ using namespace reaching;
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("reaching_files_test_" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("reaching_files_test_" + std::to_string(getpid()));
   fs::create_directories(dir);
   return dir / name;
 }
 
 ReachingModel small_model() {
   cubsim::nn::Rng rng(2);
-  cubsim::nn::Mlp net({3, 10, 5}, cubsim::nn::Activation::Sigmoid, cubsim::nn::Activation::Sigmoid, rng);
+  cubsim::nn::Mlp net({3, 10, 5}, cubsim::nn::Activation::Sigmoid, cubsim::nn::Activation::Sigmoid,
+                      rng);
   Range workspace{Eigen::Vector3d(0.1, -0.3, -0.1), Eigen::Vector3d(0.35, 0.0, 0.25)};
   Range joints{Eigen::VectorXd::Constant(5, -90), Eigen::VectorXd::Constant(5, 90)};
   const Arm arm = make_arm("right");
@@ -63,8 +65,9 @@ TEST(ReachingFiles, BrokenModelFilesAreRefusedNamingTheFile) {
   cubsim::nn::Rng rng(1);
   cubsim::nn::save_model(path, cubsim::nn::Mlp({3, 4, 5}, cubsim::nn::Activation::Sigmoid,
                                                cubsim::nn::Activation::Sigmoid, rng));
-  EXPECT_NE(error_of([&] { cubsim::nn::load_model<ReachingModel>(path); }).find("reaching.arm_model"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { cubsim::nn::load_model<ReachingModel>(path); }).find("reaching.arm_model"),
+      std::string::npos);
 }
 
 TEST(ReachingFiles, SamplesRoundTripAndMalformedLinesAreNamed) {

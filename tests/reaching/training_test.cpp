@@ -1,4 +1,6 @@
 // The reaching network learns the arm's inverse kinematics from babbling samples.
+#include "reaching/training.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 #include "arm_kinematics.hpp"
 #include "reaching/arm.hpp"
 #include "reaching/babbling_plan.hpp"
-#include "reaching/training.hpp"
 
 namespace {
 
@@ -57,8 +58,9 @@ TEST(ReachingTraining, ReachedPointsLieNearTheTargets) {
   const TrainingResult r = train_reaching(samples, right_arm_limits(), motors(), s);
   std::vector<double> errors;
   for (size_t i = 600; i < samples.size(); ++i)
-    errors.push_back((right_hand_point(r.model.joints_for(samples[i].measured)) -
-                      samples[i].ground_truth).norm());
+    errors.push_back(
+        (right_hand_point(r.model.joints_for(samples[i].measured)) - samples[i].ground_truth)
+            .norm());
   std::sort(errors.begin(), errors.end());
   EXPECT_LT(errors[errors.size() / 2], 0.03) << "median distance from the target, m";
 }

@@ -49,7 +49,8 @@ class BabblePlugin : public cubsim::Plugin {
     move_timeout_ = param<double>("move_timeout", 3.0);
     if (!(ref_speed_ > 0) || settle_time_ < 0 || start_time_ < 0 || !(move_timeout_ > 0))
       throw std::runtime_error(
-          "parameters ref_speed and move_timeout must be positive, settle_time and start_time >= 0");
+          "parameters ref_speed and move_timeout must be positive, settle_time and start_time >= "
+          "0");
     samples_in_ = param<std::string>("samples_in", "");
     samples_out_ = param<std::string>("samples_out", "babbling_" + mode_ + ".csv");
     model_path_ = param<std::string>("model", "");
@@ -104,7 +105,8 @@ class BabblePlugin : public cubsim::Plugin {
     auto state = state_.latest();
     if (!state) return;
     const auto arm = reaching::read_arm_state(arm_, state->payload);
-    if (!arm) throw std::runtime_error("/" + robot_ + "/" + arm_.part + "/state lacks the arm motors");
+    if (!arm)
+      throw std::runtime_error("/" + robot_ + "/" + arm_.part + "/state lacks the arm motors");
     if (!moving_) return next_posture(t);
     const bool settled = arm->done && t >= move_started_ + 0.02;
     if (settled && !settled_at_) settled_at_ = t;
@@ -157,14 +159,16 @@ class BabblePlugin : public cubsim::Plugin {
   int32_t body(const std::string& link) {
     const int32_t index = host().find_body(robot_ + link);
     if (index < 0)
-      throw std::runtime_error("no body '" + robot_ + link + "' in the scene: check parameter robot");
+      throw std::runtime_error("no body '" + robot_ + link +
+                               "' in the scene: check parameter robot");
     return index;
   }
 
   void next_posture(double t) {
     if (attempted_ >= postures_) return finish_babbling(t);
     if (plan_.empty())
-      plan_ = reaching::babbling_postures(box_, postures_, [this] { return host().random_uniform(); });
+      plan_ =
+          reaching::babbling_postures(box_, postures_, [this] { return host().random_uniform(); });
     const Eigen::VectorXd& posture = plan_[static_cast<size_t>(attempted_)];
     command_.publish(reaching::position_command(arm_, posture, ref_speed_));
     ++attempted_;
@@ -176,7 +180,8 @@ class BabblePlugin : public cubsim::Plugin {
 
   void measure(double t, const Eigen::VectorXd& joints) {
     const reaching::HostPose root = host().body_pose(root_);
-    const Eigen::Vector3d truth = reaching::point_in_root(root, host().body_pose(hand_), hand_point_);
+    const Eigen::Vector3d truth =
+        reaching::point_in_root(root, host().body_pose(hand_), hand_point_);
     if (mode_ == "templates") return cut_template(t, root, truth);
     std::optional<Eigen::Vector3d> seen = truth;
     if (finder_) {
@@ -199,8 +204,8 @@ class BabblePlugin : public cubsim::Plugin {
     const auto left = left_.latest();
     if (!left || left->stamp < *settled_at_) return;
     const auto pixel = reaching::project(left->payload, reaching::root_to_world(root, truth));
-    const std::string file = template_dir_ + "/" + arm_.side + "_hand_" +
-                             std::to_string(templates_written_) + ".png";
+    const std::string file =
+        template_dir_ + "/" + arm_.side + "_hand_" + std::to_string(templates_written_) + ".png";
     if (pixel && reaching::save_template(left->payload, *pixel, template_size_, file))
       ++templates_written_;
     else
@@ -245,7 +250,8 @@ class BabblePlugin : public cubsim::Plugin {
     const reaching::TrainingResult result = reaching::train_reaching(
         samples_, limits_, motors, settings_, [&](long i) { progress.update(i); });
     const std::string out = host().output_dir();
-    const std::string model = model_path_.empty() ? out + "/reaching_" + arm_.side + ".model" : model_path_;
+    const std::string model =
+        model_path_.empty() ? out + "/reaching_" + arm_.side + ".model" : model_path_;
     cubsim::nn::save_model(model, result.model);
     const std::vector<BabbleSample> test(samples_.begin() + settings_.train_size, samples_.end());
     reaching::plot_rmse_curve(out + "/reaching_rmse.png", result.curve);
@@ -258,8 +264,8 @@ class BabblePlugin : public cubsim::Plugin {
     host().report("test_rmse", result.test_rmse);
     std::string joints = "{";
     for (int j = 0; j < reaching::kArmJoints; ++j)
-      joints += (j ? ",\"" : "\"") + reaching::joint_labels()[j] + "\":" +
-                std::to_string(result.joint_test_rmse[j]);
+      joints += (j ? ",\"" : "\"") + reaching::joint_labels()[j] +
+                "\":" + std::to_string(result.joint_test_rmse[j]);
     host().report_json("joint_test_rmse", joints + "}");
     host().report("training_seconds", result.seconds);
     host().report_json("model", "\"" + model + "\"");

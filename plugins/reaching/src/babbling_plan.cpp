@@ -17,11 +17,10 @@ void check_babbling_box(const Range& box, const Range& limits,
   box.check("babbling box (babble_low, babble_high)");
   for (int j = 0; j < 5; ++j)
     if (box.low[j] < limits.low[j] - 1e-6 || box.high[j] > limits.high[j] + 1e-6)
-      throw std::invalid_argument("babbling box for " + motors[j] + " [" +
-                                  std::to_string(box.low[j]) + ", " + std::to_string(box.high[j]) +
-                                  "] deg leaves the joint's limits [" +
-                                  std::to_string(limits.low[j]) + ", " +
-                                  std::to_string(limits.high[j]) + "] deg");
+      throw std::invalid_argument(
+          "babbling box for " + motors[j] + " [" + std::to_string(box.low[j]) + ", " +
+          std::to_string(box.high[j]) + "] deg leaves the joint's limits [" +
+          std::to_string(limits.low[j]) + ", " + std::to_string(limits.high[j]) + "] deg");
 }
 
 Eigen::VectorXd random_posture(const Range& box, const std::function<double()>& uniform01) {

@@ -39,8 +39,9 @@ class EvalPlugin : public cubsim::Plugin {
     settle_time_ = param<double>("settle_time", 0.3);
     reach_timeout_ = param<double>("reach_timeout", 6.0);
     if (trials_ < 1 || look_time_ < 0 || settle_time_ < 0 || !(reach_timeout_ > 0))
-      throw std::runtime_error("parameters trials and reach_timeout must be positive, "
-                               "look_time and settle_time >= 0");
+      throw std::runtime_error(
+          "parameters trials and reach_timeout must be positive, "
+          "look_time and settle_time >= 0");
     model_path_ = param<std::string>("model", "models/reaching_" + arm_.side + ".model");
     test_samples_path_ = param<std::string>("test_samples", "");
     babbling_ = param<std::string>("babbling", "ground_truth");
@@ -98,7 +99,8 @@ class EvalPlugin : public cubsim::Plugin {
     const auto v = param<std::vector<double>>(name, {});
     if (v.empty()) return fallback;
     if (v.size() != 2)
-      throw std::runtime_error(std::string("parameter '") + name + "' needs 2 values: x y (m, root frame)");
+      throw std::runtime_error(std::string("parameter '") + name +
+                               "' needs 2 values: x y (m, root frame)");
     return {v[0], v[1]};
   }
 
@@ -164,8 +166,8 @@ class EvalPlugin : public cubsim::Plugin {
 
   void measure(double t) {
     const reaching::HostPose root = host().body_pose(root_);
-    const Eigen::Vector3d hand = reaching::point_in_root(root, host().body_pose(hand_),
-                                                         reaching::default_hand_point(arm_));
+    const Eigen::Vector3d hand =
+        reaching::point_in_root(root, host().body_pose(hand_), reaching::default_hand_point(arm_));
     targets_.push_back(truth_);
     sent_targets_.push_back(target_xyz_);
     hands_.push_back(hand);
@@ -197,7 +199,8 @@ class EvalPlugin : public cubsim::Plugin {
     std::sort(errors.begin(), errors.end());
     std::sort(target_errors.begin(), target_errors.end());
     host().report("hand_error_median_m", errors[errors.size() / 2]);
-    host().report("hand_error_p95_m", errors[std::min(errors.size() - 1, errors.size() * 95 / 100)]);
+    host().report("hand_error_p95_m",
+                  errors[std::min(errors.size() - 1, errors.size() * 95 / 100)]);
     host().report("target_error_median_m", target_errors[target_errors.size() / 2]);
     reaching::plot_reach_results(host().output_dir() + "/reaching_eval.png", targets_, hands_);
     host().info("reaching_eval: " + std::to_string(hands_.size()) + " reaches, median hand error " +

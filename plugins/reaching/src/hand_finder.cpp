@@ -1,10 +1,10 @@
 #include "reaching/hand_finder.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "reaching/frames.hpp"
@@ -21,7 +21,8 @@ cv::Mat grey_of(const cubsim::Image& image) {
   if (image.channels != 3 && image.channels != 1)
     throw std::runtime_error("hand finder: eye images must be RGB or grey");
   cv::Mat wrapped(static_cast<int>(image.height), static_cast<int>(image.width),
-                  image.channels == 3 ? CV_8UC3 : CV_8UC1, const_cast<uint8_t*>(image.pixels.data()));
+                  image.channels == 3 ? CV_8UC3 : CV_8UC1,
+                  const_cast<uint8_t*>(image.pixels.data()));
   if (image.channels == 1) return wrapped.clone();
   cv::Mat grey;
   cv::cvtColor(wrapped, grey, cv::COLOR_RGB2GRAY);
@@ -47,7 +48,8 @@ void match_into(const cv::Mat& image, const cv::Mat& templ, cv::Rect area, Best&
 }
 
 Eigen::Vector3d ray_in_world(const cubsim::Image& image, const Eigen::Vector2d& px) {
-  const Eigen::Vector3d in_camera((px.x() - image.cx) / image.fx, (px.y() - image.cy) / image.fy, 1.0);
+  const Eigen::Vector3d in_camera((px.x() - image.cx) / image.fx, (px.y() - image.cy) / image.fy,
+                                  1.0);
   return (to_isometry(image.pose).linear() * in_camera).normalized();
 }
 
@@ -62,7 +64,8 @@ std::vector<std::string> expand_folders(const std::vector<std::string>& entries)
     std::vector<std::string> in_folder;
     for (const auto& f : std::filesystem::directory_iterator(entry))
       if (f.path().extension() == ".png") in_folder.push_back(f.path().string());
-    if (in_folder.empty()) throw std::runtime_error(entry + ": no hand templates (*.png) in this folder");
+    if (in_folder.empty())
+      throw std::runtime_error(entry + ": no hand templates (*.png) in this folder");
     std::sort(in_folder.begin(), in_folder.end());
     files.insert(files.end(), in_folder.begin(), in_folder.end());
   }
@@ -83,8 +86,9 @@ HandFinder::HandFinder(HandFinderSettings settings)
   for (const std::string& file : expand_folders(settings_.template_files)) {
     const cv::Mat grey = cv::imread(file, cv::IMREAD_GRAYSCALE);
     if (grey.empty())
-      throw std::runtime_error(file + ": cannot read this hand template (missing, or not an "
-                                      "image); make the templates with reaching_templates");
+      throw std::runtime_error(file +
+                               ": cannot read this hand template (missing, or not an "
+                               "image); make the templates with reaching_templates");
     std::vector<cv::Mat> scaled;
     for (double s : settings_.scales) {
       cv::Mat resized;
@@ -145,7 +149,8 @@ std::optional<HandMatch> best_pair(const cv::Mat& l, const cv::Mat& r, const cv:
                  right, 0, 0);
       const double score = std::min(left.score, right.score);
       if (right.score < settings.min_score || (best && score <= best->score)) continue;
-      if (skin_fraction(r_skin, cv::Rect(right.location, templ.size())) < settings.min_skin_fraction)
+      if (skin_fraction(r_skin, cv::Rect(right.location, templ.size())) <
+          settings.min_skin_fraction)
         continue;
       const Eigen::Vector2d half(templ.cols / 2.0, templ.rows / 2.0);
       best = HandMatch{Eigen::Vector2d(left.location.x, left.location.y) + half,
@@ -171,7 +176,8 @@ std::optional<Eigen::Vector3d> HandFinder::locate(const cubsim::Image& left,
   return triangulate(left, match->left_px, right, match->right_px);
 }
 
-std::optional<Eigen::Vector3d> triangulate(const cubsim::Image& left, const Eigen::Vector2d& left_px,
+std::optional<Eigen::Vector3d> triangulate(const cubsim::Image& left,
+                                           const Eigen::Vector2d& left_px,
                                            const cubsim::Image& right,
                                            const Eigen::Vector2d& right_px) {
   const Eigen::Vector3d o1(left.pose[0], left.pose[1], left.pose[2]);

@@ -36,19 +36,21 @@ void draw_panel(cv::Mat& image, int y0, const std::string& title, const std::vec
   const cv::Rect area(kLeft, y0 + kTop, kWidth - kLeft - kRight, kPanelHeight - kTop - kBottom);
   cv::rectangle(image, area, cv::Scalar(0, 0, 0), 1);
   auto to_pixel = [&](double x, double y) {
-    return cv::Point(area.x + static_cast<int>((x - x_min) / (x_max - x_min) * area.width),
-                     area.y + area.height -
-                         static_cast<int>((y - y_min) / (y_max - y_min) * area.height));
+    return cv::Point(
+        area.x + static_cast<int>((x - x_min) / (x_max - x_min) * area.width),
+        area.y + area.height - static_cast<int>((y - y_min) / (y_max - y_min) * area.height));
   };
   const auto font = cv::FONT_HERSHEY_SIMPLEX;
   cv::putText(image, title, {kLeft, y0 + 18}, font, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::putText(image, number(y_max), {4, area.y + 10}, font, 0.4, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(image, number(y_max), {4, area.y + 10}, font, 0.4, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
   cv::putText(image, number(y_min), {4, area.y + area.height}, font, 0.4, cv::Scalar(0, 0, 0), 1,
               cv::LINE_AA);
   cv::putText(image, number(x_min), {area.x, area.y + area.height + 14}, font, 0.4,
               cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::putText(image, number(x_max) + " " + x_label, {area.x + area.width - 160, area.y + area.height + 14},
-              font, 0.4, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(image, number(x_max) + " " + x_label,
+              {area.x + area.width - 160, area.y + area.height + 14}, font, 0.4,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   int legend_x = kWidth - kRight - 10;
   for (auto it = series.rbegin(); it != series.rend(); ++it) {
     const cv::Scalar colour(it->b * 255, it->g * 255, it->r * 255);
@@ -80,8 +82,8 @@ void plot_rmse_curve(const std::string& path, const std::vector<RmsePoint>& curv
     test.xs.push_back(static_cast<double>(p.iteration));
     test.ys.push_back(p.test_rmse);
   }
-  plot_panels(path, {"RMSE (normalised joints) during training (thesis Figure 41)"}, {{train, test}},
-              "iterations");
+  plot_panels(path, {"RMSE (normalised joints) during training (thesis Figure 41)"},
+              {{train, test}}, "iterations");
 }
 
 void plot_joint_fit(const std::string& path, const ReachingModel& model,
@@ -112,8 +114,9 @@ void plot_reach_results(const std::string& path, const std::vector<Eigen::Vector
     Series object{"object", {}, {}, 0.1, 0.3, 0.9}, hand{"hand", {}, {}, 0.9, 0.2, 0.1};
     for (const auto& t : targets) object.ys.push_back(t[k]);
     for (const auto& h : hands) hand.ys.push_back(h[k]);
-    titles.push_back(std::string(1, static_cast<char>('a' + k)) + ") " + axes[k] +
-                     " (m, root frame) of each object and of the hand after the reach (thesis Figure 44)");
+    titles.push_back(
+        std::string(1, static_cast<char>('a' + k)) + ") " + axes[k] +
+        " (m, root frame) of each object and of the hand after the reach (thesis Figure 44)");
     panels.push_back({object, hand});
   }
   plot_panels(path, titles, panels, "trial");

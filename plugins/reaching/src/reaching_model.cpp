@@ -17,7 +17,8 @@ ReachingModel::ReachingModel(cubsim::nn::Mlp net, Range workspace, Range joints,
                                 std::to_string(net_.input_size()));
   if (net_.output_size() != joints_.low.size() ||
       static_cast<size_t>(net_.output_size()) != motors_.size())
-    throw std::invalid_argument("a reaching model needs one output, limit and motor name per joint");
+    throw std::invalid_argument(
+        "a reaching model needs one output, limit and motor name per joint");
 }
 
 Eigen::VectorXd ReachingModel::normalised_joints_for(const Eigen::Vector3d& hand_point) const {

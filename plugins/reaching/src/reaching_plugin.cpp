@@ -30,11 +30,13 @@ class ReachingPlugin : public cubsim::Plugin {
     approach_height_ = param<double>("approach_height", 0.08);
     if (approach_height_ < 0 || approach_height_ > 0.3)
       throw std::runtime_error("parameter 'approach_height' must be 0 to 0.3 m");
-    if (!(ref_speed_ > 0)) throw std::runtime_error("parameter 'ref_speed' (deg/s) must be positive");
+    if (!(ref_speed_ > 0))
+      throw std::runtime_error("parameter 'ref_speed' (deg/s) must be positive");
     const auto home = param<std::vector<double>>("home", {-30, 30, 0, 45, 0});
     if (home.size() != reaching::kArmJoints)
-      throw std::runtime_error("parameter 'home' needs 5 values (degrees): shoulder pitch, roll, "
-                               "yaw, elbow, wrist pronosupination");
+      throw std::runtime_error(
+          "parameter 'home' needs 5 values (degrees): shoulder pitch, roll, "
+          "yaw, elbow, wrist pronosupination");
     home_ = Eigen::Map<const Eigen::VectorXd>(home.data(), reaching::kArmJoints);
     model_.emplace(load_model());
     target_ = input<cubsim::Vector>("/reaching/target");

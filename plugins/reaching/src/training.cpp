@@ -34,7 +34,8 @@ Range workspace_of(const std::vector<BabbleSample>& samples, double margin) {
   return {low - pad, high + pad};
 }
 
-std::vector<double> joint_rmse(const ReachingModel& model, const std::vector<BabbleSample>& samples) {
+std::vector<double> joint_rmse(const ReachingModel& model,
+                               const std::vector<BabbleSample>& samples) {
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(model.net().output_size());
   for (const BabbleSample& s : samples) {
     const Eigen::VectorXd error =
@@ -83,7 +84,8 @@ TrainingResult train_reaching(const std::vector<BabbleSample>& samples, const Ra
     for (size_t i : order)
       model.net().train(inputs[i], targets[i], settings.learning_rate, settings.momentum);
     if (iteration % every == 0 || iteration == settings.iterations) {
-      result.curve.push_back({iteration, normalised_rmse(model, train), normalised_rmse(model, test)});
+      result.curve.push_back(
+          {iteration, normalised_rmse(model, train), normalised_rmse(model, test)});
       if (progress) progress(iteration);
     }
   }

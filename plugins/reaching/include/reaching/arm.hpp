@@ -11,10 +11,10 @@ namespace reaching {
 constexpr int kArmJoints = 5;
 
 struct Arm {
-  std::string side;  // "right" or "left"
-  std::string part;  // "right_arm"
+  std::string side;                            // "right" or "left"
+  std::string part;                            // "right_arm"
   std::array<std::string, kArmJoints> motors;  // shoulder pitch, roll, yaw, elbow, pronosupination
-  std::string hand_link;                        // "r_hand"
+  std::string hand_link;                       // "r_hand"
 };
 
 // Throws std::invalid_argument naming the accepted values for anything but "right" / "left".

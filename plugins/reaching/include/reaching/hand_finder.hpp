@@ -1,11 +1,11 @@
 // Finding the hand point in the two eye images: normalised cross-correlation (TM_CCOEFF_NORMED)
 // of hand templates at a few scales in the left image, searched only around the skin-coloured
 // pixels (the hand's colour; the textured floor otherwise gives strong false matches), each
-// template's best left match looked up again in the right image along the same rows (± max_row_offset) at a plausible disparity, the pair
-// with the best worse-of-two score kept, and the two viewing rays through the matches' centres
-// intersected (midpoint of their closest approach). The templates are cut
-// centred on the hand point's projection (reaching_templates), so the match centres are the
-// hand point's projections and the triangulated point is the hand point itself.
+// template's best left match looked up again in the right image along the same rows (±
+// max_row_offset) at a plausible disparity, the pair with the best worse-of-two score kept, and the
+// two viewing rays through the matches' centres intersected (midpoint of their closest approach).
+// The templates are cut centred on the hand point's projection (reaching_templates), so the match
+// centres are the hand point's projections and the triangulated point is the hand point itself.
 #ifndef REACHING_HAND_FINDER_HPP
 #define REACHING_HAND_FINDER_HPP
 
@@ -58,7 +58,8 @@ class HandFinder {
 // The world point nearest to the rays through pixel `left_px` of `left` and `right_px` of
 // `right` (pinhole intrinsics and optical-frame poses of the images); nothing when the rays
 // are nearly parallel or the point lies behind the eyes.
-std::optional<Eigen::Vector3d> triangulate(const cubsim::Image& left, const Eigen::Vector2d& left_px,
+std::optional<Eigen::Vector3d> triangulate(const cubsim::Image& left,
+                                           const Eigen::Vector2d& left_px,
                                            const cubsim::Image& right,
                                            const Eigen::Vector2d& right_px);
 

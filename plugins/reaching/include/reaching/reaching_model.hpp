@@ -20,7 +20,8 @@ class ReachingModel {
   static constexpr const char* kKind = "reaching.arm_model";
   static constexpr uint32_t kVersion = 1;
 
-  ReachingModel(cubsim::nn::Mlp net, Range workspace, Range joints, std::vector<std::string> motors);
+  ReachingModel(cubsim::nn::Mlp net, Range workspace, Range joints,
+                std::vector<std::string> motors);
 
   // Joint angles (degrees, motor order) for a hand point (m, root frame). Points outside the
   // babbled workspace are clamped to its box: the network has never seen beyond it.

@@ -46,7 +46,8 @@ TrainingResult train_reaching(const std::vector<BabbleSample>& samples, const Ra
 
 // Root mean square error over every joint of every sample, in normalised joint units.
 double normalised_rmse(const ReachingModel& model, const std::vector<BabbleSample>& samples);
-std::vector<double> joint_rmse(const ReachingModel& model, const std::vector<BabbleSample>& samples);
+std::vector<double> joint_rmse(const ReachingModel& model,
+                               const std::vector<BabbleSample>& samples);
 
 // The babbled workspace: the box around the measured hand points, widened by `margin` of its
 // size on every side.
