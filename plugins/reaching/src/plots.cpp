@@ -82,7 +82,7 @@ void plot_rmse_curve(const std::string& path, const std::vector<RmsePoint>& curv
     test.xs.push_back(static_cast<double>(p.iteration));
     test.ys.push_back(p.test_rmse);
   }
-  plot_panels(path, {"RMSE (normalised joints) during training (thesis Figure 41)"},
+  plot_panels(path, {"RMSE (normalised joints), Figure 41"},
               {{train, test}}, "iterations");
 }
 
@@ -99,7 +99,7 @@ void plot_joint_fit(const std::string& path, const ReachingModel& model,
       achieved.ys.push_back(model.normalised_joints_for(test[i].measured)[j]);
     }
     titles.push_back(std::string(1, static_cast<char>('a' + j)) + ") " + joint_labels()[j] +
-                     " (normalised 0-1) for the first test samples (thesis Figure 42)");
+                     " (normalised), Figure 42");
     panels.push_back({original, achieved});
   }
   plot_panels(path, titles, panels, "test sample");
@@ -116,7 +116,7 @@ void plot_reach_results(const std::string& path, const std::vector<Eigen::Vector
     for (const auto& h : hands) hand.ys.push_back(h[k]);
     titles.push_back(
         std::string(1, static_cast<char>('a' + k)) + ") " + axes[k] +
-        " (m, root frame) of each object and of the hand after the reach (thesis Figure 44)");
+        " (m, root frame), Figure 44");
     panels.push_back({object, hand});
   }
   plot_panels(path, titles, panels, "trial");
