@@ -28,6 +28,9 @@ class ReachingPlugin : public cubsim::Plugin {
     model_path_ = param<std::string>("model", "models/reaching_" + arm_.side + ".model");
     ref_speed_ = param<double>("ref_speed", 40.0);
     approach_height_ = param<double>("approach_height", 0.08);
+    move_timeout_ = param<double>("move_timeout", 4.0);
+    if (!(move_timeout_ > 0))
+      throw std::runtime_error("parameter 'move_timeout' (s) must be positive");
     if (approach_height_ < 0 || approach_height_ > 0.3)
       throw std::runtime_error("parameter 'approach_height' must be 0 to 0.3 m");
     if (!(ref_speed_ > 0))
@@ -59,7 +62,11 @@ class ReachingPlugin : public cubsim::Plugin {
     if (moving_ && t > commanded_at_ + 0.025) {
       const auto state = state_.latest();
       const auto arm = state ? reaching::read_arm_state(arm_, state->payload) : std::nullopt;
-      if (arm && arm->done) {
+      // A move the arm cannot finish (e.g. the hand pressing on the table) ends at the
+      // timeout, so that whoever waits for `done` is not kept waiting for ever.
+      const bool blocked = t - commanded_at_ > move_timeout_;
+      if (blocked && !(arm && arm->done)) ++blocked_moves_;
+      if ((arm && arm->done) || blocked) {
         if (approaching_) {
           approaching_ = false;
           move_to(model_->joints_for(target_xyz_), t);
@@ -73,6 +80,7 @@ class ReachingPlugin : public cubsim::Plugin {
 
   void stop() override {
     host().report("targets", count_);
+    host().report("blocked_moves", blocked_moves_);
     host().report_json("model", "\"" + model_path_ + "\"");
   }
 
@@ -141,6 +149,8 @@ class ReachingPlugin : public cubsim::Plugin {
   reaching::Arm arm_;
   double ref_speed_ = 40, approach_height_ = 0.08;
   bool approaching_ = false;
+  double move_timeout_ = 4.0;
+  int blocked_moves_ = 0;
   Eigen::VectorXd home_;
   std::optional<reaching::ReachingModel> model_;
   reaching::Range limits_;
