@@ -82,8 +82,7 @@ void plot_rmse_curve(const std::string& path, const std::vector<RmsePoint>& curv
     test.xs.push_back(static_cast<double>(p.iteration));
     test.ys.push_back(p.test_rmse);
   }
-  plot_panels(path, {"RMSE (normalised joints), Figure 41"},
-              {{train, test}}, "iterations");
+  plot_panels(path, {"RMSE (normalised joints), Figure 41"}, {{train, test}}, "iterations");
 }
 
 void plot_joint_fit(const std::string& path, const ReachingModel& model,
@@ -114,9 +113,8 @@ void plot_reach_results(const std::string& path, const std::vector<Eigen::Vector
     Series object{"object", {}, {}, 0.1, 0.3, 0.9}, hand{"hand", {}, {}, 0.9, 0.2, 0.1};
     for (const auto& t : targets) object.ys.push_back(t[k]);
     for (const auto& h : hands) hand.ys.push_back(h[k]);
-    titles.push_back(
-        std::string(1, static_cast<char>('a' + k)) + ") " + axes[k] +
-        " (m, root frame), Figure 44");
+    titles.push_back(std::string(1, static_cast<char>('a' + k)) + ") " + axes[k] +
+                     " (m, root frame), Figure 44");
     panels.push_back({object, hand});
   }
   plot_panels(path, titles, panels, "trial");
