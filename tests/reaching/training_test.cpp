@@ -46,6 +46,14 @@ TEST(ReachingTraining, QuickDatasetMeetsTheThesisRmse) {
   s.curve_points = 10;
   const TrainingResult r = train_reaching(samples, right_arm_limits(), motors(), s);
   EXPECT_LT(r.test_rmse, 0.182) << "thesis Table 15: 0.182";
+  // In this narrow box even the joints' mean is not far off; the network must do much better.
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(5);
+  for (int i = 0; i < 600; ++i) mean += right_arm_limits().normalise(samples[i].joints) / 600;
+  double sum = 0;
+  for (size_t i = 600; i < samples.size(); ++i)
+    sum += (right_arm_limits().normalise(samples[i].joints) - mean).squaredNorm();
+  const double mean_rmse = std::sqrt(sum / (5.0 * (samples.size() - 600)));
+  EXPECT_LT(r.test_rmse, 0.6 * mean_rmse) << "predicting the mean posture gives " << mean_rmse;
   ASSERT_EQ(r.curve.size(), 10u);
   EXPECT_LT(r.curve.back().test_rmse, r.curve.front().test_rmse) << "the error must fall";
 }
@@ -63,6 +71,21 @@ TEST(ReachingTraining, ReachedPointsLieNearTheTargets) {
             .norm());
   std::sort(errors.begin(), errors.end());
   EXPECT_LT(errors[errors.size() / 2], 0.03) << "median distance from the target, m";
+}
+
+TEST(ReachingTraining, ResumingKeepsWhatWasLearnt) {
+  const auto samples = babble(600, 6);
+  TrainingSettings s;
+  s.train_size = 300;
+  s.iterations = 300;
+  const TrainingResult first = train_reaching(samples, right_arm_limits(), motors(), s);
+  s.iterations = 1;
+  s.learning_rate = 1e-9;  // one step that changes nothing: what remains is the starting point
+  const TrainingResult fresh = train_reaching(samples, right_arm_limits(), motors(), s);
+  const TrainingResult resumed =
+      train_reaching(samples, right_arm_limits(), motors(), s, {}, &first.model);
+  EXPECT_NEAR(resumed.test_rmse, first.test_rmse, 1e-6);
+  EXPECT_GT(fresh.test_rmse, 1.5 * first.test_rmse);
 }
 
 TEST(ReachingTraining, RefusesSettingsThatCannotTrain) {

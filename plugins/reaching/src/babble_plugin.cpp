@@ -55,6 +55,7 @@ class BabblePlugin : public cubsim::Plugin {
     samples_out_ = param<std::string>("samples_out", "babbling_" + mode_ + ".csv");
     model_path_ = param<std::string>("model", "");
     train_ = param<bool>("train", true);
+    resume_ = param<bool>("resume", true);
     settings_.train_size = param<int>("train_size", postures_ / 2);
     settings_.iterations = param<int>("iterations", 50000);
     settings_.learning_rate = param<double>("learning_rate", 0.05);
@@ -246,12 +247,20 @@ class BabblePlugin : public cubsim::Plugin {
                                " samples for train_size " + std::to_string(settings_.train_size) +
                                ": lower train_size or babble more postures");
     std::vector<std::string> motors(arm_.motors.begin(), arm_.motors.end());
-    reaching::Progress progress("training", settings_.iterations);
-    const reaching::TrainingResult result = reaching::train_reaching(
-        samples_, limits_, motors, settings_, [&](long i) { progress.update(i); });
     const std::string out = host().output_dir();
     const std::string model =
         model_path_.empty() ? out + "/reaching_" + arm_.side + ".model" : model_path_;
+    // Nothing trained is lost: an existing model goes on learning from where it stopped.
+    std::optional<reaching::ReachingModel> previous;
+    if (resume_ && std::filesystem::exists(model)) {
+      previous.emplace(cubsim::nn::load_model<reaching::ReachingModel>(model));
+      host().info("reaching_babble: resuming training from " + model);
+    }
+    reaching::Progress progress("training", settings_.iterations);
+    const reaching::TrainingResult result = reaching::train_reaching(
+        samples_, limits_, motors, settings_, [&](long i) { progress.update(i); },
+        previous ? &*previous : nullptr);
+    host().report("resumed", previous ? 1.0 : 0.0);
     cubsim::nn::save_model(model, result.model);
     const std::vector<BabbleSample> test(samples_.begin() + settings_.train_size, samples_.end());
     reaching::plot_rmse_curve(out + "/reaching_rmse.png", result.curve);
@@ -281,7 +290,7 @@ class BabblePlugin : public cubsim::Plugin {
   reaching::Range box_, limits_;
   Eigen::Vector3d hand_point_;
   double ref_speed_ = 90, settle_time_ = 0.03, start_time_ = 2.5, move_timeout_ = 3;
-  bool train_ = true;
+  bool train_ = true, resume_ = true;
   reaching::TrainingSettings settings_;
   std::unique_ptr<reaching::HandFinder> finder_;
   cubsim::Output<cubsim::JointCommand> command_;

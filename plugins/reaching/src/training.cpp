@@ -57,7 +57,8 @@ double normalised_rmse(const ReachingModel& model, const std::vector<BabbleSampl
 TrainingResult train_reaching(const std::vector<BabbleSample>& samples, const Range& joint_limits,
                               const std::vector<std::string>& motors,
                               const TrainingSettings& settings,
-                              const std::function<void(long)>& progress) {
+                              const std::function<void(long)>& progress,
+                              const ReachingModel* resume_from) {
   check_settings(settings, samples.size());
   const auto started = std::chrono::steady_clock::now();
   const std::vector<BabbleSample> train(samples.begin(), samples.begin() + settings.train_size);
@@ -67,7 +68,11 @@ TrainingResult train_reaching(const std::vector<BabbleSample>& samples, const Ra
   const int joints = static_cast<int>(joint_limits.low.size());
   cubsim::nn::Mlp net({3, settings.hidden, joints}, cubsim::nn::Activation::Sigmoid,
                       cubsim::nn::Activation::Sigmoid, rng);
-  ReachingModel model(std::move(net), workspace_of(train), joint_limits, motors);
+  ReachingModel model = resume_from != nullptr ? *resume_from
+                                               : ReachingModel(std::move(net), workspace_of(train),
+                                                               joint_limits, motors);
+  if (model.net().output_size() != joints || model.motors() != motors)
+    throw std::invalid_argument("the model to resume from is for other motors");
 
   std::vector<Eigen::VectorXd> inputs, targets;
   for (const BabbleSample& s : train) {

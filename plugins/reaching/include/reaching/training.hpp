@@ -37,12 +37,14 @@ struct TrainingResult {
 };
 
 // Inputs are the samples' measured hand points; targets their joints normalised to joint_limits
-// (degrees). progress(iteration) is called now and then. Throws std::invalid_argument when
-// there are too few samples or the settings are out of range.
+// (degrees). progress(iteration) is called now and then. With resume_from, training goes on
+// from that model's weights and workspace box instead of fresh random weights. Throws
+// std::invalid_argument when there are too few samples or the settings are out of range.
 TrainingResult train_reaching(const std::vector<BabbleSample>& samples, const Range& joint_limits,
                               const std::vector<std::string>& motors,
                               const TrainingSettings& settings,
-                              const std::function<void(long)>& progress = {});
+                              const std::function<void(long)>& progress = {},
+                              const ReachingModel* resume_from = nullptr);
 
 // Root mean square error over every joint of every sample, in normalised joint units.
 double normalised_rmse(const ReachingModel& model, const std::vector<BabbleSample>& samples);
