@@ -275,6 +275,8 @@ PHALANX_RADIUS = 0.0065
 # cannot hold the arms (they sag by degrees). A tenth of it gives a 0.57 kg hand, near the real one.
 PHALANX_MASS = 0.02
 FINGER_EFFORT = 3.0
+THUMB_ROOT_ACROSS = 0.015  # m from the palm's middle towards the index side
+THUMB_ROOT_FROM_WRIST = 0.0075  # m from the wrist end of the palm
 FINGER_SPEED = 6.0
 
 
@@ -320,9 +322,11 @@ def build_hand(robot, s):
             )
             parent = f"{s}_{finger}_{k}"
             at = (0, 0, -seg)
-    # Thumb: on the palm's front edge, pointing forward when open; opposition turns it about
-    # the palm's long axis to face the fingers, flexion curls it down towards them.
-    thumb_root = p((width / 2 + 0.002, -thickness / 4, palm_bottom + 0.045))
+    # Thumb: at the base of the palm (the wrist end, on the index side), lying across the palm
+    # when open; opposition turns it about the palm's long axis out of the palm face, and flexion
+    # then curls it towards the fingertips, so that thumb and fingers squeeze an object under
+    # the palm between them (an object placed there is held, not only pushed towards the wrist).
+    thumb_root = p((THUMB_ROOT_ACROSS, -thickness / 4, palm_bottom + length - THUMB_ROOT_FROM_WRIST))
     thumb = ((0.026, 10 * DEG, 90 * DEG, a((0, 0, -1)), "oppose"),
              (0.022, 0.0, 90 * DEG, (0, 1, 0), "2"),
              (0.016, 0.0, 90 * DEG, (0, 1, 0), "3"))

@@ -1415,7 +1415,7 @@
   <joint name="l_thumb_oppose" type="revolute">
     <parent link="l_hand"/>
     <child link="l_thumb_1"/>
-    <origin xyz="0.0365 -0.006 -0.0225" rpy="0 0 0"/>
+    <origin xyz="0.015 -0.006 -0.01" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
     <limit lower="0.174533" upper="1.570796" effort="3" velocity="6"/>
     <dynamics damping="0.01" friction="0"/>
@@ -1615,7 +1615,7 @@
   <joint name="r_thumb_oppose" type="revolute">
     <parent link="r_hand"/>
     <child link="r_thumb_1"/>
-    <origin xyz="0.0365 0.006 -0.0225" rpy="0 0 0"/>
+    <origin xyz="0.015 0.006 -0.01" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="0.174533" upper="1.570796" effort="3" velocity="6"/>
     <dynamics damping="0.01" friction="0"/>

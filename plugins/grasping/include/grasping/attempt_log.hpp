@@ -1,0 +1,39 @@
+// The record of grasping attempts: one row per attempt, written as CSV, and the thesis's two
+// training plots (Figure 48: reward per attempt; Figure 49: running counts of objects used,
+// grabbed and lost).
+#ifndef GRASPING_ATTEMPT_LOG_HPP
+#define GRASPING_ATTEMPT_LOG_HPP
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace grasping {
+
+struct Attempt {
+  int number = 0;
+  std::string object;
+  int position = 0;
+  int held_steps = 0;  // of the hold test's maximum
+  double reward = 0;   // in [0, 1]; 0 = dropped at once
+  bool grabbed = false;
+  int touching = 0;  // sensors on when the hand had closed
+  bool carried = false;
+};
+
+class AttemptLog {
+ public:
+  void add(const Attempt& attempt) { attempts_.push_back(attempt); }
+  const std::vector<Attempt>& attempts() const { return attempts_; }
+
+  void write_csv(const std::filesystem::path& file) const;
+  void write_reward_plot(const std::filesystem::path& file) const;
+  void write_count_plot(const std::filesystem::path& file) const;
+
+ private:
+  std::vector<Attempt> attempts_;
+};
+
+}  // namespace grasping
+
+#endif  // GRASPING_ATTEMPT_LOG_HPP

@@ -1,0 +1,64 @@
+// The grasping network (thesis section 6.3.2, Figure 46) and its online trainer.
+//
+// A Jordan network: 6 touch inputs (0/1) + 8 state units -> 5 sigmoid hidden units -> 8 sigmoid
+// outputs, the normalised finger motor positions of Table 16. The state units hold the previous
+// outputs. During a grasp the outputs are the means of Gaussian exploratory actions; once the
+// attempt has been scored, associative reward-penalty (Barto & Jordan 1987) moves every step's
+// means towards a rewarded action and away from a penalised one, and the hidden layer learns by
+// back-propagating that signal. No training patterns exist anywhere.
+#ifndef GRASPING_GRASP_POLICY_HPP
+#define GRASPING_GRASP_POLICY_HPP
+
+#include <Eigen/Dense>
+#include <cubsim/nn/jordan.hpp>
+#include <cubsim/state.hpp>
+#include <vector>
+
+namespace grasping {
+
+struct LearningSettings {
+  double learning_rate = 4.0;
+  double penalty_factor = 0.1;  // A_R-P's lambda: how strongly a penalty pushes away
+  double exploration = 0.15;    // sd of the exploratory actions, in normalised units
+};
+
+class GraspPolicy {
+ public:
+  static constexpr const char* kKind = "grasping.jordan_arp";
+  static constexpr uint32_t kVersion = 1;
+
+  explicit GraspPolicy(cubsim::nn::Rng& rng);
+
+  // A new grasp: the state units start from the open hand.
+  void begin_attempt();
+  // One network step: the finger targets (0..1) for these touch flags. With exploring set, the
+  // action is drawn around the network's output and remembered for learning.
+  Eigen::VectorXd act(const Eigen::VectorXd& touch, bool exploring, double exploration,
+                      cubsim::nn::Rng& rng);
+  // A_R-P on every step of the last attempt with reward r in [0, 1] (0 = penalty). Returns false
+  // when there was nothing to learn from.
+  bool learn(double reward, const LearningSettings& settings);
+
+  long attempts_trained() const { return attempts_trained_; }
+  const cubsim::nn::JordanNetwork& network() const { return network_; }
+
+  void save(cubsim::StateWriter& out) const;
+  static GraspPolicy load(cubsim::StateReader& in);
+
+ private:
+  GraspPolicy(cubsim::nn::JordanNetwork network, long attempts);
+
+  struct Step {
+    cubsim::nn::MlpTrace trace;
+    Eigen::VectorXd action;
+    double exploration;
+  };
+
+  cubsim::nn::JordanNetwork network_;
+  long attempts_trained_ = 0;
+  std::vector<Step> episode_;
+};
+
+}  // namespace grasping
+
+#endif  // GRASPING_GRASP_POLICY_HPP

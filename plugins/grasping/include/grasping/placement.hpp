@@ -1,0 +1,36 @@
+// Where a test object goes "under the hand": its top face a small gap from the palm, its local
+// z axis along the palm's normal, shifted across the palm by an offset in the hand's frame.
+#ifndef GRASPING_PLACEMENT_HPP
+#define GRASPING_PLACEMENT_HPP
+
+#include <Eigen/Geometry>
+#include <cubsim/host.hpp>
+
+namespace grasping {
+
+struct PalmFrame {
+  Eigen::Vector3d centre;  // the palm surface's centre, hand frame
+  Eigen::Vector3d normal;  // out of the palm, hand frame
+  Eigen::Vector3d across;  // along the palm's width (thumb side to little finger), hand frame
+  Eigen::Vector3d along;   // towards the fingertips, hand frame
+};
+
+// The iCub hand of robots/gen_icub_urdf.py: 6.5 x 6.9 cm palm, 2.4 cm thick, facing +y (right
+// hand) or -y (left hand), fingers along -z.
+PalmFrame icub_palm(bool right_hand);
+
+// The distance from an object's origin to its highest point along its local +z, from the
+// object's collision geoms in the scene.
+double top_height(const cubsim_body& body);
+
+// The world pose of an object whose top lies `gap` below the palm surface, its centre moved by
+// `offset` (metres along the palm's width and towards the fingertips).
+cubsim::Pose pose_under_palm(const cubsim::Pose& hand, const PalmFrame& palm, double top,
+                             double gap, const Eigen::Vector2d& offset);
+
+// The point `distance` metres out from the palm's centre, in the world (to judge a drop).
+Eigen::Vector3d palm_point(const cubsim::Pose& hand, const PalmFrame& palm, double distance);
+
+}  // namespace grasping
+
+#endif  // GRASPING_PLACEMENT_HPP

@@ -1,0 +1,86 @@
+#include "grasping/grasp_policy.hpp"
+
+#include <cubsim/nn/arp.hpp>
+#include <stdexcept>
+
+#include "grasping/hand_layout.hpp"
+
+namespace grasping {
+
+namespace nn = cubsim::nn;
+
+namespace {
+constexpr int kHiddenUnits = 5;  // the thesis's choice after preliminary experiments
+// The state units are exactly the previous outputs (Figure 46), so they do not decay into
+// a running sum.
+constexpr double kStateDecay = 0.0;
+}  // namespace
+
+GraspPolicy::GraspPolicy(nn::Rng& rng)
+    : network_(kTouchSensors, kHiddenUnits, kFingerMotors, kStateDecay, nn::Activation::Sigmoid,
+               nn::Activation::Sigmoid, rng) {}
+
+GraspPolicy::GraspPolicy(nn::JordanNetwork network, long attempts)
+    : network_(std::move(network)), attempts_trained_(attempts) {}
+
+void GraspPolicy::begin_attempt() {
+  network_.reset_state();
+  episode_.clear();
+}
+
+Eigen::VectorXd GraspPolicy::act(const Eigen::VectorXd& touch, bool exploring, double exploration,
+                                 nn::Rng& rng) {
+  if (touch.size() != kTouchSensors)
+    throw std::invalid_argument("the grasping network takes 6 touch flags, got " +
+                                std::to_string(touch.size()));
+  nn::MlpTrace trace = network_.trace(touch);
+  Eigen::VectorXd action = trace.output();
+  if (exploring) {
+    action = nn::sample_gaussian(trace.output(), exploration, rng);
+    episode_.push_back({std::move(trace), action, exploration});
+  }
+  const Eigen::VectorXd clamped = action.cwiseMax(0.0).cwiseMin(1.0);
+  // The state units see the posture actually commanded.
+  network_.advance(clamped);
+  return clamped;
+}
+
+bool GraspPolicy::learn(double reward, const LearningSettings& settings) {
+  if (episode_.empty()) return false;
+  if (!(reward >= 0.0 && reward <= 1.0))
+    throw std::invalid_argument("a grasp reward must lie in [0, 1], got " + std::to_string(reward));
+  nn::Mlp& core = network_.core();
+  // The whole episode is scored at its end: accumulate every step's A_R-P gradient first.
+  std::vector<Eigen::MatrixXd> total;
+  for (const Step& s : episode_) {
+    const Eigen::VectorXd delta = nn::arp_continuous_delta(
+        s.trace.output(), s.action, s.exploration, reward, settings.penalty_factor);
+    const nn::MlpGradients g = core.backward(s.trace, delta);
+    if (total.empty())
+      total = g.weights;
+    else
+      for (size_t l = 0; l < total.size(); ++l) total[l] += g.weights[l];
+  }
+  const double per_step = settings.learning_rate / static_cast<double>(episode_.size());
+  core.apply(total, per_step, 0.0);
+  episode_.clear();
+  ++attempts_trained_;
+  return true;
+}
+
+void GraspPolicy::save(cubsim::StateWriter& out) const {
+  out.put(static_cast<int64_t>(attempts_trained_));
+  network_.save(out);
+}
+
+GraspPolicy GraspPolicy::load(cubsim::StateReader& in) {
+  const auto attempts = static_cast<long>(in.get<int64_t>());
+  nn::JordanNetwork network = nn::JordanNetwork::load(in);
+  if (network.input_size() != kTouchSensors || network.output_size() != kFingerMotors)
+    throw std::runtime_error("the network has " + std::to_string(network.input_size()) +
+                             " inputs and " + std::to_string(network.output_size()) +
+                             " outputs, not 6 and 8");
+  return GraspPolicy(std::move(network), attempts);
+}
+
+}  // namespace grasping

@@ -1,0 +1,70 @@
+#include "grasping/placement.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace grasping {
+
+namespace {
+
+Eigen::Quaterniond rotation_of(const cubsim::Pose& pose) {
+  return Eigen::Quaterniond(pose[3], pose[4], pose[5], pose[6]).normalized();
+}
+
+Eigen::Vector3d position_of(const cubsim::Pose& pose) {
+  return {pose[0], pose[1], pose[2]};
+}
+
+double half_extent_along_z(const cubsim_geom& g) {
+  const Eigen::Quaterniond q(g.pose[3], g.pose[4], g.pose[5], g.pose[6]);
+  const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
+  switch (g.shape) {
+    case CUBSIM_SHAPE_SPHERE:
+      return g.dims[0];
+    case CUBSIM_SHAPE_CYLINDER:  // radius across its axis, half its length along it
+      return std::abs(r(2, 2)) * g.dims[1] / 2 +
+             std::sqrt(std::max(0.0, 1 - r(2, 2) * r(2, 2))) * g.dims[0];
+    default:
+      return (std::abs(r(2, 0)) * g.dims[0] + std::abs(r(2, 1)) * g.dims[1] +
+              std::abs(r(2, 2)) * g.dims[2]) /
+             2;
+  }
+}
+
+}  // namespace
+
+PalmFrame icub_palm(bool right_hand) {
+  const double side = right_hand ? 1.0 : -1.0;
+  return {{0.0, side * 0.012, -0.05}, {0.0, side, 0.0}, {-1.0, 0.0, 0.0}, {0.0, 0.0, -1.0}};
+}
+
+double top_height(const cubsim_body& body) {
+  double top = 0;
+  for (uint32_t i = 0; i < body.geom_count; ++i) {
+    const cubsim_geom& g = body.geoms[i];
+    if (!g.collides) continue;
+    top = std::max(top, g.pose[2] + half_extent_along_z(g));
+  }
+  return top;
+}
+
+cubsim::Pose pose_under_palm(const cubsim::Pose& hand, const PalmFrame& palm, double top,
+                             double gap, const Eigen::Vector2d& offset) {
+  const Eigen::Quaterniond hand_rotation = rotation_of(hand);
+  const Eigen::Vector3d local =
+      palm.centre + palm.normal * (top + gap) + palm.across * offset[0] + palm.along * offset[1];
+  const Eigen::Vector3d centre = position_of(hand) + hand_rotation * local;
+  // The object's +z points at the palm, its x along the palm's width.
+  Eigen::Matrix3d axes;
+  axes.col(2) = -palm.normal;
+  axes.col(0) = palm.across;
+  axes.col(1) = axes.col(2).cross(axes.col(0));
+  const Eigen::Quaterniond q = (hand_rotation * Eigen::Quaterniond(axes)).normalized();
+  return {centre.x(), centre.y(), centre.z(), q.w(), q.x(), q.y(), q.z()};
+}
+
+Eigen::Vector3d palm_point(const cubsim::Pose& hand, const PalmFrame& palm, double distance) {
+  return position_of(hand) + rotation_of(hand) * (palm.centre + palm.normal * distance);
+}
+
+}  // namespace grasping

@@ -1,0 +1,39 @@
+<?xml version="1.0"?>
+<!-- Grasping training (thesis section 6.3.2): the iCub holds its right arm palm down over free
+     space; attempt after attempt an object is put under the palm, the grasping network closes the
+     fingers, gravity is let act and the reward (ticks held, up to 250) trains the network by
+     associative reward-penalty. Writes attempts.csv, reward_per_attempt.png (Figure 48) and
+     objects_used_grabbed_lost.png (Figure 49); saves models/grasping_right.model. -->
+<world name="grasping_train" seed="1" gravity="0 0 -9.81" ground="true" duration="600">
+  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
+           erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4"/>
+  <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
+  <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"/>
+
+  <!-- Parked on the floor in front of the robot until their turn. -->
+  <object name="box" shape="box" size="0.05 0.03 0.04" xyz="0.6 -0.6 0.02" mass="0.05"
+          color="0.9 0.6 0.1 1"/>
+  <object name="cube" shape="box" size="0.04 0.04 0.04" xyz="0.6 -0.4 0.02" mass="0.05"
+          color="0.9 0.1 0.1 1"/>
+  <object name="ball" shape="sphere" radius="0.025" xyz="0.6 -0.2 0.025" mass="0.05"
+          color="0.1 0.2 0.9 1"/>
+
+  <plugins>
+    <plugin name="icub_control" rate="100">
+      <param name="robot" value="icub"/>
+      <param name="command_clients" value="reaching grasping experiment"/>
+      <!-- Palm down, fingers forward, palm centre near (0.28, -0.15, 0.80) m. -->
+      <param name="home_right_arm" value="-69.5 29.4 39.1 62.0 37.7 -23.7 -16.1 0 10 0 0 0 0 0 0 0"/>
+    </plugin>
+    <plugin name="grasping" rate="100">
+      <param name="hand" value="right"/>
+      <param name="model" value="models/grasping_right.model"/>
+      <param name="learn" value="true"/>
+    </plugin>
+    <plugin name="grasp_experiment" instance="grasping_train" rate="100">
+      <param name="mode" value="train"/>
+      <param name="objects" value="cube ball box"/>
+      <param name="attempts" value="50"/>
+    </plugin>
+  </plugins>
+</world>
