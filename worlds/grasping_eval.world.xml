@@ -19,6 +19,21 @@
   <object name="ball" shape="sphere" radius="0.025" xyz="0.6 -0.2 0.025" mass="0.05"
           color="0.1 0.2 0.9 1"/>
 
+  <!-- The teddy bear: body, head, ears, arms and legs. Limbs are pairs of spheres (capsules
+       in spirit): this ODE build does not collide cylinders with the cylinder fingers. -->
+  <object name="teddy" xyz="0.6 0.0 0.03" mass="0.05" color="0.6 0.4 0.2 1">
+    <geom shape="sphere" radius="0.02"/>
+    <geom shape="sphere" radius="0.015" xyz="0 0 0.03"/>
+    <geom shape="sphere" radius="0.006" xyz="0.011 0 0.042"/>
+    <geom shape="sphere" radius="0.006" xyz="-0.011 0 0.042"/>
+    <geom shape="sphere" radius="0.007" xyz="0.021 0 0.008"/>
+    <geom shape="sphere" radius="0.006" xyz="0.027 0.004 0.0"/>
+    <geom shape="sphere" radius="0.007" xyz="-0.021 0 0.008"/>
+    <geom shape="sphere" radius="0.006" xyz="-0.027 0.004 0.0"/>
+    <geom shape="sphere" radius="0.008" xyz="0.011 0.004 -0.02"/>
+    <geom shape="sphere" radius="0.008" xyz="-0.011 0.004 -0.02"/>
+  </object>
+
   <plugins>
     <plugin name="icub_control" rate="100">
       <param name="robot" value="icub"/>

@@ -96,11 +96,9 @@ TEST(IcubControl, InertialReadsGravityInTheHeadFrame) {
   EXPECT_NEAR(v[0].get<double>(), 0, 0.5);
 }
 
-// Disabled: the box in icub_touch.world.xml now sits under the left fingertips and the middle,
-// ring and little fingertips fire after the torso pitch (30-130 N), but they already fire during
-// the first 3 s (the hand meets the box while icub_control brings the arm home from the zero
-// pose), so the "not otherwise" half fails.
-TEST(IcubControl, DISABLED_FingertipTouchFiresOnABoxAndNotOtherwise) {
+// The arms start at home (icub_touch.world.xml), so nothing touches the box before the torso
+// pitches forward.
+TEST(IcubControl, FingertipTouchFiresOnABoxAndNotOtherwise) {
   const nlohmann::json m = run_scenario("touch", 10);
   ASSERT_TRUE(m.contains("skin_on")) << m.dump();
   const nlohmann::json& on = m["skin_on"];

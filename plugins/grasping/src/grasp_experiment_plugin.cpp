@@ -305,6 +305,7 @@ class GraspExperiment : public cubsim::Plugin {
   }
 
   void next_attempt(double now) {
+    log_.set_last_released(object_lost());
     host().place_body(current_object().body, current_object().parking);
     ++next_;
     if (next_ >= static_cast<int>(schedule_.size())) {
@@ -349,13 +350,14 @@ class GraspExperiment : public cubsim::Plugin {
 
   void report_per_object() {
     for (const TestObject& o : objects_) {
-      int n = 0, held = 0, carried = 0, last = 0, last_held = 0;
+      int n = 0, held = 0, carried = 0, released = 0, last = 0, last_held = 0;
       double steps = 0;
       for (const Attempt& a : log_.attempts()) {
         if (a.object != o.name) continue;
         ++n;
         held += a.grabbed ? 1 : 0;
         carried += a.carried ? 1 : 0;
+        released += a.released ? 1 : 0;
         steps += a.held_steps;
       }
       // Training: how the last ten attempts on this object went.
@@ -368,6 +370,7 @@ class GraspExperiment : public cubsim::Plugin {
       std::ostringstream json;
       json << "{\"attempts\": " << n << ", \"success_rate\": " << double(held) / n
            << ", \"mean_held_steps\": " << steps / n
+           << ", \"release_rate\": " << double(released) / n
            << ", \"last_10_success_rate\": " << double(last_held) / std::max(last, 1);
       if (!carry_client_.empty()) json << ", \"carry_success_rate\": " << double(carried) / n;
       json << "}";

@@ -20,8 +20,8 @@ GraspPolicy::GraspPolicy(nn::Rng& rng)
     : network_(kTouchSensors, kHiddenUnits, kFingerMotors, kStateDecay, nn::Activation::Sigmoid,
                nn::Activation::Sigmoid, rng) {}
 
-GraspPolicy::GraspPolicy(nn::JordanNetwork network, long attempts)
-    : network_(std::move(network)), attempts_trained_(attempts) {}
+GraspPolicy::GraspPolicy(nn::JordanNetwork network, long attempts, double baseline)
+    : network_(std::move(network)), attempts_trained_(attempts), baseline_(baseline) {}
 
 void GraspPolicy::begin_attempt() {
   network_.reset_state();
@@ -49,12 +49,14 @@ bool GraspPolicy::learn(double reward, const LearningSettings& settings) {
   if (episode_.empty()) return false;
   if (!(reward >= 0.0 && reward <= 1.0))
     throw std::invalid_argument("a grasp reward must lie in [0, 1], got " + std::to_string(reward));
+  const double success = reward >= 1.0 || reward > baseline_ ? 1.0 : 0.0;
+  baseline_ += settings.baseline_rate * (reward - baseline_);
   nn::Mlp& core = network_.core();
   // The whole episode is scored at its end: accumulate every step's A_R-P gradient first.
   std::vector<Eigen::MatrixXd> total;
   for (const Step& s : episode_) {
     const Eigen::VectorXd delta = nn::arp_continuous_delta(
-        s.trace.output(), s.action, s.exploration, reward, settings.penalty_factor);
+        s.trace.output(), s.action, s.exploration, success, settings.penalty_factor);
     const nn::MlpGradients g = core.backward(s.trace, delta);
     if (total.empty())
       total = g.weights;
@@ -70,17 +72,19 @@ bool GraspPolicy::learn(double reward, const LearningSettings& settings) {
 
 void GraspPolicy::save(cubsim::StateWriter& out) const {
   out.put(static_cast<int64_t>(attempts_trained_));
+  out.put(baseline_);
   network_.save(out);
 }
 
 GraspPolicy GraspPolicy::load(cubsim::StateReader& in) {
   const auto attempts = static_cast<long>(in.get<int64_t>());
+  const double baseline = in.get<double>();
   nn::JordanNetwork network = nn::JordanNetwork::load(in);
   if (network.input_size() != kTouchSensors || network.output_size() != kFingerMotors)
     throw std::runtime_error("the network has " + std::to_string(network.input_size()) +
                              " inputs and " + std::to_string(network.output_size()) +
                              " outputs, not 6 and 8");
-  return GraspPolicy(std::move(network), attempts);
+  return GraspPolicy(std::move(network), attempts, baseline);
 }
 
 }  // namespace grasping

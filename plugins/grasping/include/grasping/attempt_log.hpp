@@ -19,11 +19,14 @@ struct Attempt {
   bool grabbed = false;
   int touching = 0;  // sensors on when the hand had closed
   bool carried = false;
+  bool released = false;  // the object had left the hand after `release`
 };
 
 class AttemptLog {
  public:
   void add(const Attempt& attempt) { attempts_.push_back(attempt); }
+  // The outcome of the release that follows the last attempt.
+  void set_last_released(bool released) { attempts_.back().released = released; }
   const std::vector<Attempt>& attempts() const { return attempts_; }
 
   void write_csv(const std::filesystem::path& file) const;

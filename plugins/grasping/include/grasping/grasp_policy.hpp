@@ -6,6 +6,11 @@
 // attempt has been scored, associative reward-penalty (Barto & Jordan 1987) moves every step's
 // means towards a rewarded action and away from a penalised one, and the hidden layer learns by
 // back-propagating that signal. No training patterns exist anywhere.
+//
+// A_R-P takes a success/failure reinforcement. The experiment's reward (ticks held / 250) is
+// turned into one by reinforcement comparison: an attempt that holds longer than the running
+// average of recent attempts (or the full 250 ticks) is a success, any other a failure. Without
+// the comparison every partial hold would reinforce whatever the hand did.
 #ifndef GRASPING_GRASP_POLICY_HPP
 #define GRASPING_GRASP_POLICY_HPP
 
@@ -20,6 +25,7 @@ struct LearningSettings {
   double learning_rate = 4.0;
   double penalty_factor = 0.1;  // A_R-P's lambda: how strongly a penalty pushes away
   double exploration = 0.15;    // sd of the exploratory actions, in normalised units
+  double baseline_rate = 0.2;   // how fast the running average of rewards follows them
 };
 
 class GraspPolicy {
@@ -35,18 +41,19 @@ class GraspPolicy {
   // action is drawn around the network's output and remembered for learning.
   Eigen::VectorXd act(const Eigen::VectorXd& touch, bool exploring, double exploration,
                       cubsim::nn::Rng& rng);
-  // A_R-P on every step of the last attempt with reward r in [0, 1] (0 = penalty). Returns false
-  // when there was nothing to learn from.
+  // A_R-P on every step of the last attempt with reward r in [0, 1] (1 = held to the end, 0 =
+  // dropped at once). Returns false when there was nothing to learn from.
   bool learn(double reward, const LearningSettings& settings);
 
   long attempts_trained() const { return attempts_trained_; }
+  double reward_baseline() const { return baseline_; }
   const cubsim::nn::JordanNetwork& network() const { return network_; }
 
   void save(cubsim::StateWriter& out) const;
   static GraspPolicy load(cubsim::StateReader& in);
 
  private:
-  GraspPolicy(cubsim::nn::JordanNetwork network, long attempts);
+  GraspPolicy(cubsim::nn::JordanNetwork network, long attempts, double baseline);
 
   struct Step {
     cubsim::nn::MlpTrace trace;
@@ -56,6 +63,7 @@ class GraspPolicy {
 
   cubsim::nn::JordanNetwork network_;
   long attempts_trained_ = 0;
+  double baseline_ = 0;
   std::vector<Step> episode_;
 };
 

@@ -1,0 +1,26 @@
+# Broken parameters and model files stop the run at once with a message naming the problem
+# (a truncated or corrupted model file is refused in grasp_policy_test).
+function(expect_refused why pattern)
+  execute_process(COMMAND ${CUBSIM} run ${SOURCE}/worlds/grasping_eval.world.xml --duration 0.1
+                          --output ${OUT} ${ARGN}
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  if(status EQUAL 0)
+    message(FATAL_ERROR "${why}: the run succeeded")
+  endif()
+  if(NOT "${out}${err}" MATCHES "${pattern}")
+    message(FATAL_ERROR "${why}: the message does not match '${pattern}':\n${out}\n${err}")
+  endif()
+endfunction()
+
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+expect_refused("missing model" "does not exist; train one"
+               --set grasping.model=${OUT}/no_such.model)
+file(WRITE ${OUT}/garbage.model "this is not a model")
+expect_refused("garbage model" "garbage.model" --set grasping.model=${OUT}/garbage.model)
+expect_refused("left hand spelled wrong" "'hand' = 'middle': use right or left"
+               --set grasping.hand=middle)
+expect_refused("odd offsets" "'offsets' needs pairs" --set "grasping_eval.offsets=0 0 0.01")
+expect_refused("unknown object" "no object 'unicorn'" --set grasping_eval.objects=unicorn)
+expect_refused("bad mode" "'mode' = 'play'" --set grasping_eval.mode=play)
+expect_refused("bad closure" "fixed_closure needs 8 numbers" --set "grasping.fixed_closure=1 1")
