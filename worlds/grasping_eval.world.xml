@@ -48,7 +48,7 @@
     </plugin>
     <plugin name="grasp_experiment" instance="grasping_eval" rate="100">
       <param name="mode" value="eval"/>
-      <param name="objects" value="cube ball box"/>
+      <param name="objects" value="cube ball teddy box"/>
       <param name="repeats" value="2"/>
       <param name="carry_client" value="experiment"/>
     </plugin>

@@ -47,7 +47,7 @@
     </plugin>
     <plugin name="grasp_experiment" instance="grasping_train" rate="100">
       <param name="mode" value="train"/>
-      <param name="objects" value="cube ball box"/>
+      <param name="objects" value="cube ball teddy box"/>
       <param name="attempts" value="50"/>
     </plugin>
   </plugins>

@@ -1,4 +1,6 @@
 // The grasping network and its A_R-P trainer, away from the simulator.
+#include "grasping/grasp_policy.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cubsim/nn/model_file.hpp>
@@ -6,7 +8,6 @@
 #include <fstream>
 #include <iostream>
 
-#include "grasping/grasp_policy.hpp"
 #include "grasping/hand_layout.hpp"
 
 namespace {
@@ -17,7 +18,8 @@ using grasping::LearningSettings;
 // A stand-in for the hand: the reward is high when the final posture is near a target grasp
 // and a finger sensor fires once the fingers pass 0.5 (so the network's touch input matters).
 struct ToyHand {
-  Eigen::VectorXd target = (Eigen::VectorXd(8) << 0.9, 0.4, 0.5, 0.9, 0.8, 0.9, 0.8, 0.7).finished();
+  Eigen::VectorXd target =
+      (Eigen::VectorXd(8) << 0.9, 0.4, 0.5, 0.9, 0.8, 0.9, 0.8, 0.7).finished();
 
   double attempt(GraspPolicy& policy, bool exploring, cubsim::nn::Rng& rng) const {
     policy.begin_attempt();
@@ -43,7 +45,7 @@ TEST(GraspPolicy, HasTheThesisArchitecture) {
   EXPECT_EQ(policy.network().input_size(), 6);
   EXPECT_EQ(policy.network().output_size(), 8);
   EXPECT_EQ(policy.network().core().layer_sizes(), (std::vector<int>{14, 5, 8}));
-  EXPECT_EQ(policy.attempts_trained(), 300);
+  EXPECT_EQ(policy.attempts_trained(), 0);
 }
 
 TEST(GraspPolicy, RewardPenaltyLearningRaisesTheRewardFromRewardAlone) {
@@ -69,7 +71,7 @@ TEST(GraspPolicy, NothingToLearnWithoutAnExploringAttempt) {
   policy.begin_attempt();
   policy.act(Eigen::VectorXd::Zero(6), false, 0.15, rng);
   EXPECT_FALSE(policy.learn(1.0, {}));
-  EXPECT_EQ(policy.attempts_trained(), 300);
+  EXPECT_EQ(policy.attempts_trained(), 0);
 }
 
 TEST(GraspPolicy, RefusesBadRewardsAndInputs) {
@@ -89,7 +91,7 @@ TEST(GraspPolicy, ModelFileRoundTripKeepsOutputsAndAttempts) {
   const auto file = std::filesystem::temp_directory_path() / "grasp_policy_test.model";
   cubsim::nn::save_model(file, policy);
   GraspPolicy loaded = cubsim::nn::load_model<GraspPolicy>(file);
-  EXPECT_EQ(loaded.attempts_trained(), 300);
+  EXPECT_EQ(loaded.attempts_trained(), 5);
   policy.begin_attempt();
   loaded.begin_attempt();
   const Eigen::VectorXd touch = (Eigen::VectorXd(6) << 1, 0, 1, 0, 0, 1).finished();

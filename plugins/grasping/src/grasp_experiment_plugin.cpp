@@ -62,15 +62,15 @@ class GraspExperiment : public cubsim::Plugin {
     hold_steps_ = param<int>("hold_steps", 250);
     gap_ = param<double>("gap", 0.002);
     drop_distance_ = param<double>("drop_distance", 0.04);
-    place_time_ = param<double>("place_time", 0.3);
+    place_time_ = param<double>("place_time", 0.2);
     start_delay_ = param<double>("start_delay", 3.0);
-    settle_time_ = param<double>("settle_time", 0.5);
+    settle_time_ = param<double>("settle_time", 0.3);
     carry_client_ = param<std::string>("carry_client", "");
     carry_deg_ = param<std::vector<double>>("carry_motion", {-20.0, 0.0, 20.0});
     carry_speed_ = param<double>("carry_speed", 30.0);
     stop_when_done_ = param<bool>("stop_when_done", true);
     read_offsets(
-        param<std::vector<double>>("offsets", {0, 0, 0.01, 0, -0.01, 0, 0, 0.008, 0, -0.008}));
+        param<std::vector<double>>("offsets", {0, 0, 0.005, 0, -0.005, 0, 0, 0.005, 0, -0.005}));
     read_objects(param<std::vector<std::string>>("objects", {"cube"}));
     check_settings();
 

@@ -1,5 +1,6 @@
 #include "grasping/grasp_policy.hpp"
 
+#include <algorithm>
 #include <cubsim/nn/arp.hpp>
 #include <stdexcept>
 
@@ -43,6 +44,10 @@ Eigen::VectorXd GraspPolicy::act(const Eigen::VectorXd& touch, bool exploring, d
   // The state units see the posture actually commanded.
   network_.advance(clamped);
   return clamped;
+}
+
+double GraspPolicy::exploration(const LearningSettings& settings) const {
+  return std::max(settings.min_exploration, settings.exploration * (1.0 - baseline_));
 }
 
 bool GraspPolicy::learn(double reward, const LearningSettings& settings) {

@@ -38,8 +38,10 @@ class GraspingPlugin : public cubsim::Plugin {
     learning_.learning_rate = param<double>("learning_rate", learning_.learning_rate);
     learning_.penalty_factor = param<double>("penalty_factor", learning_.penalty_factor);
     learning_.exploration = param<double>("exploration", learning_.exploration);
-    network_period_ = param<double>("network_period", 0.1);
-    max_network_steps_ = param<int>("max_network_steps", 8);
+    learning_.min_exploration = param<double>("min_exploration", learning_.min_exploration);
+    learning_.baseline_rate = param<double>("baseline_rate", learning_.baseline_rate);
+    network_period_ = param<double>("network_period", 0.2);
+    max_network_steps_ = param<int>("max_network_steps", 4);
     finger_speed_ = param<double>("finger_speed", 120.0);
     stopped_speed_ = param<double>("stopped_speed", 5.0);
     max_motion_time_ = param<double>("max_motion_time", 3.0);
@@ -91,9 +93,12 @@ class GraspingPlugin : public cubsim::Plugin {
 
   void check_settings() const {
     if (!(learning_.learning_rate > 0) || !(learning_.exploration > 0) ||
-        !(learning_.penalty_factor >= 0 && learning_.penalty_factor <= 1))
+        !(learning_.min_exploration > 0) ||
+        !(learning_.penalty_factor >= 0 && learning_.penalty_factor <= 1) ||
+        !(learning_.baseline_rate > 0 && learning_.baseline_rate <= 1))
       throw std::invalid_argument(
-          "grasping: learning_rate and exploration must be > 0 and penalty_factor in [0, 1]");
+          "grasping: learning_rate, exploration and min_exploration must be > 0, penalty_factor "
+          "in [0, 1] and baseline_rate in (0, 1]");
     if (!(network_period_ > 0) || max_network_steps_ < 1 || !(finger_speed_ > 0) ||
         !(stopped_speed_ > 0) || !(max_motion_time_ > 0))
       throw std::invalid_argument(
@@ -155,7 +160,7 @@ class GraspingPlugin : public cubsim::Plugin {
     if (sequencing && now + 1e-9 >= next_network_time_) {
       const Eigen::VectorXd touch = signals_->touch_flags();
       const bool finger_touch = touch.tail(kTouchSensors - 1).maxCoeff() > 0.5;
-      Eigen::VectorXd targets = policy_->act(touch, learn_, learning_.exploration, rng_);
+      Eigen::VectorXd targets = policy_->act(touch, learn_, policy_->exploration(learning_), rng_);
       if (!fixed_closure_.empty())
         targets = Eigen::Map<const Eigen::VectorXd>(fixed_closure_.data(), kFingerMotors);
       send(targets);
@@ -235,8 +240,8 @@ class GraspingPlugin : public cubsim::Plugin {
   std::string robot_, hand_, model_path_;
   bool learn_ = false, save_model_ = false;
   LearningSettings learning_;
-  double network_period_ = 0.1, finger_speed_ = 120, stopped_speed_ = 5, max_motion_time_ = 3;
-  int max_network_steps_ = 8;
+  double network_period_ = 0.2, finger_speed_ = 120, stopped_speed_ = 5, max_motion_time_ = 3;
+  int max_network_steps_ = 4;
   std::vector<double> fixed_closure_;
 
   std::optional<HandSignals> signals_;

@@ -24,8 +24,9 @@ namespace grasping {
 struct LearningSettings {
   double learning_rate = 4.0;
   double penalty_factor = 0.1;  // A_R-P's lambda: how strongly a penalty pushes away
-  double exploration = 0.15;    // sd of the exploratory actions, in normalised units
+  double exploration = 0.2;     // sd of the exploratory actions, in normalised units
   double baseline_rate = 0.2;   // how fast the running average of rewards follows them
+  double min_exploration = 0.05;
 };
 
 class GraspPolicy {
@@ -44,6 +45,10 @@ class GraspPolicy {
   // A_R-P on every step of the last attempt with reward r in [0, 1] (1 = held to the end, 0 =
   // dropped at once). Returns false when there was nothing to learn from.
   bool learn(double reward, const LearningSettings& settings);
+
+  // The exploration sd shrinks as the running average reward grows (as Gullapalli's stochastic
+  // real-valued units do): a hand that mostly holds its objects searches less.
+  double exploration(const LearningSettings& settings) const;
 
   long attempts_trained() const { return attempts_trained_; }
   double reward_baseline() const { return baseline_; }
