@@ -6,7 +6,7 @@ gtest_discover_tests(grasping_tests PROPERTIES LABELS grasping)
 # worlds find models/).
 if(TARGET cubsim AND TARGET grasping AND TARGET grasp_experiment AND TARGET physics_ode
    AND TARGET icub_control)
-  foreach(check eval_holds_carries_and_releases quick_training_saves_and_succeeds
+  foreach(check eval_holds_carries_and_releases quick_training_saves_and_continues
                 broken_input_is_refused)
     add_test(NAME grasping.${check}
              COMMAND ${CMAKE_COMMAND}

@@ -35,7 +35,7 @@ double half_extent_along_z(const cubsim_geom& g) {
 
 PalmFrame icub_palm(bool right_hand) {
   const double side = right_hand ? 1.0 : -1.0;
-  return {{0.01, side * 0.012, -0.045}, {0.0, side, 0.0}, {-1.0, 0.0, 0.0}, {0.0, 0.0, -1.0}};
+  return {{0.015, side * 0.012, -0.05}, {0.0, side, 0.0}, {-1.0, 0.0, 0.0}, {0.0, 0.0, -1.0}};
 }
 
 double top_height(const cubsim_body& body) {

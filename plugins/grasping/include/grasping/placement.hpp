@@ -16,9 +16,9 @@ struct PalmFrame {
 };
 
 // The iCub hand of robots/gen_icub_urdf.py: 6.5 x 6.9 cm palm, 2.4 cm thick, facing +y (right
-// hand) or -y (left hand), fingers along -z. The objects' place is 1 cm towards the thumb and
-// 4.5 cm from the wrist, where thumb and fingers meet round a 4-5 cm object (measured with fixed
-// closures: there the same closure holds cube, ball and teddy bear).
+// hand) or -y (left hand), fingers along -z. The objects' place is 1.5 cm towards the thumb and
+// 5 cm from the wrist, where thumb and fingers meet round a 4-5 cm object (measured in training:
+// nearer the middle of the palm the thumb misses the object and most grasps slip).
 PalmFrame icub_palm(bool right_hand);
 
 // The distance from an object's origin to its highest point along its local +z, from the
