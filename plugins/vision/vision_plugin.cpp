@@ -119,7 +119,12 @@ class VisionPlugin : public cubsim::Plugin {
   }
 
  private:
-  void attend(const std::string& colour) {
+  // `asked` is a colour class, `any` or `none`, optionally followed by an image position x y
+  // (0-1 of the left image) near which to pick the object of that colour.
+  void attend(const std::string& asked) {
+    std::istringstream words(asked);
+    std::string colour;
+    words >> colour;
     if (colour == "none") return tracker_.attend(vision::ColourTracker::kNone);
     int index = vision::ColourTracker::kAny;
     for (size_t k = 0; k < settings_.pipeline.colours.size(); ++k)
@@ -127,7 +132,13 @@ class VisionPlugin : public cubsim::Plugin {
     if (index < 0 && !colour.empty() && colour != "any")
       throw std::runtime_error("vision: asked to attend colour '" + colour +
                                "', which is not one of the colours");
-    tracker_.attend(index);
+    std::optional<cv::Point2d> hint;
+    double x = 0, y = 0;
+    // Before the first image, the cameras' default size.
+    const double width = last_left_.width ? last_left_.width : 320.0,
+                 height = last_left_.height ? last_left_.height : 240.0;
+    if (words >> x >> y) hint = cv::Point2d(x * width, y * height);
+    tracker_.attend(index, hint);
   }
 
   void process_frame() {

@@ -1,0 +1,102 @@
+// goal_selection_train: builds the goal selection training set (the speech model's learned PB of
+// each of the 28 commands, joined with recorded vision features of the named object), trains
+// the 9-15-4 network with the thesis's settings (Table 22), saves the model atomically and
+// writes the RMSE curve (CSV and PNG); prints the figures as JSON.
+//
+//   goal_selection_train --speech-model models/commands.speech-model \
+//     --objects out/vision_objects.csv --model models/goal_selection.model --plot rmse.png
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cubsim/nn/model_file.hpp>
+#include <fstream>
+
+#include "enactive/goal_training_data.hpp"
+#include "enactive/rmse_plot.hpp"
+#include "speech/speech_model.hpp"
+
+namespace {
+
+using namespace cubsim::enactive;
+
+std::map<std::string, Eigen::Vector2d> learned_pbs(const std::filesystem::path& path) {
+  const auto model = cubsim::nn::load_model<cubsim::speech::SpeechModel>(path);
+  std::map<std::string, Eigen::Vector2d> pbs;
+  for (size_t i = 0; i < model.labels().size(); ++i) {
+    const Eigen::VectorXd& pb = model.word_pbs()[i];
+    if (pb.size() != kPbCount)
+      throw std::runtime_error(path.string() + ": PB vectors have " + std::to_string(pb.size()) +
+                               " values, the goal selection network takes 2");
+    pbs[model.labels()[i]] = pb;
+  }
+  return pbs;
+}
+
+// One sample per command: the mean of its object's views (the accuracy "on the 28 commands").
+std::vector<GoalSample> one_per_command(const std::vector<GoalSample>& samples) {
+  std::vector<GoalSample> out;
+  for (const Command& c : all_commands()) {
+    GoalSample mean{c.text, Eigen::VectorXd::Zero(kFeatureCount + kPbCount), c.goal};
+    int n = 0;
+    for (const GoalSample& s : samples)
+      if (s.label == c.text) mean.input += s.input, ++n;
+    mean.input /= std::max(n, 1);
+    out.push_back(mean);
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("Trains the goal selection network (thesis Table 22)");
+  std::filesystem::path speech_model, objects, model, plot, curve;
+  std::vector<std::string> colours{"red", "yellow", "green", "blue", "magenta"};
+  GoalTraining settings;
+  int stride = 10;
+  uint64_t seed = 1;
+  app.add_option("--speech-model", speech_model, "speech model of the commands vocabulary")
+      ->required();
+  app.add_option("--objects", objects, "port_recorder CSV of /vision/objects on the scene")
+      ->required();
+  app.add_option("--model", model, "where to save the trained network")->required();
+  app.add_option("--plot", plot, "RMSE curve (PNG)");
+  app.add_option("--curve", curve, "RMSE curve (CSV)");
+  app.add_option("--colours", colours, "the vision plugin's colour classes, in order")
+      ->delimiter(',');
+  app.add_option("--iterations", settings.iterations, "on-line training steps (50000)");
+  app.add_option("--learning-rate", settings.learning_rate, "learning rate (0.07)");
+  app.add_option("--momentum", settings.momentum, "momentum (0)");
+  app.add_option("--stride", stride, "take every n-th recorded frame of an object");
+  app.add_option("--seed", seed, "random seed");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const auto views = object_views(read_recorded_objects(objects), colours, stride);
+    const auto samples = goal_samples(learned_pbs(speech_model), views);
+    cubsim::nn::Rng rng(seed);
+    GoalNetwork network(rng);
+    const bool terminal = isatty(STDERR_FILENO);
+    const auto result = network.train(samples, settings, rng, [&](int it) {
+      if (terminal) std::fprintf(stderr, "\rgoal selection: iteration %d/%d", it, settings.iterations);
+    });
+    if (terminal) std::fprintf(stderr, "\n");
+    cubsim::nn::save_model(model, network.mlp());
+    if (!curve.empty()) {
+      std::ofstream out(curve);
+      out << "iteration,rmse\n";
+      for (const auto& [it, rmse] : result.rmse_curve) out << it << ',' << rmse << '\n';
+    }
+    if (!plot.empty()) write_rmse_plot(plot, result.rmse_curve, "goal selection: RMSE");
+    const auto commands = one_per_command(samples);
+    std::printf("{\n  \"samples\": %zu,\n  \"iterations\": %d,\n  \"learning_rate\": %g,\n",
+                samples.size(), settings.iterations, settings.learning_rate);
+    std::printf("  \"rmse\": %.6g,\n  \"accuracy_samples\": %.6g,\n", result.rmse,
+                result.accuracy);
+    std::printf("  \"accuracy_28_commands\": %.6g\n}\n", network.accuracy(commands));
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "goal_selection_train: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,274 @@
+#include "task_sequence.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace task_sequencer {
+
+namespace {
+
+using cubsim::enactive::ObjectName;
+
+constexpr Position kHome{0, 0, 0};
+
+Position plus(const Position& a, const Position& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+
+double distance(const Position& a, const Position& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+// The median of each coordinate: one bad depth estimate must not move the reach target.
+Position median(std::vector<Position> positions) {
+  Position out{};
+  for (size_t k = 0; k < 3; ++k) {
+    std::vector<double> v;
+    for (const Position& p : positions) v.push_back(p[k]);
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    out[k] = v[v.size() / 2];
+  }
+  return out;
+}
+
+}  // namespace
+
+const char* phase_name(Phase phase) {
+  static constexpr const char* kNames[] = {
+      "waiting", "attend", "select_goal", "fixate", "reach",   "grasp", "holding",
+      "lift",    "find_basket", "reach_basket", "release", "home",  "done",  "failed"};
+  return kNames[static_cast<int>(phase)];
+}
+
+TaskSequence::TaskSequence(SequencerSettings settings) : s_(std::move(settings)) {}
+
+bool TaskSequence::complete() const {
+  return phase_ == Phase::Fixate || phase_ == Phase::Holding || phase_ == Phase::Done ||
+         phase_ == Phase::Failed;
+}
+
+void TaskSequence::enter(Phase phase, double time, Actions& out) {
+  phase_ = phase;
+  phase_start_ = time;
+  centred_since_.reset();
+  fixated_positions_.clear();
+  log_.push_back({phase_name(phase), time});
+  (void)out;
+}
+
+Actions TaskSequence::update(const Perception& in) {
+  Actions out;
+  if (in.objects) objects_ = *in.objects;
+  if (in.gaze) gaze_ = in.gaze;
+  if (in.heard) hear(*in.heard, in.time, out);
+  step_phase(in, out);
+  return out;
+}
+
+// A command is taken whatever the robot is doing; if the hand is closed or the arm away, it
+// first lets go and goes home.
+void TaskSequence::hear(const std::string& word, double time, Actions& out) {
+  const auto command = cubsim::enactive::parse_command(word);
+  if (!command) return;
+  ++heard_;
+  pending_ = command;
+  if (hand_closed_) {
+    out.grasp = "release";
+    hand_closed_ = false;
+    sent_time_ = time;
+    enter(Phase::Release, time, out);
+  } else if (arm_away_) {
+    reach(kHome, time, out);
+    enter(Phase::Home, time, out);
+  } else {
+    start(time, out);
+  }
+}
+
+void TaskSequence::start(double time, Actions& out) {
+  command_ = pending_;
+  pending_.reset();
+  goal_.reset();
+  failure_.clear();
+  object_position_.reset();
+  basket_position_.reset();
+  enter(Phase::Attend, time, out);
+  attend_named(out, command_->object.colour,
+               cubsim::enactive::select_object(objects_, s_.colours, command_->object));
+}
+
+void TaskSequence::attend_named(Actions& out, const std::string& colour,
+                                const std::optional<size_t>& seen) {
+  if (!seen) {
+    out.attend = colour;
+    return;
+  }
+  char text[96];
+  std::snprintf(text, sizeof text, "%s %.4f %.4f", colour.c_str(), objects_[*seen].image_x,
+                objects_[*seen].image_y);
+  out.attend = text;
+}
+
+bool TaskSequence::fixated(const Perception& in, const std::optional<ObjectName>& name,
+                           Actions& out) {
+  if (!in.objects || !gaze_) return false;
+  std::optional<size_t> seen;
+  if (name) {
+    seen = cubsim::enactive::select_object(objects_, s_.colours, *name);
+  } else {  // the basket: the largest object of its colour
+    seen = cubsim::enactive::select_object(objects_, s_.colours, {s_.basket_colour, "basket"});
+  }
+  if (!seen || !gaze_->tracking) {
+    centred_since_.reset();
+    return false;
+  }
+  const SeenObject& o = objects_[*seen];
+  // Where the tracked object is: the gaze error is measured from the image centre.
+  const double tracked_x = 0.5 + gaze_->error_x_px / s_.image_width,
+               tracked_y = 0.5 + gaze_->error_y_px / s_.image_height;
+  const double apart_px = std::hypot((o.image_x - tracked_x) * s_.image_width,
+                                     (o.image_y - tracked_y) * s_.image_height);
+  if (apart_px > 3 * s_.fixation_px) {  // the tracker holds another object of that colour
+    centred_since_.reset();
+    if (in.time - last_hint_ > 0.5) {
+      attend_named(out, name ? name->colour : s_.basket_colour, seen);
+      last_hint_ = in.time;
+    }
+    return false;
+  }
+  if (std::hypot(gaze_->error_x_px, gaze_->error_y_px) > s_.fixation_px) {
+    centred_since_.reset();
+    fixated_positions_.clear();
+    return false;
+  }
+  if (!centred_since_) centred_since_ = in.time;
+  fixated_positions_.push_back(o.root);
+  return in.time - *centred_since_ >= s_.fixation_s;
+}
+
+void TaskSequence::reach(const Position& target, double time, Actions& out) {
+  out.reach_target = target;
+  sent_target_ = target;
+  sent_time_ = time;
+  arm_away_ = distance(target, kHome) > 0;
+}
+
+bool TaskSequence::reached(const Perception& in) const {
+  if (!in.reaching) return false;
+  const ReachingStatus& r = *in.reaching;
+  return r.stamp > sent_time_ && r.done && !r.moving &&
+         distance(r.target, sent_target_) <= s_.target_match_m;
+}
+
+void TaskSequence::fail(const std::string& why, double time, Actions& out) {
+  failure_ = std::string(phase_name(phase_)) + ": " + why;
+  if (hand_closed_) out.grasp = "release";
+  hand_closed_ = false;
+  reach(kHome, time, out);
+  out.attend = "none";
+  enter(Phase::Failed, time, out);
+}
+
+void TaskSequence::step_phase(const Perception& in, Actions& out) {
+  const double t = in.time;
+  const bool timed_out = t - phase_start_ > s_.phase_timeout_s;
+  const auto grasp_done = [&](int state) {
+    return in.grasping && in.grasping->stamp > sent_time_ && in.grasping->done &&
+           in.grasping->state == state;
+  };
+  switch (phase_) {
+    case Phase::Waiting:
+    case Phase::Fixate:
+    case Phase::Holding:
+    case Phase::Done:
+    case Phase::Failed:
+      return;
+    case Phase::Attend:
+      if (fixated(in, command_->object, out)) {
+        object_position_ = median(fixated_positions_);
+        enter(Phase::SelectGoal, t, out);
+      } else if (timed_out) {
+        fail("the " + command_->object.text() + " was never fixated", t, out);
+      }
+      return;
+    case Phase::SelectGoal:
+      if (in.goal && in.goal->command == heard_) {
+        goal_ = in.goal->goal;
+        if (*goal_ == Goal::Idle) return enter(Phase::Fixate, t, out);
+        reach(plus(*object_position_, s_.object_offset), t, out);
+        enter(Phase::Reach, t, out);
+      } else if (timed_out) {
+        fail("goal selection gave no goal", t, out);
+      }
+      return;
+    case Phase::Reach:
+      if (reached(in)) {
+        if (*goal_ == Goal::Reach) {
+          reach(kHome, t, out);
+          return enter(Phase::Home, t, out);
+        }
+        out.grasp = "grasp";
+        sent_time_ = t;
+        hand_closed_ = true;
+        enter(Phase::Grasp, t, out);
+      } else if (timed_out) {
+        fail("the arm did not reach the object", t, out);
+      }
+      return;
+    case Phase::Grasp:
+      if (grasp_done(2)) {
+        if (!in.grasping->holding) return fail("the hand closed on nothing", t, out);
+        if (*goal_ == Goal::Grasp) return enter(Phase::Holding, t, out);
+        reach(plus(*object_position_, s_.lift_offset), t, out);
+        enter(Phase::Lift, t, out);
+      } else if (timed_out) {
+        fail("the hand did not close", t, out);
+      }
+      return;
+    case Phase::Lift:
+      if (reached(in)) {
+        out.attend = s_.basket_colour;
+        enter(Phase::FindBasket, t, out);
+      } else if (timed_out) {
+        fail("the arm did not lift the object", t, out);
+      }
+      return;
+    case Phase::FindBasket:
+      if (fixated(in, std::nullopt, out)) {
+        basket_position_ = median(fixated_positions_);
+        reach(plus(*basket_position_, s_.basket_offset), t, out);
+        enter(Phase::ReachBasket, t, out);
+      } else if (timed_out) {
+        fail("the basket was never fixated", t, out);
+      }
+      return;
+    case Phase::ReachBasket:
+      if (reached(in)) {
+        out.grasp = "release";
+        sent_time_ = t;
+        hand_closed_ = false;
+        enter(Phase::Release, t, out);
+      } else if (timed_out) {
+        fail("the arm did not reach above the basket", t, out);
+      }
+      return;
+    case Phase::Release:
+      if (grasp_done(0)) {
+        reach(kHome, t, out);
+        out.attend = "none";
+        enter(Phase::Home, t, out);
+      } else if (timed_out) {
+        fail("the hand did not open", t, out);
+      }
+      return;
+    case Phase::Home:
+      if (reached(in)) {
+        arm_away_ = false;
+        if (pending_) return start(t, out);
+        enter(Phase::Done, t, out);
+      } else if (timed_out) {
+        fail("the arm did not return home", t, out);
+      }
+      return;
+  }
+}
+
+}  // namespace task_sequencer

@@ -1,0 +1,150 @@
+// The task sequencer's state machine (thesis section 6.5.2): turns a heard command and the goal
+// the goal selection network chose into behaviour, phase by phase.
+//
+//   idle  = attend the named object and keep looking at it;
+//   reach = attend, reach it, go home;
+//   grasp = attend, reach, grasp (and keep holding);
+//   drop  = attend, reach, grasp, lift, find the basket by its colour, reach above it, release
+//           (the grasp inverted), go home.
+//
+// Nothing happens before a command is heard: an object in view is not enough. Pure logic on what
+// the plugin read this tick, so that it can be tested without a host.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "enactive/commands.hpp"
+#include "enactive/seen_objects.hpp"
+
+namespace task_sequencer {
+
+using cubsim::enactive::Command;
+using cubsim::enactive::Goal;
+using cubsim::enactive::SeenObject;
+using Position = std::array<double, 3>;
+
+enum class Phase {
+  Waiting,      // no command heard yet
+  Attend,       // turning the head and eyes to the named object
+  SelectGoal,   // fixated: waiting for the goal selection network's answer
+  Fixate,       // goal idle: keep looking (the sequence is complete)
+  Reach,        // hand to the object
+  Grasp,        // closing the hand
+  Holding,      // goal grasp: keep holding (complete)
+  Lift,         // hand and object up from the table
+  FindBasket,   // attend the basket's colour
+  ReachBasket,  // hand above the basket
+  Release,      // opening the hand
+  Home,         // arm home, gaze home
+  Done,         // complete, arm home
+  Failed,       // a phase did not complete; see failure()
+};
+const char* phase_name(Phase phase);
+
+struct Gaze {
+  bool tracking = false;
+  double error_x_px = 0, error_y_px = 0;
+};
+struct GoalDecision {
+  Goal goal = Goal::Idle;
+  long command = 0;  // how many commands goal selection has heard
+};
+struct ReachingStatus {
+  bool moving = false, done = false;
+  Position target{};
+  double stamp = 0;
+};
+struct GraspingStatus {
+  int state = 0;  // 0 open, 1 closing, 2 closed, 3 releasing
+  bool done = false, holding = false;
+  double stamp = 0;
+};
+
+// What the plugin read this tick; a field is set only when its port has a new message.
+struct Perception {
+  double time = 0;
+  std::optional<std::string> heard;  // a recognised word (never empty)
+  std::optional<std::vector<SeenObject>> objects;
+  std::optional<Gaze> gaze;
+  std::optional<GoalDecision> goal;
+  std::optional<ReachingStatus> reaching;
+  std::optional<GraspingStatus> grasping;
+};
+
+// What to publish this tick; unset fields publish nothing.
+struct Actions {
+  std::optional<std::string> attend;       // /vision/attend
+  std::optional<Position> reach_target;    // /reaching/target (0 0 0 = home)
+  std::optional<std::string> grasp;        // /grasping/command: grasp | release
+};
+
+struct SequencerSettings {
+  std::vector<std::string> colours{"red", "yellow", "green", "blue", "magenta"};
+  std::string basket_colour = "magenta";
+  double image_width = 320, image_height = 240;
+  double fixation_px = 10;     // gaze error under which the target counts as centred
+  double fixation_s = 0.4;     // how long it must stay centred
+  Position object_offset{0, 0, 0};    // added to the object's position for reaching it
+  Position lift_offset{0, 0, 0.10};   // from the object's position, once grasped
+  Position basket_offset{0, 0, 0.15}; // from the basket's position: above it
+  double phase_timeout_s = 15;
+  double target_match_m = 0.002;  // a reaching status belongs to our target within this
+};
+
+struct PhaseEntry {
+  std::string name;
+  double time;
+};
+
+class TaskSequence {
+ public:
+  explicit TaskSequence(SequencerSettings settings);
+
+  Actions update(const Perception& in);
+
+  Phase phase() const { return phase_; }
+  const std::vector<PhaseEntry>& phases() const { return log_; }
+  const std::optional<Command>& command() const { return command_; }
+  const std::optional<Goal>& goal() const { return goal_; }
+  const std::string& failure() const { return failure_; }
+  long commands_heard() const { return heard_; }
+  // True once the current command's sequence is over (Fixate, Holding, Done or Failed).
+  bool complete() const;
+  const std::optional<Position>& object_position() const { return object_position_; }
+
+ private:
+  void enter(Phase phase, double time, Actions& out);
+  void hear(const std::string& word, double time, Actions& out);
+  void start(double time, Actions& out);
+  void attend_named(Actions& out, const std::string& colour, const std::optional<size_t>& seen);
+  // Advances fixation on the object `name` refers to (nothing: the basket); true once fixated.
+  bool fixated(const Perception& in, const std::optional<cubsim::enactive::ObjectName>& name,
+               Actions& out);
+  bool reached(const Perception& in) const;
+  void reach(const Position& target, double time, Actions& out);
+  void fail(const std::string& why, double time, Actions& out);
+  void step_phase(const Perception& in, Actions& out);
+
+  SequencerSettings s_;
+  Phase phase_ = Phase::Waiting;
+  double phase_start_ = 0;
+  std::vector<PhaseEntry> log_;
+  std::optional<Command> command_, pending_;
+  std::optional<Goal> goal_;
+  std::string failure_;
+  long heard_ = 0;
+  std::vector<SeenObject> objects_;
+  std::optional<Gaze> gaze_;
+  std::optional<double> centred_since_;
+  double last_hint_ = -1;
+  std::vector<Position> fixated_positions_;
+  std::optional<Position> object_position_, basket_position_;
+  Position sent_target_{};
+  double sent_time_ = 0;
+  bool hand_closed_ = false, arm_away_ = false;
+};
+
+}  // namespace task_sequencer

@@ -1,0 +1,181 @@
+// task_sequencer: the enactive experiment's behaviour. Reads what the robot hears, sees and
+// feels, runs the TaskSequence state machine, and drives vision's attention, reaching and
+// grasping. Logs every phase with its sim time and reports the phase list and the outcome.
+#include <cubsim/plugin.hpp>
+#include <nlohmann/json.hpp>
+
+#include "enactive/heard_word.hpp"
+#include "task_sequence.hpp"
+
+namespace {
+
+using cubsim::Text;
+using cubsim::Vector;
+using namespace task_sequencer;
+
+// A named value of a Vector message, or `fallback` when it has no such name.
+double field(const Vector& v, const std::string& name, double fallback = 0) {
+  for (size_t i = 0; i < v.names.size() && i < v.values.size(); ++i)
+    if (v.names[i] == name) return v.values[i];
+  return fallback;
+}
+
+Position position_param(const std::vector<double>& v, const std::string& name) {
+  if (v.size() != 3)
+    throw std::runtime_error("task_sequencer: parameter '" + name +
+                             "' needs three numbers x y z (m, robot root frame)");
+  return {v[0], v[1], v[2]};
+}
+
+class TaskSequencerPlugin : public cubsim::Plugin {
+ public:
+  using cubsim::Plugin::Plugin;
+
+  void configure() override {
+    SequencerSettings s;
+    s.colours = param<std::vector<std::string>>("colours", s.colours);
+    s.basket_colour = param<std::string>("basket_colour", s.basket_colour);
+    if (std::find(s.colours.begin(), s.colours.end(), s.basket_colour) == s.colours.end())
+      throw std::runtime_error("task_sequencer: basket_colour '" + s.basket_colour +
+                               "' is not one of the colours (give the vision plugin's list)");
+    s.fixation_px = param<double>("fixation_px", s.fixation_px);
+    s.fixation_s = param<double>("fixation_s", s.fixation_s);
+    s.phase_timeout_s = param<double>("phase_timeout", s.phase_timeout_s);
+    if (s.fixation_px <= 0 || s.fixation_s < 0 || s.phase_timeout_s <= 0)
+      throw std::runtime_error(
+          "task_sequencer: fixation_px and phase_timeout must be > 0, fixation_s >= 0");
+    const auto offset = [&](const char* name, const Position& fallback) {
+      return position_param(param<std::vector<double>>(name, {fallback.begin(), fallback.end()}),
+                            name);
+    };
+    s.object_offset = offset("object_offset", s.object_offset);
+    s.lift_offset = offset("lift_offset", s.lift_offset);
+    s.basket_offset = offset("basket_offset", s.basket_offset);
+    sequence_.emplace(s);
+
+    word_ = input<Text>("/speech/word");
+    objects_ = input<Vector>("/vision/objects");
+    gaze_ = input<Vector>("/vision/gaze");
+    goal_ = input<Vector>("/goal_selection/goal");
+    reaching_ = input<Vector>("/reaching/status");
+    grasping_ = input<Vector>("/grasping/status");
+    attend_ = output<Text>("/vision/attend");
+    target_ = output<Vector>("/reaching/target");
+    grasp_ = output<Text>("/grasping/command");
+    phase_port_ = output<Text>("/task_sequencer/phase");
+  }
+
+  void start() override {
+    attend_.publish({"none"});  // nothing is looked at before a command
+    publish_phase();
+  }
+
+  void step(double sim_time, double) override {
+    const Perception in = perceive(sim_time);
+    const size_t logged = sequence_->phases().size();
+    const Actions out = sequence_->update(in);
+    if (out.attend) attend_.publish({*out.attend});
+    if (out.grasp) grasp_.publish({*out.grasp});
+    if (out.reach_target) {
+      Vector target;
+      target.values.assign(out.reach_target->begin(), out.reach_target->end());
+      target.names = {"x", "y", "z"};
+      target_.publish(target);
+    }
+    if (sequence_->phases().size() != logged) announce(logged);
+  }
+
+  void stop() override {
+    nlohmann::json phases = nlohmann::json::array();
+    for (const PhaseEntry& p : sequence_->phases()) phases.push_back({{"name", p.name}, {"t", p.time}});
+    host().report_json("phases", phases.dump());
+    host().report_json("outcome", nlohmann::json(outcome()).dump());
+    host().report_json("command", nlohmann::json(command_text()).dump());
+    host().report_json("goal", nlohmann::json(goal_text()).dump());
+    host().report("commands_heard", static_cast<double>(sequence_->commands_heard()));
+    if (!sequence_->failure().empty())
+      host().report_json("failure", nlohmann::json(sequence_->failure()).dump());
+  }
+
+ private:
+  Perception perceive(double time) {
+    Perception in;
+    in.time = time;
+    if (auto m = word_.take_new()) {
+      const auto heard = cubsim::enactive::parse_heard_word(m->payload.text);
+      if (!heard.word.empty()) {
+        in.heard = heard.word;
+        host().info("task_sequencer: t=" + seconds(time) + " s heard \"" + heard.word + "\"");
+      }
+    }
+    if (auto m = objects_.take_new()) in.objects = cubsim::enactive::parse_seen_objects(m->payload.values);
+    if (auto m = gaze_.take_new())
+      in.gaze = Gaze{field(m->payload, "tracking") > 0.5, field(m->payload, "error_x_px"),
+                     field(m->payload, "error_y_px")};
+    if (auto m = goal_.take_new())
+      in.goal = GoalDecision{static_cast<Goal>(static_cast<int>(field(m->payload, "goal"))),
+                             static_cast<long>(field(m->payload, "command"))};
+    if (auto m = reaching_.take_new())
+      in.reaching = ReachingStatus{field(m->payload, "moving") > 0.5,
+                                   field(m->payload, "done") > 0.5,
+                                   {field(m->payload, "target_x"), field(m->payload, "target_y"),
+                                    field(m->payload, "target_z")},
+                                   m->stamp};
+    if (auto m = grasping_.take_new())
+      in.grasping = GraspingStatus{static_cast<int>(field(m->payload, "state")),
+                                   field(m->payload, "done") > 0.5,
+                                   field(m->payload, "holding") > 0.5, m->stamp};
+    return in;
+  }
+
+  void announce(size_t from) {
+    const auto& phases = sequence_->phases();
+    for (size_t i = from; i < phases.size(); ++i) {
+      std::string line = "task_sequencer: t=" + seconds(phases[i].time) + " s " + phases[i].name;
+      if (phases[i].name == "attend") line += " " + command_text();
+      if (phases[i].name == "reach" || phases[i].name == "fixate" ||
+          phases[i].name == "select_goal")
+        line += goal_text().empty() ? "" : " (goal " + goal_text() + ")";
+      if (phases[i].name == "failed") line += ": " + sequence_->failure();
+      host().info(line);
+    }
+    publish_phase();
+  }
+
+  void publish_phase() {
+    nlohmann::json j{{"phase", phase_name(sequence_->phase())},
+                     {"command", command_text()},
+                     {"goal", goal_text()},
+                     {"commands_heard", sequence_->commands_heard()},
+                     {"complete", sequence_->complete()}};
+    phase_port_.publish({j.dump()});
+  }
+
+  std::string outcome() const {
+    if (!sequence_->command()) return "no command heard";
+    if (sequence_->phase() == Phase::Failed) return "failed";
+    return sequence_->complete() ? "completed" : "unfinished";
+  }
+  std::string command_text() const {
+    return sequence_->command() ? sequence_->command()->text : "";
+  }
+  std::string goal_text() const {
+    return sequence_->goal() ? cubsim::enactive::goal_name(*sequence_->goal()) : "";
+  }
+  static std::string seconds(double t) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", t);
+    return text;
+  }
+
+  std::optional<TaskSequence> sequence_;
+  cubsim::Input<Text> word_;
+  cubsim::Input<Vector> objects_, gaze_, goal_, reaching_, grasping_;
+  cubsim::Output<Text> attend_, grasp_, phase_port_;
+  cubsim::Output<Vector> target_;
+};
+
+}  // namespace
+
+CUBSIM_PLUGIN(TaskSequencerPlugin, "task_sequencer", "1.0.0", CUBSIM_KIND_COGNITIVE,
+              "Turns a heard command and its selected goal into attend, reach, grasp and drop")
