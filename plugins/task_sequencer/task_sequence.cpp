@@ -1,5 +1,6 @@
 #include "task_sequence.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -58,6 +59,7 @@ Actions TaskSequence::update(const Perception& in) {
   Actions out;
   if (in.objects) objects_ = *in.objects;
   if (in.gaze) gaze_ = in.gaze;
+  if (in.reset) reset(in.time, out);
   if (in.heard) hear(*in.heard, in.time, out);
   step_phase(in, out);
   return out;
@@ -80,6 +82,24 @@ void TaskSequence::hear(const std::string& word, double time, Actions& out) {
     enter(Phase::Home, time, out);
   } else {
     start(time, out);
+  }
+}
+
+// Between episodes of an evaluation: whatever the robot is doing, it lets go, looks and goes
+// home, and then waits.
+void TaskSequence::reset(double time, Actions& out) {
+  pending_.reset();
+  out.attend = "none";
+  if (hand_closed_) {
+    out.grasp = "release";
+    hand_closed_ = false;
+    sent_time_ = time;
+    enter(Phase::Release, time, out);
+  } else if (arm_away_) {
+    reach(kHome, time, out);
+    enter(Phase::Home, time, out);
+  } else {
+    enter(Phase::Done, time, out);
   }
 }
 

@@ -67,6 +67,7 @@ struct GraspingStatus {
 struct Perception {
   double time = 0;
   std::optional<std::string> heard;  // a recognised word (never empty)
+  bool reset = false;                // end the current sequence: let go, go home
   std::optional<std::vector<SeenObject>> objects;
   std::optional<Gaze> gaze;
   std::optional<GoalDecision> goal;
@@ -118,6 +119,7 @@ class TaskSequence {
  private:
   void enter(Phase phase, double time, Actions& out);
   void hear(const std::string& word, double time, Actions& out);
+  void reset(double time, Actions& out);
   void start(double time, Actions& out);
   void attend_named(Actions& out, const std::string& colour, const std::optional<size_t>& seen);
   // Advances fixation on the object `name` refers to (nothing: the basket); true once fixated.

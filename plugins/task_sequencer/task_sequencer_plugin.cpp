@@ -63,6 +63,7 @@ class TaskSequencerPlugin : public cubsim::Plugin {
     target_ = output<Vector>("/reaching/target");
     grasp_ = output<Text>("/grasping/command");
     phase_port_ = output<Text>("/task_sequencer/phase");
+    reset_ = input<Text>("/task_sequencer/reset");
   }
 
   void start() override {
@@ -101,6 +102,7 @@ class TaskSequencerPlugin : public cubsim::Plugin {
   Perception perceive(double time) {
     Perception in;
     in.time = time;
+    in.reset = reset_.take_new().has_value();
     if (auto m = word_.take_new()) {
       const auto heard = cubsim::enactive::parse_heard_word(m->payload.text);
       if (!heard.word.empty()) {
@@ -169,7 +171,7 @@ class TaskSequencerPlugin : public cubsim::Plugin {
   }
 
   std::optional<TaskSequence> sequence_;
-  cubsim::Input<Text> word_;
+  cubsim::Input<Text> word_, reset_;
   cubsim::Input<Vector> objects_, gaze_, goal_, reaching_, grasping_;
   cubsim::Output<Text> attend_, grasp_, phase_port_;
   cubsim::Output<Vector> target_;

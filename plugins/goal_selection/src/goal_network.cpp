@@ -1,5 +1,7 @@
 #include "enactive/goal_network.hpp"
 
+#include <algorithm>
+#include <numeric>
 #include <stdexcept>
 
 namespace cubsim::enactive {
@@ -41,10 +43,13 @@ GoalTrainingResult GoalNetwork::train(const std::vector<GoalSample>& samples,
                                       const std::function<void(int)>& progress) {
   if (samples.empty()) throw std::invalid_argument("goal selection: no training samples");
   GoalTrainingResult result;
-  std::uniform_int_distribution<size_t> pick(0, samples.size() - 1);
+  std::vector<size_t> order(samples.size());
+  std::iota(order.begin(), order.end(), size_t{0});
   for (int it = 0; it < settings.iterations; ++it) {
-    const GoalSample& s = samples[pick(rng)];
-    mlp_.train(s.input, goal_target(s.goal), settings.learning_rate, settings.momentum);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (size_t i : order)
+      mlp_.train(samples[i].input, goal_target(samples[i].goal), settings.learning_rate,
+                 settings.momentum);
     if ((it + 1) % settings.curve_every == 0) {
       result.rmse_curve.emplace_back(it + 1, rmse(samples));
       if (progress) progress(it + 1);

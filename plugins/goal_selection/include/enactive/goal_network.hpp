@@ -27,8 +27,9 @@ Eigen::VectorXd goal_input(const std::array<double, kFeatureCount>& features,
                            const Eigen::Vector2d& pb);
 Eigen::VectorXd goal_target(Goal goal);
 
-// Thesis Table 22: 50,000 iterations at learning rate 0.07. An iteration is one on-line
-// back-propagation step on one sample drawn at random.
+// Thesis Table 22: 50,000 iterations at learning rate 0.07. An iteration is one pass over the
+// training set (Figure 67 plots the RMSE of the whole set per iteration), each sample one on-line
+// back-propagation step, in a fresh random order.
 struct GoalTraining {
   int iterations = 50000;
   double learning_rate = 0.07;

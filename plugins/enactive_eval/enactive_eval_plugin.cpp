@@ -1,0 +1,346 @@
+// enactive_eval: the experimenter of the enactive experiment (thesis section 6.5.2). Lays out the
+// scene, says a command in a voice (espeak-ng, straight into the robot's audio input), watches
+// the task sequencer, and judges from the simulator's truth whether the right thing happened:
+// the named object in the basket for "drop", held for "grasp", touched for "reach", fixated for
+// its bare name. One episode is the demo (worlds/enactive.world.xml); many, with random layouts,
+// commands and held-out voices, are the evaluation (worlds/enactive_eval.world.xml).
+#include <chrono>
+#include <cubsim/plugin.hpp>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <nlohmann/json.hpp>
+
+#include "enactive/commands.hpp"
+#include "episode_record.hpp"
+#include "ground_truth.hpp"
+#include "scene_layout.hpp"
+#include "spoken_command.hpp"
+
+namespace {
+
+using cubsim::Text;
+using namespace enactive_eval;
+using cubsim::enactive::Command;
+using cubsim::enactive::Goal;
+
+enum class Stage { Layout, Settle, Listen, Verdict, Reset, Finished };
+
+// The task sequencer's latest /task_sequencer/phase.
+struct SequencerView {
+  std::string phase = "waiting", command, goal;
+  long heard = 0;
+  bool complete = false;
+};
+
+class EnactiveEvalPlugin : public cubsim::Plugin {
+ public:
+  using cubsim::Plugin::Plugin;
+
+  void configure() override {
+    commands_ = split_commands(param<std::string>("command", "drop blue cube into basket"));
+    episodes_ = param<int>("episodes", static_cast<int>(commands_.size()));
+    if (episodes_ < 1) throw std::runtime_error("enactive_eval: episodes must be at least 1");
+    const std::string layout = param<std::string>("layout", "fixed");
+    if (layout != "fixed" && layout != "random")
+      throw std::runtime_error("enactive_eval: layout '" + layout + "' is neither fixed nor random");
+    random_layout_ = layout == "random";
+    say_at_ = param<double>("say_at", 2.0);
+    voices_ = param<std::vector<std::string>>("voices", {"en-gb-x-gbcwmd+m7-s160-p50"});
+    if (voices_.empty()) throw std::runtime_error("enactive_eval: parameter voices names no voice");
+    // Bodies are named as the objects, with underscores: "blue cube" is body blue_cube.
+    object_bodies_ = param<std::vector<std::string>>(
+        "objects", {"blue_ball", "red_ball", "green_ball", "blue_cube", "red_cube", "green_cube",
+                    "teddy_bear"});
+    for (const std::string& name : object_bodies_) body_index(name);
+    for (const Command& c : commands_) named_body(c);
+    const std::string basket = param<std::string>("basket", "basket");
+    basket_body_ = basket.empty() ? -1 : body_index(basket);
+    for (const Command& c : commands_)
+      if (c.goal == Goal::Drop && basket_body_ < 0)
+        throw std::runtime_error("enactive_eval: '" + c.text + "' needs a basket (parameter basket)");
+    const auto inner = param<std::vector<double>>("basket_inner", {0.14, 0.14});
+    if (inner.size() != 2) throw std::runtime_error("enactive_eval: basket_inner needs x y (m)");
+    basket_.inner_x = inner[0], basket_.inner_y = inner[1];
+    basket_.height = param<double>("basket_height", 0.10);
+    const auto region = param<std::vector<double>>("region", {0.22, 0.36, -0.12, 0.16});
+    if (region.size() != 4 || region[0] >= region[1] || region[2] >= region[3])
+      throw std::runtime_error("enactive_eval: region needs x_min x_max y_min y_max (world, m)");
+    region_ = {region[0], region[1], region[2], region[3]};
+    min_distance_ = param<double>("min_distance", 0.085);
+    basket_clearance_ = param<double>("basket_clearance", 0.16);
+    hand_prefixes_ = param<std::vector<std::string>>(
+        "hand_prefixes", {"icub/r_hand", "icub/r_index", "icub/r_middle", "icub/r_ring",
+                          "icub/r_little", "icub/r_thumb"});
+    episode_timeout_ = param<double>("episode_timeout", 60.0);
+    fixation_px_ = param<double>("fixation_px", 20.0);
+    settle_s_ = param<double>("settle", 0.6);
+    voice_.emplace(param<int>("sample_rate", 8000), param<int>("block", 1024));
+    audio_ = output<cubsim::Audio>(param<std::string>("audio_port", "/audio/in"));
+    phase_ = input<Text>("/task_sequencer/phase");
+    reset_ = output<Text>("/task_sequencer/reset");
+    contacts_ = input<cubsim::Contacts>("/physics/contacts");
+    left_eye_ = input<cubsim::Image>("/icub/cam/left");
+  }
+
+  void start() override {
+    wall_start_ = std::chrono::steady_clock::now();
+    for (size_t i = 0; i < object_bodies_.size(); ++i)
+      rest_z_.push_back(host().body_pose(body_index(object_bodies_[i]))[2]);
+  }
+
+  void step(double t, double) override {
+    stream_audio(t);
+    if (auto m = phase_.take_new()) read_phase(m->payload.text);
+    switch (stage_) {
+      case Stage::Layout:
+        if (random_layout_) lay_out();
+        enter(Stage::Settle, t);
+        return;
+      case Stage::Settle:
+        if (t - stage_start_ >= settle_s_ && t >= (episode_ == 0 ? say_at_ : 0)) say_command(t);
+        return;
+      case Stage::Listen:
+        watch_contacts();
+        if (seq_.heard > heard_before_ && seq_.complete) enter(Stage::Verdict, t);
+        else if (t - record_.said_at > episode_timeout_) judge(t, "timed out in phase " + seq_.phase);
+        return;
+      case Stage::Verdict:
+        watch_contacts();
+        if (t - stage_start_ >= 0.5) judge(t, seq_.phase == "failed" ? "the sequence failed" : "");
+        return;
+      case Stage::Reset:
+        if (t - stage_start_ >= 0.5 && (seq_.phase == "done" || seq_.phase == "waiting" ||
+                                        seq_.phase == "failed" || t - stage_start_ > 15))
+          next_episode(t);
+        return;
+      case Stage::Finished:
+        return;
+    }
+  }
+
+  void stop() override {
+    const EvaluationSummary s = summarise(records_);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+    host().report("episodes", s.episodes);
+    host().report("success_rate", s.success_rate);
+    host().report("wrong_object_rate", s.wrong_object_rate);
+    host().report("mean_episode_sim_s", s.mean_episode_sim_s);
+    host().report("real_time_factor", wall > 0 ? host().sim_time() / wall : 0);
+    nlohmann::json by_goal = nlohmann::json::object();
+    for (const auto& [goal, rate] : s.success_rate_by_goal) by_goal[goal] = rate;
+    host().report_json("success_rate_by_goal", by_goal.dump());
+    nlohmann::json list = nlohmann::json::array();
+    for (const EpisodeRecord& e : records_)
+      list.push_back({{"command", e.command}, {"heard", e.heard}, {"goal", e.goal},
+                      {"success", e.success}, {"final_phase", e.phase}, {"sim_s", e.sim_s},
+                      {"failure", e.failure}});
+    if (records_.size() <= 10) host().report_json("episode_list", list.dump());
+    const std::filesystem::path out = host().output_dir();
+    if (!out.empty() && !records_.empty()) {
+      write_episodes_csv((out / "episodes.csv").string(), records_);
+      write_success_plot((out / "enactive_eval.png").string(), s);
+    }
+  }
+
+ private:
+  int32_t body_index(const std::string& name) {
+    const int32_t i = host().find_body(name);
+    if (i < 0)
+      throw std::runtime_error("enactive_eval: the world has no object '" + name +
+                               "' (parameters objects and basket name the scene's bodies)");
+    return i;
+  }
+
+  void enter(Stage stage, double t) { stage_ = stage, stage_start_ = t; }
+
+  void stream_audio(double t) {
+    const auto heard_until = static_cast<int64_t>(t * voice_->sample_rate());
+    while (voice_->next_sample() + voice_->block_size() <= heard_until)
+      audio_.publish(voice_->next_block());
+  }
+
+  void read_phase(const std::string& json) {
+    const nlohmann::json j = nlohmann::json::parse(json, nullptr, false);
+    if (j.is_discarded()) return;
+    seq_ = {j.value("phase", ""), j.value("command", ""), j.value("goal", ""),
+            j.value("commands_heard", 0L), j.value("complete", false)};
+  }
+
+  void lay_out() {
+    std::vector<Spot> clear;
+    if (basket_body_ >= 0) {
+      const auto basket = host().body_pose(basket_body_);
+      clear.push_back({basket[0], basket[1]});
+    }
+    const auto spots = random_layout(object_bodies_.size(), region_, min_distance_, clear,
+                                     basket_clearance_,
+                                     [this] { return host().random_uniform(); });
+    for (size_t i = 0; i < spots.size(); ++i)
+      host().place_body(body_index(object_bodies_[i]),
+                        {spots[i].x, spots[i].y, rest_z_[i], 1, 0, 0, 0});
+  }
+
+  void say_command(double t) {
+    const auto& all = cubsim::enactive::all_commands();
+    const Command command = commands_.empty()
+                                ? all[static_cast<size_t>(host().random_u64() % all.size())]
+                                : commands_[static_cast<size_t>(episode_) % commands_.size()];
+    const std::string voice = voices_[static_cast<size_t>(host().random_u64() % voices_.size())];
+    record_ = {};
+    record_.index = episode_;
+    record_.command = command.text;
+    record_.voice = voice;
+    record_.said_at = t;
+    command_ = command;
+    voice_->say(command.text, voice, static_cast<int64_t>(t * voice_->sample_rate()));
+    heard_before_ = seq_.heard;
+    touched_.clear();
+    host().info("enactive_eval: t=" + seconds(t) + " s episode " + std::to_string(episode_) +
+                ": says \"" + command.text + "\" (voice " + voice + ")");
+    enter(Stage::Listen, t);
+  }
+
+  void watch_contacts() {
+    const auto m = contacts_.take_new();
+    if (!m) return;
+    for (size_t i = 0; i < object_bodies_.size(); ++i)
+      if (!hand_bodies_touching(m->payload, object_bodies_[i], hand_prefixes_).empty())
+        touched_.insert(i);
+    last_contacts_ = m->payload;
+  }
+
+  // "random": empty (a random one of the 28 per episode); otherwise commands separated by ';'.
+  static std::vector<Command> split_commands(const std::string& text) {
+    std::vector<Command> out;
+    if (text == "random") return out;
+    std::istringstream parts(text);
+    std::string part;
+    while (std::getline(parts, part, ';')) {
+      part.erase(0, part.find_first_not_of(' '));
+      part.erase(part.find_last_not_of(' ') + 1);
+      const auto c = cubsim::enactive::parse_command(part);
+      if (!c)
+        throw std::runtime_error("enactive_eval: command '" + part +
+                                 "' is none of the 28 commands of thesis Table 21 (or 'random')");
+      out.push_back(*c);
+    }
+    if (out.empty()) throw std::runtime_error("enactive_eval: parameter command is empty");
+    return out;
+  }
+
+  size_t named_body(const Command& c) const {
+    std::string body = c.object.text();
+    std::replace(body.begin(), body.end(), ' ', '_');
+    const auto it = std::find(object_bodies_.begin(), object_bodies_.end(), body);
+    if (it == object_bodies_.end())
+      throw std::runtime_error("enactive_eval: '" + c.text + "' names " + body +
+                               ", which is not in parameter objects");
+    return static_cast<size_t>(it - object_bodies_.begin());
+  }
+
+  // For each object, whether the command's goal happened to it.
+  std::vector<bool> achieved() {
+    std::vector<bool> out(object_bodies_.size(), false);
+    const auto left = left_eye_.latest();
+    std::optional<size_t> nearest;
+    double nearest_px = 1e9;
+    for (size_t i = 0; i < object_bodies_.size(); ++i) {
+      const auto pose = host().body_pose(body_index(object_bodies_[i]));
+      switch (command_.goal) {
+        case Goal::Drop:
+          out[i] = in_basket({pose[0], pose[1], pose[2], pose[3], pose[4], pose[5], pose[6]},
+                             basket_with_pose());
+          break;
+        case Goal::Grasp:
+          out[i] = hand_bodies_touching(last_contacts_, object_bodies_[i], hand_prefixes_).size() >= 2;
+          break;
+        case Goal::Reach:
+          out[i] = touched_.count(i) > 0;
+          break;
+        case Goal::Idle:
+          if (left) {
+            const double px = pixels_from_centre(left->payload, {pose[0], pose[1], pose[2]});
+            if (px >= 0 && px < nearest_px) nearest_px = px, nearest = i;
+          }
+          break;
+      }
+    }
+    if (command_.goal == Goal::Idle && nearest && nearest_px <= fixation_px_) out[*nearest] = true;
+    return out;
+  }
+
+  Basket basket_with_pose() {
+    Basket b = basket_;
+    const auto p = host().body_pose(basket_body_);
+    std::copy(p.begin(), p.end(), b.pose.begin());
+    return b;
+  }
+
+  void judge(double t, const std::string& failure) {
+    const std::vector<bool> done = achieved();
+    const size_t named = named_body(command_);
+    record_.success = done[named];
+    for (size_t i = 0; i < done.size(); ++i)
+      if (i != named && done[i]) record_.wrong_object = !record_.success || record_.wrong_object;
+    record_.heard = seq_.heard > heard_before_ ? seq_.command : "";
+    record_.goal = seq_.heard > heard_before_ ? seq_.goal : "";
+    record_.phase = seq_.phase;
+    record_.failure = record_.success ? "" : (failure.empty() ? "outcome not reached" : failure);
+    record_.sim_s = t - record_.said_at;
+    records_.push_back(record_);
+    host().info("enactive_eval: t=" + seconds(t) + " s episode " + std::to_string(episode_) +
+                ": \"" + record_.command + "\" heard as \"" + record_.heard + "\", goal " +
+                (record_.goal.empty() ? "none" : record_.goal) + ": " +
+                (record_.success ? "success" : "FAILURE (" + record_.failure + ")") +
+                (record_.wrong_object ? ", wrong object" : ""));
+    reset_.publish({"reset"});
+    enter(Stage::Reset, t);
+  }
+
+  void next_episode(double t) {
+    ++episode_;
+    if (episode_ < episodes_) return enter(Stage::Layout, t);
+    enter(Stage::Finished, t);
+    host().request_stop(false, "enactive_eval: " + std::to_string(episodes_) + " episode(s) done");
+  }
+
+  static std::string seconds(double t) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", t);
+    return text;
+  }
+
+  std::vector<Command> commands_;
+  int episodes_ = 1, episode_ = 0;
+  bool random_layout_ = false;
+  double say_at_ = 2, episode_timeout_ = 60, fixation_px_ = 20, settle_s_ = 0.6;
+  double min_distance_ = 0.085, basket_clearance_ = 0.16;
+  std::vector<std::string> voices_, object_bodies_, hand_prefixes_;
+  std::vector<double> rest_z_;
+  int32_t basket_body_ = -1;
+  Basket basket_;
+  Region region_{};
+  std::optional<Voice> voice_;
+  cubsim::Output<cubsim::Audio> audio_;
+  cubsim::Input<Text> phase_;
+  cubsim::Output<Text> reset_;
+  cubsim::Input<cubsim::Contacts> contacts_;
+  cubsim::Input<cubsim::Image> left_eye_;
+  Stage stage_ = Stage::Layout;
+  double stage_start_ = 0;
+  SequencerView seq_;
+  long heard_before_ = 0;
+  Command command_{};
+  EpisodeRecord record_;
+  std::vector<EpisodeRecord> records_;
+  std::set<size_t> touched_;
+  cubsim::Contacts last_contacts_;
+  std::chrono::steady_clock::time_point wall_start_;
+};
+
+}  // namespace
+
+CUBSIM_PLUGIN(EnactiveEvalPlugin, "enactive_eval", "1.0.0", CUBSIM_KIND_COGNITIVE,
+              "Says enactive commands, watches the task sequencer and judges from the truth")

@@ -1,0 +1,27 @@
+// One episode of the enactive evaluation as it is reported and written to episodes.csv.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace enactive_eval {
+
+struct EpisodeRecord {
+  int index = 0;
+  std::string command, voice, heard, goal, phase, failure;
+  bool success = false, wrong_object = false;
+  double said_at = 0, sim_s = 0;  // when the command was said; from then to the verdict
+};
+
+struct EvaluationSummary {
+  int episodes = 0;
+  double success_rate = 0, wrong_object_rate = 0, mean_episode_sim_s = 0;
+  std::vector<std::pair<std::string, double>> success_rate_by_goal;  // idle, reach, grasp, drop
+};
+
+EvaluationSummary summarise(const std::vector<EpisodeRecord>& episodes);
+void write_episodes_csv(const std::string& path, const std::vector<EpisodeRecord>& episodes);
+// A bar per goal: its success rate, with the episode count.
+void write_success_plot(const std::string& path, const EvaluationSummary& summary);
+
+}  // namespace enactive_eval

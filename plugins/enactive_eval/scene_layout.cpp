@@ -1,0 +1,32 @@
+#include "scene_layout.hpp"
+
+#include <cmath>
+
+namespace enactive_eval {
+
+std::vector<Spot> random_layout(size_t count, const Region& region, double min_distance,
+                                const std::vector<Spot>& keep_clear, double clear_distance,
+                                const std::function<double()>& uniform01) {
+  constexpr int kAttempts = 200;
+  const auto far_from = [](const Spot& s, const std::vector<Spot>& others, double d) {
+    for (const Spot& o : others)
+      if (std::hypot(s.x - o.x, s.y - o.y) < d) return false;
+    return true;
+  };
+  // Whole layouts are redrawn, so that an unlucky first spot cannot block the rest.
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    std::vector<Spot> spots;
+    for (int tries = 0; spots.size() < count && tries < kAttempts; ++tries) {
+      const Spot s{region.x_min + (region.x_max - region.x_min) * uniform01(),
+                   region.y_min + (region.y_max - region.y_min) * uniform01()};
+      if (far_from(s, spots, min_distance) && far_from(s, keep_clear, clear_distance))
+        spots.push_back(s);
+    }
+    if (spots.size() == count) return spots;
+  }
+  throw std::runtime_error("cannot place " + std::to_string(count) + " objects " +
+                           std::to_string(min_distance) +
+                           " m apart in the region; widen 'region' or lower 'min_distance'");
+}
+
+}  // namespace enactive_eval

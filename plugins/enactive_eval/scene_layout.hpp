@@ -1,0 +1,26 @@
+// Random layouts of the enactive scene: every object upright at a random place on the table,
+// inside the arm's reach, no two closer than a minimum distance (and none on the basket).
+#pragma once
+
+#include <array>
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+namespace enactive_eval {
+
+struct Region {
+  double x_min, x_max, y_min, y_max;  // world frame, m
+};
+
+struct Spot {
+  double x, y;
+};
+
+// `uniform01` draws from the caller's random stream. `keep_clear` are places nothing may be put
+// near (the basket). Throws std::runtime_error when `count` spots do not fit after many tries.
+std::vector<Spot> random_layout(size_t count, const Region& region, double min_distance,
+                                const std::vector<Spot>& keep_clear, double clear_distance,
+                                const std::function<double()>& uniform01);
+
+}  // namespace enactive_eval

@@ -1,0 +1,162 @@
+#include "task_sequence.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace task_sequencer;
+
+namespace {
+
+// A scene as vision reports it: a blue ball, a blue cube and the magenta basket.
+std::vector<SeenObject> scene() {
+  const auto object = [](double x, int colour, double roundness, Position root) {
+    SeenObject o;
+    o.image_x = x, o.image_y = 0.5, o.colour = colour, o.roundness = roundness, o.area = 300;
+    o.root = root;
+    return o;
+  };
+  return {object(0.40, 3, 0.93, {0.34, 0.02, -0.03}), object(0.55, 3, 0.80, {0.27, -0.08, -0.04}),
+          object(0.75, 4, 0.70, {0.30, -0.27, -0.05})};
+}
+
+// The gaze centred on the object at image_x `x` (every other object is off-centre).
+Gaze centred_on(double x) { return {true, (x - 0.5) * 0, 0}; }
+
+struct Rig {
+  TaskSequence sequence{SequencerSettings{}};
+  double t = 0;
+  std::vector<Actions> actions;
+
+  // One tick at 100 Hz; the scene is shifted so that the object at `fixated_x` is centred.
+  Actions tick(Perception in, std::optional<double> fixated_x = std::nullopt) {
+    t += 0.01;
+    in.time = t;
+    if (fixated_x) {
+      auto objects = scene();
+      for (auto& o : objects) o.image_x += 0.5 - *fixated_x;
+      in.objects = objects;
+      in.gaze = centred_on(0.5);
+    }
+    actions.push_back(sequence.update(in));
+    return actions.back();
+  }
+  void ticks(int n, const Perception& in, std::optional<double> fixated_x = std::nullopt) {
+    for (int i = 0; i < n; ++i) tick(in, fixated_x);
+  }
+};
+
+std::vector<std::string> names(const TaskSequence& s) {
+  std::vector<std::string> out;
+  for (const auto& p : s.phases()) out.push_back(p.name);
+  return out;
+}
+
+}  // namespace
+
+TEST(TaskSequence, DoesNothingWithoutACommandEvenWithObjectsInView) {
+  Rig rig;
+  Perception in;
+  in.objects = scene();
+  in.gaze = Gaze{true, 0, 0};
+  in.goal = GoalDecision{Goal::Drop, 0};
+  in.reaching = ReachingStatus{false, true, {0, 0, 0}, 0.005};
+  in.grasping = GraspingStatus{0, true, false, 0.005};
+  rig.ticks(500, in);
+  EXPECT_EQ(rig.sequence.phase(), Phase::Waiting);
+  EXPECT_TRUE(rig.sequence.phases().empty());
+  for (const Actions& a : rig.actions) {
+    EXPECT_FALSE(a.attend);
+    EXPECT_FALSE(a.reach_target);
+    EXPECT_FALSE(a.grasp);
+  }
+  // A word that is none of the 28 commands is not a command either.
+  in.heard = "open the window";
+  rig.tick(in);
+  EXPECT_EQ(rig.sequence.phase(), Phase::Waiting);
+}
+
+TEST(TaskSequence, DropRunsEveryPhaseInOrderAndTargetsTheCubeThenAboveTheBasket) {
+  Rig rig;
+  Perception heard;
+  heard.objects = scene();
+  heard.heard = "drop blue cube into basket";
+  const Actions first = rig.tick(heard);
+  ASSERT_TRUE(first.attend);
+  EXPECT_EQ(first.attend->rfind("blue 0.55", 0), 0u) << *first.attend;  // the cube, not the ball
+  rig.ticks(60, {}, 0.55);  // fixated for 0.6 s
+  ASSERT_EQ(rig.sequence.phase(), Phase::SelectGoal);
+  Perception decided;
+  decided.goal = GoalDecision{Goal::Drop, 1};
+  const Actions reach = rig.tick(decided);
+  ASSERT_TRUE(reach.reach_target);
+  EXPECT_NEAR((*reach.reach_target)[0], 0.27, 1e-9);
+  EXPECT_NEAR((*reach.reach_target)[1], -0.08, 1e-9);
+
+  const auto arrive = [&](const Position& target) {
+    Perception p;
+    p.reaching = ReachingStatus{false, true, target, rig.t + 0.01};
+    return rig.tick(p);
+  };
+  const Actions grasp = arrive(*reach.reach_target);
+  ASSERT_TRUE(grasp.grasp);
+  EXPECT_EQ(*grasp.grasp, "grasp");
+  Perception closed;
+  closed.grasping = GraspingStatus{2, true, true, rig.t + 0.01};
+  const Actions lift = rig.tick(closed);
+  ASSERT_TRUE(lift.reach_target);
+  EXPECT_NEAR((*lift.reach_target)[2], -0.04 + 0.10, 1e-9);
+  const Actions look = arrive(*lift.reach_target);
+  ASSERT_TRUE(look.attend);
+  EXPECT_EQ(*look.attend, "magenta");
+  Actions above;
+  for (int i = 0; i < 80 && !above.reach_target; ++i) above = rig.tick({}, 0.75);
+  ASSERT_TRUE(above.reach_target);
+  EXPECT_NEAR((*above.reach_target)[1], -0.27, 1e-9);
+  EXPECT_NEAR((*above.reach_target)[2], -0.05 + 0.15, 1e-9);
+  const Actions release = arrive(*above.reach_target);
+  ASSERT_TRUE(release.grasp);
+  EXPECT_EQ(*release.grasp, "release");
+  Perception open;
+  open.grasping = GraspingStatus{0, true, false, rig.t + 0.01};
+  const Actions home = rig.tick(open);
+  ASSERT_TRUE(home.reach_target);
+  EXPECT_EQ(*home.reach_target, (Position{0, 0, 0}));
+  arrive({0, 0, 0});
+  EXPECT_EQ(rig.sequence.phase(), Phase::Done);
+  EXPECT_EQ(names(rig.sequence),
+            (std::vector<std::string>{"attend", "select_goal", "reach", "grasp", "lift",
+                                      "find_basket", "reach_basket", "release", "home", "done"}));
+}
+
+TEST(TaskSequence, IdleGoalKeepsLookingAndAStalledPhaseFailsAndLetsGo) {
+  Rig rig;
+  Perception heard;
+  heard.objects = scene();
+  heard.heard = "blue ball";
+  rig.tick(heard);
+  rig.ticks(60, {}, 0.40);
+  Perception idle;
+  idle.goal = GoalDecision{Goal::Idle, 1};
+  const Actions a = rig.tick(idle);
+  EXPECT_FALSE(a.reach_target);
+  EXPECT_EQ(rig.sequence.phase(), Phase::Fixate);
+  EXPECT_TRUE(rig.sequence.complete());
+
+  // "grasp blue cube": the hand closes but never reports done.
+  Perception grasp;
+  grasp.heard = "grasp blue cube";
+  rig.tick(grasp);
+  rig.ticks(60, {}, 0.55);
+  Perception decided;
+  decided.goal = GoalDecision{Goal::Grasp, 2};
+  const Actions reach = rig.tick(decided);
+  ASSERT_TRUE(reach.reach_target);
+  Perception there;
+  there.reaching = ReachingStatus{false, true, *reach.reach_target, rig.t + 0.01};
+  rig.tick(there);
+  ASSERT_EQ(rig.sequence.phase(), Phase::Grasp);
+  bool released = false;
+  for (int i = 0; i < 1700; ++i) released |= rig.tick({}).grasp == std::optional<std::string>("release");
+  EXPECT_EQ(rig.sequence.phase(), Phase::Failed);
+  EXPECT_TRUE(released);
+  EXPECT_NE(rig.sequence.failure().find("grasp"), std::string::npos) << rig.sequence.failure();
+}

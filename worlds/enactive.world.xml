@@ -1,0 +1,82 @@
+<?xml version="1.0"?>
+<!-- The enactive cognition experiment (thesis section 6.5.2, Tables 20-21, Figure 68). On the
+     table: a blue, red and green ball, a blue, red and green cube, a teddy bear (yellow) and a
+     basket (magenta). The experimenter says "drop blue cube into basket" at t = 2 s; the robot
+     looks at the blue cube, reaches and grasps it, lifts it, looks for the basket, reaches above
+     it, lets go and returns home. Another of the 28 commands: the run option set with
+     experimenter.command="grasp red ball" (see docs/enactive.md). The run option record DIR keeps
+     the eye images and the wide view (a strip like Figure 68). -->
+<world name="enactive" seed="1" gravity="0 0 -9.81" ground="true" duration="60">
+  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="50"
+           erp="0.2" cfm="1e-5" mu="0.8" bounce="0.0"/>
+  <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
+  <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"
+         joints="neck_pitch=-0.6 eyes_tilt=-0.3"/>
+
+  <object name="table" shape="box" size="0.6 1.0 0.05" xyz="0.45 0 0.525" mass="0"
+          color="0.6 0.4 0.2 1" static="true"/>
+
+  <!-- Table 20: the seven objects. Cubes 4 cm, balls 3 cm in radius. -->
+  <object name="blue_ball" shape="sphere" radius="0.028" xyz="0.34 0.02 0.578" mass="0.04"
+          color="0.1 0.2 0.9 1" mu="1.0"/>
+  <object name="red_ball" shape="sphere" radius="0.028" xyz="0.25 0.12 0.578" mass="0.04"
+          color="0.9 0.1 0.1 1" mu="1.0"/>
+  <object name="green_ball" shape="sphere" radius="0.028" xyz="0.36 0.16 0.578" mass="0.04"
+          color="0.1 0.8 0.2 1" mu="1.0"/>
+  <object name="blue_cube" shape="box" size="0.04 0.04 0.04" xyz="0.27 -0.08 0.57" mass="0.04"
+          color="0.1 0.2 0.9 1" mu="1.0"/>
+  <object name="red_cube" shape="box" size="0.04 0.04 0.04" xyz="0.36 -0.07 0.57" mass="0.04"
+          color="0.9 0.1 0.1 1" mu="1.0"/>
+  <object name="green_cube" shape="box" size="0.04 0.04 0.04" xyz="0.25 0.03 0.57" mass="0.04"
+          color="0.1 0.8 0.2 1" mu="1.0"/>
+  <object name="teddy_bear" shape="cylinder" radius="0.025" length="0.07" xyz="0.37 0.08 0.585"
+          mass="0.05" color="0.95 0.8 0.1 1" mu="1.0"/>
+
+  <!-- The basket, on the robot's right: a floor and four walls, 16 cm square inside, 6 cm high. -->
+  <object name="basket" shape="box" size="0.18 0.18 0.01" xyz="0.30 -0.27 0.555" mass="0"
+          color="0.8 0.1 0.8 1" static="true"/>
+  <object name="basket_wall_near" shape="box" size="0.01 0.18 0.06" xyz="0.215 -0.27 0.58"
+          mass="0" color="0.8 0.1 0.8 1" static="true"/>
+  <object name="basket_wall_far" shape="box" size="0.01 0.18 0.06" xyz="0.385 -0.27 0.58"
+          mass="0" color="0.8 0.1 0.8 1" static="true"/>
+  <object name="basket_wall_left" shape="box" size="0.16 0.01 0.06" xyz="0.30 -0.185 0.58"
+          mass="0" color="0.8 0.1 0.8 1" static="true"/>
+  <object name="basket_wall_right" shape="box" size="0.16 0.01 0.06" xyz="0.30 -0.355 0.58"
+          mass="0" color="0.8 0.1 0.8 1" static="true"/>
+
+  <plugins>
+    <plugin name="icub_control" rate="100">
+      <param name="home_head" value="-34.4 0 0 -17.2 0 0"/>
+      <param name="command_clients" value="reaching grasping"/>
+    </plugin>
+    <!-- The eye cameras and a wide view from the front right (for watching, like Figure 68). -->
+    <plugin name="camera_osmesa" instance="camera" rate="20">
+      <param name="wide_pose" value="1.3 -0.9 1.25 0 0.45 2.55"/>
+      <param name="wide_size" value="480 360"/>
+    </plugin>
+    <!-- The experimenter says the command (espeak-ng, a voice the speech model never heard) and
+         judges from the simulator's truth whether the blue cube ended in the basket. -->
+    <plugin name="enactive_eval" instance="experimenter" rate="100">
+      <param name="command" value="drop blue cube into basket"/>
+      <param name="say_at" value="2.0"/>
+    </plugin>
+    <plugin name="vision" rate="20">
+      <param name="colours" value="red yellow green blue magenta"/>
+      <param name="colour_magenta" value="280 325 0.45 1 0.15 1"/>
+      <param name="attend" value="none"/>
+      <param name="gaze_home" value="-34.4 0 0 -17.2 0 0"/>
+    </plugin>
+    <plugin name="speech" rate="100">
+      <param name="model" value="models/commands.speech-model"/>
+    </plugin>
+    <plugin name="goal_selection" rate="100">
+      <param name="model" value="models/goal_selection.model"/>
+    </plugin>
+    <plugin name="task_sequencer" rate="100">
+      <param name="colours" value="red yellow green blue magenta"/>
+      <param name="basket_colour" value="magenta"/>
+    </plugin>
+    <plugin name="reaching" rate="100"/>
+    <plugin name="grasping" rate="100"/>
+  </plugins>
+</world>
