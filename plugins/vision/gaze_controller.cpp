@@ -14,6 +14,12 @@ enum Motor { kNeckPitch, kNeckRoll, kNeckYaw, kEyesTilt, kVersion, kVergence };
 
 std::array<double, 6> GazeController::velocities(const std::array<double, 6>& head,
                                                  const std::optional<TargetAngles>& target) const {
+  // A motor within half a degree of a limit counts as at it: the joint stops just short of it.
+  constexpr double kLimitMargin = 0.5;
+  const auto into_limit = [&](size_t i, double velocity) {
+    return (head[i] <= settings_.lower[i] + kLimitMargin && velocity < 0) ||
+           (head[i] >= settings_.upper[i] - kLimitMargin && velocity > 0);
+  };
   std::array<double, 6> v{};
   if (!target) {
     for (size_t i = 0; i < 6; ++i) v[i] = settings_.home_gain * (settings_.home[i] - head[i]);
@@ -25,9 +31,12 @@ std::array<double, 6> GazeController::velocities(const std::array<double, 6>& he
     v[kVergence] = eye * (t.left_x - t.right_x);
     v[kEyesTilt] = -eye * (t.left_y + t.right_y) / 2;
     // The neck takes over the eyes' offset; the eyes counter-rotate by as much (vestibulo-ocular
-    // style), so the target stays where it is in the images.
-    const double neck_yaw = settings_.neck_gain * head[kVersion];
-    const double neck_pitch = settings_.neck_gain * head[kEyesTilt];
+    // style), so the target stays where it is in the images. A neck held at its limit does not
+    // move, so the eyes must not counter-rotate for it (they would drift off the target).
+    double neck_yaw = settings_.neck_gain * head[kVersion];
+    double neck_pitch = settings_.neck_gain * head[kEyesTilt];
+    if (into_limit(kNeckYaw, neck_yaw)) neck_yaw = 0;
+    if (into_limit(kNeckPitch, neck_pitch)) neck_pitch = 0;
     v[kNeckYaw] = neck_yaw;
     v[kVersion] -= neck_yaw;
     v[kNeckPitch] = neck_pitch;
@@ -37,9 +46,7 @@ std::array<double, 6> GazeController::velocities(const std::array<double, 6>& he
   for (size_t i = 0; i < 6; ++i) {
     const double cap = (i <= kNeckYaw) ? settings_.max_neck_speed : settings_.max_eye_speed;
     v[i] = std::clamp(v[i], -cap, cap);
-    // Do not push further into a limit.
-    if ((head[i] <= settings_.lower[i] && v[i] < 0) || (head[i] >= settings_.upper[i] && v[i] > 0))
-      v[i] = 0;
+    if (into_limit(i, v[i])) v[i] = 0;  // do not push further into a limit
   }
   return v;
 }

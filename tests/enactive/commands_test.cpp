@@ -52,8 +52,8 @@ TEST(SelectObject, BallIsTheRounderCubeTheLessRoundOfOneColour) {
   EXPECT_EQ(select_object(objects, kColours, {"blue", "ball"}), 2u);
   EXPECT_EQ(select_object(objects, kColours, {"blue", "cube"}), 0u);
   EXPECT_EQ(select_object(objects, kColours, {"red", "ball"}), 1u);
-  // A lone red object that is round is no cube; no green object at all.
-  EXPECT_FALSE(select_object(objects, kColours, {"red", "cube"}));
+  // A lone red object is the one meant, whatever its measured roundness; no green object at all.
+  EXPECT_EQ(select_object(objects, kColours, {"red", "cube"}), 1u);
   EXPECT_FALSE(select_object(objects, kColours, {"green", "cube"}));
   EXPECT_FALSE(select_object(objects, kColours, {"purple", "cube"}));
 }

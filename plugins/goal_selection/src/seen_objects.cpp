@@ -49,8 +49,6 @@ std::optional<size_t> select_object(const std::vector<SeenObject>& objects,
   const auto area = [](const SeenObject& o) { return o.area; };
   if (name.shape == "ball" || name.shape == "cube") {
     const bool ball = name.shape == "ball";
-    if (candidates.size() == 1 && (objects[candidates[0]].roundness >= kBallRoundness) != ball)
-      return std::nullopt;
     return ball ? *std::max_element(candidates.begin(), candidates.end(), by(roundness))
                 : *std::min_element(candidates.begin(), candidates.end(), by(roundness));
   }

@@ -34,14 +34,11 @@ std::array<double, 7> attention_features(const SeenObject& object, size_t object
                                          double image_area = 320.0 * 240.0, double max_depth = 1.5,
                                          int max_objects = 10);
 
-// Roundness above which a lone object is taken for a ball (spheres measure 0.87-0.97, cubes
-// 0.77-0.82 in docs/vision.md).
-inline constexpr double kBallRoundness = 0.845;
-
 // The seen object a name refers to: of the objects of its colour class (`colours` in the vision
 // plugin's order), the roundest for a ball, the least round for a cube, the largest for the
-// teddy bear or any other shape. Nothing when no object has the colour, or when a lone object's
-// roundness contradicts the shape.
+// teddy bear or any other shape; a lone object of the colour whatever its roundness (measured
+// roundness overlaps: spheres 0.87-0.97, cubes 0.75-0.89 on the enactive scene). Nothing when
+// no object has the colour.
 std::optional<size_t> select_object(const std::vector<SeenObject>& objects,
                                     const std::vector<std::string>& colours,
                                     const ObjectName& name);
