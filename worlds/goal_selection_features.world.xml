@@ -16,9 +16,9 @@
   <!-- Table 20: the seven objects. Cubes 4 cm, balls 3 cm in radius. -->
   <object name="blue_ball" shape="sphere" radius="0.028" xyz="0.34 0.02 0.578" mass="0.04"
           color="0.1 0.2 0.9 1" mu="1.0"/>
-  <object name="red_ball" shape="sphere" radius="0.028" xyz="0.25 0.12 0.578" mass="0.04"
+  <object name="red_ball" shape="sphere" radius="0.028" xyz="0.25 0.09 0.578" mass="0.04"
           color="0.9 0.1 0.1 1" mu="1.0"/>
-  <object name="green_ball" shape="sphere" radius="0.028" xyz="0.35 0.13 0.578" mass="0.04"
+  <object name="green_ball" shape="sphere" radius="0.028" xyz="0.35 0.10 0.578" mass="0.04"
           color="0.1 0.8 0.2 1" mu="1.0"/>
   <object name="blue_cube" shape="box" size="0.04 0.04 0.04" xyz="0.29 -0.06 0.57" mass="0.04"
           color="0.1 0.2 0.9 1" mu="1.0"/>
@@ -27,7 +27,7 @@
   <object name="green_cube" shape="box" size="0.04 0.04 0.04" xyz="0.25 0.03 0.57" mass="0.04"
           color="0.1 0.8 0.2 1" mu="1.0"/>
   <!-- The teddy bear (yellow, so that vision can track it): body, head and ears. -->
-  <object name="teddy_bear" xyz="0.38 0.08 0.58" mass="0.05" color="0.95 0.8 0.1 1" mu="1.0">
+  <object name="teddy_bear" xyz="0.40 0.04 0.58" mass="0.05" color="0.95 0.8 0.1 1" mu="1.0">
     <geom shape="sphere" radius="0.028"/>
     <geom shape="sphere" radius="0.02" xyz="0 0 0.042"/>
     <geom shape="sphere" radius="0.008" xyz="0 0.015 0.058"/>

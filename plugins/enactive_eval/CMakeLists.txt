@@ -10,10 +10,5 @@ target_link_libraries(enactive_eval_core PUBLIC cubsim_sdk cubsim_enactive_core 
 target_include_directories(enactive_eval_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 set_target_properties(enactive_eval_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The synthesiser library goes into this shared module, so it must be position independent; it is
-# defined in plugins/speech, which is added after this folder, hence the deferred call.
-cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL set_target_properties
-               cubsim_speech_synthesis PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
 cubsim_add_plugin(enactive_eval enactive_eval_plugin.cpp)
 target_link_libraries(enactive_eval PRIVATE enactive_eval_core nlohmann_json::nlohmann_json)

@@ -46,6 +46,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
       throw std::runtime_error("enactive_eval: layout '" + layout + "' is neither fixed nor random");
     random_layout_ = layout == "random";
     say_at_ = param<double>("say_at", 2.0);
+    speak_ = param<bool>("speak", true);
     voices_ = param<std::vector<std::string>>("voices", {"en-gb-x-gbcwmd+m7-s160-p50"});
     if (voices_.empty()) throw std::runtime_error("enactive_eval: parameter voices names no voice");
     // Bodies are named as the objects, with underscores: "blue cube" is body blue_cube.
@@ -63,7 +64,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     if (inner.size() != 2) throw std::runtime_error("enactive_eval: basket_inner needs x y (m)");
     basket_.inner_x = inner[0], basket_.inner_y = inner[1];
     basket_.height = param<double>("basket_height", 0.10);
-    const auto region = param<std::vector<double>>("region", {0.22, 0.36, -0.12, 0.16});
+    const auto region = param<std::vector<double>>("region", {0.22, 0.36, -0.10, 0.10});
     if (region.size() != 4 || region[0] >= region[1] || region[2] >= region[3])
       throw std::runtime_error("enactive_eval: region needs x_min x_max y_min y_max (world, m)");
     region_ = {region[0], region[1], region[2], region[3]};
@@ -75,8 +76,14 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     episode_timeout_ = param<double>("episode_timeout", 60.0);
     fixation_px_ = param<double>("fixation_px", 20.0);
     settle_s_ = param<double>("settle", 0.6);
-    voice_.emplace(param<int>("sample_rate", 8000), param<int>("block", 1024));
-    audio_ = output<cubsim::Audio>(param<std::string>("audio_port", "/audio/in"));
+    const int sample_rate = param<int>("sample_rate", 8000), block = param<int>("block", 1024);
+    const std::string audio_port = param<std::string>("audio_port", "/audio/in");
+    if (sample_rate <= 0 || block <= 0)
+      throw std::runtime_error("enactive_eval: sample_rate and block must be positive");
+    if (speak_) {  // otherwise the microphone is the robot's only audio source
+      voice_.emplace(sample_rate, block);
+      audio_ = output<cubsim::Audio>(audio_port);
+    }
     phase_ = input<Text>("/task_sequencer/phase");
     reset_ = output<Text>("/task_sequencer/reset");
     contacts_ = input<cubsim::Contacts>("/physics/contacts");
@@ -98,7 +105,11 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
         enter(Stage::Settle, t);
         return;
       case Stage::Settle:
-        if (t - stage_start_ >= settle_s_ && t >= (episode_ == 0 ? say_at_ : 0)) say_command(t);
+        if (!speak_) {
+          if (seq_.heard > heard_before_) begin_episode(commands_[episode_ % commands_.size()], "microphone", t);
+        } else if (t - stage_start_ >= settle_s_ && t >= (episode_ == 0 ? say_at_ : 0)) {
+          say_command(t);
+        }
         return;
       case Stage::Listen:
         watch_contacts();
@@ -120,6 +131,16 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   }
 
   void stop() override {
+    if (!speak_)  // scheduled commands the robot never took count as failures
+      for (int i = static_cast<int>(records_.size()); i < episodes_; ++i) {
+        EpisodeRecord missed;
+        missed.index = i;
+        missed.command = commands_[static_cast<size_t>(i) % commands_.size()].text;
+        missed.voice = "microphone";
+        missed.phase = seq_.phase;
+        missed.failure = "never heard as a command (or the run ended first)";
+        records_.push_back(missed);
+      }
     const EvaluationSummary s = summarise(records_);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
@@ -156,6 +177,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   void enter(Stage stage, double t) { stage_ = stage, stage_start_ = t; }
 
   void stream_audio(double t) {
+    if (!voice_) return;
     const auto heard_until = static_cast<int64_t>(t * voice_->sample_rate());
     while (voice_->next_sample() + voice_->block_size() <= heard_until)
       audio_.publish(voice_->next_block());
@@ -188,17 +210,23 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
                                 ? all[static_cast<size_t>(host().random_u64() % all.size())]
                                 : commands_[static_cast<size_t>(episode_) % commands_.size()];
     const std::string voice = voices_[static_cast<size_t>(host().random_u64() % voices_.size())];
+    voice_->say(command.text, voice, static_cast<int64_t>(t * voice_->sample_rate()));
+    heard_before_ = seq_.heard;
+    host().info("enactive_eval: t=" + seconds(t) + " s episode " + std::to_string(episode_) +
+                ": says \"" + command.text + "\" (voice " + voice + ")");
+    begin_episode(command, voice, t);
+  }
+
+  // With speak false, the command comes from elsewhere (the microphone's schedule) and the
+  // episode starts when the sequencer hears something.
+  void begin_episode(const Command& command, const std::string& voice, double t) {
     record_ = {};
     record_.index = episode_;
     record_.command = command.text;
     record_.voice = voice;
     record_.said_at = t;
     command_ = command;
-    voice_->say(command.text, voice, static_cast<int64_t>(t * voice_->sample_rate()));
-    heard_before_ = seq_.heard;
     touched_.clear();
-    host().info("enactive_eval: t=" + seconds(t) + " s episode " + std::to_string(episode_) +
-                ": says \"" + command.text + "\" (voice " + voice + ")");
     enter(Stage::Listen, t);
   }
 
@@ -295,13 +323,17 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
                 (record_.goal.empty() ? "none" : record_.goal) + ": " +
                 (record_.success ? "success" : "FAILURE (" + record_.failure + ")") +
                 (record_.wrong_object ? ", wrong object" : ""));
+    if (!speak_) {  // the next command comes when it is scheduled; the sequencer takes it
+      heard_before_ = seq_.heard;
+      return next_episode(t);
+    }
     reset_.publish({"reset"});
     enter(Stage::Reset, t);
   }
 
   void next_episode(double t) {
     ++episode_;
-    if (episode_ < episodes_) return enter(Stage::Layout, t);
+    if (episode_ < episodes_) return enter(speak_ ? Stage::Layout : Stage::Settle, t);
     enter(Stage::Finished, t);
     host().request_stop(false, "enactive_eval: " + std::to_string(episodes_) + " episode(s) done");
   }
@@ -314,7 +346,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
 
   std::vector<Command> commands_;
   int episodes_ = 1, episode_ = 0;
-  bool random_layout_ = false;
+  bool random_layout_ = false, speak_ = true;
   double say_at_ = 2, episode_timeout_ = 60, fixation_px_ = 20, settle_s_ = 0.6;
   double min_distance_ = 0.085, basket_clearance_ = 0.16;
   std::vector<std::string> voices_, object_bodies_, hand_prefixes_;

@@ -4,6 +4,7 @@
 #include <microphone/resampler.hpp>
 
 #include "speech/espeak_synthesiser.hpp"
+#include "speech/spoken_cue.hpp"
 
 namespace enactive_eval {
 
@@ -16,7 +17,7 @@ Voice::~Voice() = default;
 
 void Voice::say(const std::string& text, const std::string& voice, int64_t start) {
   const cubsim::audio::Clip clip = cubsim::audio::resample(
-      synthesiser_->say(text, cubsim::speech::parse_voice(voice)), rate_);
+      synthesiser_->say(text, cubsim::speech::parse_spoken_voice(voice)), rate_);
   const int64_t from = std::max(start, end_);
   const auto offset = static_cast<size_t>(from - next_);
   if (pending_.size() < offset + clip.samples.size()) pending_.resize(offset + clip.samples.size(), 0);

@@ -160,7 +160,8 @@ bool TaskSequence::fixated(const Perception& in, const std::optional<ObjectName>
     return false;
   }
   if (!centred_since_) centred_since_ = in.time;
-  fixated_positions_.push_back(o.root);
+  if (o.depth > 0) fixated_positions_.push_back(o.root);  // no disparity, no position
+  if (fixated_positions_.empty()) return false;
   return in.time - *centred_since_ >= s_.fixation_s;
 }
 

@@ -11,6 +11,7 @@ std::vector<SeenObject> scene() {
   const auto object = [](double x, int colour, double roundness, Position root) {
     SeenObject o;
     o.image_x = x, o.image_y = 0.5, o.colour = colour, o.roundness = roundness, o.area = 300;
+    o.depth = 0.4;
     o.root = root;
     return o;
   };
