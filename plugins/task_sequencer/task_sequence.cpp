@@ -175,8 +175,10 @@ void TaskSequence::reach(const Position& target, double time, Actions& out) {
 bool TaskSequence::reached(const Perception& in) const {
   if (!in.reaching) return false;
   const ReachingStatus& r = *in.reaching;
+  // Going home, reaching keeps reporting its last target.
+  const bool home = distance(sent_target_, kHome) == 0;
   return r.stamp > sent_time_ && r.done && !r.moving &&
-         distance(r.target, sent_target_) <= s_.target_match_m;
+         (home || distance(r.target, sent_target_) <= s_.target_match_m);
 }
 
 void TaskSequence::fail(const std::string& why, double time, Actions& out) {

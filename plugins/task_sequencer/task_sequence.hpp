@@ -78,7 +78,7 @@ struct Perception {
 // What to publish this tick; unset fields publish nothing.
 struct Actions {
   std::optional<std::string> attend;       // /vision/attend
-  std::optional<Position> reach_target;    // /reaching/target (0 0 0 = home)
+  std::optional<Position> reach_target;    // /reaching/target (0 0 0 = home: sent as no values)
   std::optional<std::string> grasp;        // /grasping/command: grasp | release
 };
 

@@ -78,9 +78,11 @@ class TaskSequencerPlugin : public cubsim::Plugin {
     if (out.attend) attend_.publish({*out.attend});
     if (out.grasp) grasp_.publish({*out.grasp});
     if (out.reach_target) {
-      Vector target;
-      target.values.assign(out.reach_target->begin(), out.reach_target->end());
-      target.names = {"x", "y", "z"};
+      Vector target;  // no values: home
+      if (*out.reach_target != Position{0, 0, 0}) {
+        target.values.assign(out.reach_target->begin(), out.reach_target->end());
+        target.names = {"x", "y", "z"};
+      }
       target_.publish(target);
     }
     if (sequence_->phases().size() != logged) announce(logged);

@@ -1,4 +1,19 @@
+# Tests of the enactive experiment: the command vocabulary, goal selection, the task sequencer's
+# state machine, the experimenter's layouts and ground truth; and the plugins through the real
+# host on the grounding world (which needs the shipped models in models/).
 add_executable(enactive_tests commands_test.cpp goal_network_test.cpp task_sequence_test.cpp
                               scene_layout_test.cpp)
 target_link_libraries(enactive_tests PRIVATE task_sequence enactive_eval_core GTest::gtest_main)
 gtest_discover_tests(enactive_tests PROPERTIES LABELS enactive)
+
+add_executable(enactive_run_tests enactive_run_test.cpp)
+target_link_libraries(enactive_run_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(enactive_run_tests PRIVATE
+  CUBSIM_EXE="env -u DISPLAY $<TARGET_FILE:cubsim>"
+  CUBSIM_WORLDS_DIR="${CMAKE_SOURCE_DIR}/worlds"
+  SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+add_dependencies(enactive_run_tests cubsim physics_ode icub_control camera_osmesa vision
+                 microphone speech goal_selection task_sequencer enactive_eval)
+gtest_discover_tests(enactive_run_tests TEST_PREFIX "enactive." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 120 LABELS "enactive;integration"
+                     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

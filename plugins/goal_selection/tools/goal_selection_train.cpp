@@ -3,7 +3,7 @@
 // the 9-15-4 network with the thesis's settings (Table 22), saves the model atomically and
 // writes the RMSE curve (CSV and PNG); prints the figures as JSON.
 //
-//   goal_selection_train --speech-model models/commands.speech-model
+//   goal_selection_train --speech-model models/enactive_commands.speech-model
 //     --objects out/vision_objects.csv --model models/goal_selection.model --plot rmse.png
 #include <unistd.h>
 

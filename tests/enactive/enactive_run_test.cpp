@@ -1,0 +1,44 @@
+// The enactive plugins in the real cubsim executable, on the grounding world, judged from the
+// simulator's truth by the experimenter plugin. Runs from the repository root, where the worlds'
+// model paths (models/...) resolve.
+#include <gtest/gtest.h>
+
+#include "../integration/run_cubsim.hpp"
+
+using cubsim::testing::read_json;
+using cubsim::testing::run_cubsim;
+using cubsim::testing::scratch;
+
+namespace {
+
+nlohmann::json run_grounding(const std::string& name, const std::string& options) {
+  const auto dir = scratch(name);
+  const auto out = run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR + "/grounding.world.xml " +
+                              options + " --report " + (dir / "r.json").string());
+  EXPECT_EQ(out.exit_code, 0) << out.output;
+  return read_json(dir / "r.json");
+}
+
+}  // namespace
+
+TEST(EnactiveRun, NothingHappensWithoutACommandEvenWithCubesInView) {
+  const auto r = run_grounding("silent", "--duration 3 --set microphone.say=");
+  const auto& m = r["metrics"];
+  EXPECT_EQ(m["task_sequencer"]["commands_heard"], 0);
+  EXPECT_TRUE(m["task_sequencer"]["phases"].empty());
+  EXPECT_EQ(m["task_sequencer"]["outcome"], "no command heard");
+  EXPECT_EQ(m["goal_selection"]["decisions"], 0);
+  EXPECT_GT(m["vision"]["frames"].get<double>(), 30);  // it was looking all along
+}
+
+TEST(EnactiveRun, HearingBlueCubeTheRobotFixatesTheBlueCube) {
+  const auto r = run_grounding(
+      "blue", "--duration 5 --set \"microphone.say=1.0|en-gb+m3|blue cube\" "
+              "--set \"experimenter.command=blue cube\"");
+  const auto& m = r["metrics"];
+  EXPECT_EQ(m["task_sequencer"]["command"], "blue cube");
+  EXPECT_EQ(m["task_sequencer"]["goal"], "idle");
+  EXPECT_EQ(m["experimenter"]["episodes"], 1);
+  EXPECT_EQ(m["experimenter"]["success_rate"], 1.0) << m["experimenter"].dump();
+  EXPECT_EQ(m["experimenter"]["wrong_object_rate"], 0.0);
+}
