@@ -64,12 +64,12 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     if (inner.size() != 2) throw std::runtime_error("enactive_eval: basket_inner needs x y (m)");
     basket_.inner_x = inner[0], basket_.inner_y = inner[1];
     basket_.height = param<double>("basket_height", 0.10);
-    const auto region = param<std::vector<double>>("region", {0.22, 0.36, -0.10, 0.10});
+    const auto region = param<std::vector<double>>("region", {0.20, 0.42, -0.10, 0.12});
     if (region.size() != 4 || region[0] >= region[1] || region[2] >= region[3])
       throw std::runtime_error("enactive_eval: region needs x_min x_max y_min y_max (world, m)");
     region_ = {region[0], region[1], region[2], region[3]};
-    min_distance_ = param<double>("min_distance", 0.085);
-    basket_clearance_ = param<double>("basket_clearance", 0.16);
+    min_distance_ = param<double>("min_distance", 0.07);
+    basket_clearance_ = param<double>("basket_clearance", 0.13);
     hand_prefixes_ = param<std::vector<std::string>>(
         "hand_prefixes", {"icub/r_hand", "icub/r_index", "icub/r_middle", "icub/r_ring",
                           "icub/r_little", "icub/r_thumb"});
@@ -148,6 +148,9 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     host().report("success_rate", s.success_rate);
     host().report("wrong_object_rate", s.wrong_object_rate);
     host().report("mean_episode_sim_s", s.mean_episode_sim_s);
+    host().report("heard_right_rate", s.heard_right_rate);
+    host().report("success_rate_when_heard_right", s.success_rate_when_heard_right);
+    host().report("goal_selection_accuracy", s.goal_selection_accuracy);
     host().report("real_time_factor", wall > 0 ? host().sim_time() / wall : 0);
     nlohmann::json by_goal = nlohmann::json::object();
     for (const auto& [goal, rate] : s.success_rate_by_goal) by_goal[goal] = rate;

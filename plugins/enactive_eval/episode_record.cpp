@@ -26,7 +26,13 @@ EvaluationSummary summarise(const std::vector<EpisodeRecord>& episodes) {
   if (episodes.empty()) return s;
   std::map<std::string, std::pair<int, int>> by_goal;  // successes, episodes
   double time = 0;
+  int heard_right = 0, heard_right_success = 0, heard = 0, goal_right = 0;
   for (const EpisodeRecord& e : episodes) {
+    if (!e.heard.empty()) {
+      ++heard;
+      goal_right += goal_of(e.heard) == e.goal;
+    }
+    if (e.heard == e.command) ++heard_right, heard_right_success += e.success;
     s.success_rate += e.success;
     s.wrong_object_rate += e.wrong_object;
     time += e.sim_s;
@@ -38,6 +44,9 @@ EvaluationSummary summarise(const std::vector<EpisodeRecord>& episodes) {
   s.success_rate /= n;
   s.wrong_object_rate /= n;
   s.mean_episode_sim_s = time / n;
+  s.heard_right_rate = heard_right / n;
+  s.success_rate_when_heard_right = heard_right ? static_cast<double>(heard_right_success) / heard_right : 0;
+  s.goal_selection_accuracy = heard ? static_cast<double>(goal_right) / heard : 0;
   for (const char* goal : cubsim::enactive::kGoalNames)
     if (by_goal.count(goal))
       s.success_rate_by_goal.emplace_back(

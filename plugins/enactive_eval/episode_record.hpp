@@ -16,6 +16,9 @@ struct EpisodeRecord {
 struct EvaluationSummary {
   int episodes = 0;
   double success_rate = 0, wrong_object_rate = 0, mean_episode_sim_s = 0;
+  // What is not speech's doing: the share of episodes whose command was heard right, the success
+  // rate over those, and how often goal selection gave the goal of the command it heard.
+  double heard_right_rate = 0, success_rate_when_heard_right = 0, goal_selection_accuracy = 0;
   std::vector<std::pair<std::string, double>> success_rate_by_goal;  // idle, reach, grasp, drop
 };
 

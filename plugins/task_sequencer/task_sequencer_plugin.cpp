@@ -136,7 +136,8 @@ class TaskSequencerPlugin : public cubsim::Plugin {
     const auto& phases = sequence_->phases();
     for (size_t i = from; i < phases.size(); ++i) {
       std::string line = "task_sequencer: t=" + seconds(phases[i].time) + " s " + phases[i].name;
-      if (phases[i].name == "attend") line += " " + command_text();
+      if (phases[i].name == "attend" && sequence_->command())
+        line += " the " + sequence_->command()->object.text() + " (\"" + command_text() + "\")";
       if (phases[i].name == "reach" || phases[i].name == "fixate" ||
           phases[i].name == "select_goal")
         line += goal_text().empty() ? "" : " (goal " + goal_text() + ")";

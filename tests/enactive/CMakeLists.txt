@@ -6,6 +6,12 @@ add_executable(enactive_tests commands_test.cpp goal_network_test.cpp task_seque
 target_link_libraries(enactive_tests PRIVATE task_sequence enactive_eval_core GTest::gtest_main)
 gtest_discover_tests(enactive_tests PROPERTIES LABELS enactive)
 
+add_executable(enactive_model_tests shipped_model_test.cpp)
+target_link_libraries(enactive_model_tests PRIVATE cubsim_enactive_core cubsim_speech_core
+                      GTest::gtest_main)
+target_compile_definitions(enactive_model_tests PRIVATE SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(enactive_model_tests PROPERTIES LABELS enactive)
+
 add_executable(enactive_run_tests enactive_run_test.cpp)
 target_link_libraries(enactive_run_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(enactive_run_tests PRIVATE

@@ -12,16 +12,16 @@ using namespace enactive_eval;
 TEST(SceneLayout, SevenObjectsApartInsideTheRegionAndClearOfTheBasket) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
-  const Region region{0.22, 0.36, -0.12, 0.16};
+  const Region region{0.20, 0.42, -0.10, 0.12};
   for (int trial = 0; trial < 50; ++trial) {
-    const auto spots = random_layout(7, region, 0.085, {{0.30, -0.27}}, 0.16, [&] { return u(rng); });
+    const auto spots = random_layout(7, region, 0.07, {{0.38, -0.165}}, 0.13, [&] { return u(rng); });
     ASSERT_EQ(spots.size(), 7u);
     for (size_t i = 0; i < spots.size(); ++i) {
       EXPECT_TRUE(spots[i].x >= region.x_min && spots[i].x <= region.x_max);
       EXPECT_TRUE(spots[i].y >= region.y_min && spots[i].y <= region.y_max);
-      EXPECT_GE(std::hypot(spots[i].x - 0.30, spots[i].y + 0.27), 0.16);
+      EXPECT_GE(std::hypot(spots[i].x - 0.38, spots[i].y + 0.165), 0.13);
       for (size_t j = 0; j < i; ++j)
-        EXPECT_GE(std::hypot(spots[i].x - spots[j].x, spots[i].y - spots[j].y), 0.085);
+        EXPECT_GE(std::hypot(spots[i].x - spots[j].x, spots[i].y - spots[j].y), 0.07);
     }
   }
   EXPECT_THROW(random_layout(7, {0.2, 0.25, 0, 0.05}, 0.085, {}, 0, [&] { return u(rng); }),
