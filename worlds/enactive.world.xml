@@ -11,26 +11,26 @@
            erp="0.2" cfm="1e-5" mu="0.8" bounce="0.0"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
   <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"
-         joints="neck_pitch=-0.6 neck_yaw=-0.175 eyes_tilt=-0.3"/>
+         joints="neck_pitch=-0.663 neck_yaw=-0.314 eyes_tilt=-0.384"/>
 
   <object name="table" shape="box" size="0.6 1.0 0.05" xyz="0.45 0 0.525" mass="0"
           color="0.6 0.4 0.2 1" static="true"/>
 
   <!-- Table 20: the seven objects. Cubes 4 cm, balls 3 cm in radius. -->
-  <object name="blue_ball" shape="sphere" radius="0.028" xyz="0.34 0.02 0.578" mass="0.04"
+  <object name="blue_ball" shape="sphere" radius="0.028" xyz="0.34 -0.03 0.578" mass="0.04"
           color="0.1 0.2 0.9 1" mu="1.0"/>
-  <object name="red_ball" shape="sphere" radius="0.028" xyz="0.25 0.09 0.578" mass="0.04"
+  <object name="red_ball" shape="sphere" radius="0.028" xyz="0.26 0.05 0.578" mass="0.04"
           color="0.9 0.1 0.1 1" mu="1.0"/>
-  <object name="green_ball" shape="sphere" radius="0.028" xyz="0.35 0.10 0.578" mass="0.04"
+  <object name="green_ball" shape="sphere" radius="0.028" xyz="0.36 0.06 0.578" mass="0.04"
           color="0.1 0.8 0.2 1" mu="1.0"/>
-  <object name="blue_cube" shape="box" size="0.04 0.04 0.04" xyz="0.29 -0.06 0.57" mass="0.04"
+  <object name="blue_cube" shape="box" size="0.04 0.04 0.04" xyz="0.22 -0.11 0.57" mass="0.04"
           color="0.1 0.2 0.9 1" mu="1.0"/>
-  <object name="red_cube" shape="box" size="0.04 0.04 0.04" xyz="0.24 -0.13 0.57" mass="0.04"
+  <object name="red_cube" shape="box" size="0.04 0.04 0.04" xyz="0.29 -0.09 0.57" mass="0.04"
           color="0.9 0.1 0.1 1" mu="1.0"/>
-  <object name="green_cube" shape="box" size="0.04 0.04 0.04" xyz="0.25 0.03 0.57" mass="0.04"
+  <object name="green_cube" shape="box" size="0.04 0.04 0.04" xyz="0.27 -0.03 0.57" mass="0.04"
           color="0.1 0.8 0.2 1" mu="1.0"/>
   <!-- The teddy bear (yellow, so that vision can track it): body, head and ears. -->
-  <object name="teddy_bear" xyz="0.40 0.04 0.58" mass="0.05" color="0.95 0.8 0.1 1" mu="1.0">
+  <object name="teddy_bear" xyz="0.42 0.03 0.58" mass="0.05" color="0.95 0.8 0.1 1" mu="1.0">
     <geom shape="sphere" radius="0.028"/>
     <geom shape="sphere" radius="0.02" xyz="0 0 0.042"/>
     <geom shape="sphere" radius="0.008" xyz="0 0.015 0.058"/>
@@ -39,7 +39,7 @@
 
   <!-- The basket (magenta, its own colour class in vision), on the robot's right: a floor and four
        walls, 14 cm square inside, 6 cm high. Its frame is the floor's centre. -->
-  <object name="basket" xyz="0.38 -0.165 0.555" mass="0" static="true" color="0.8 0.1 0.8 1">
+  <object name="basket" xyz="0.32 -0.21 0.555" mass="0" static="true" color="0.8 0.1 0.8 1">
     <geom shape="box" size="0.16 0.16 0.01"/>
     <geom shape="box" size="0.01 0.16 0.06" xyz="-0.075 0 0.025"/>
     <geom shape="box" size="0.01 0.16 0.06" xyz="0.075 0 0.025"/>
@@ -49,7 +49,7 @@
 
   <plugins>
     <plugin name="icub_control" rate="100">
-      <param name="home_head" value="-34.4 0 -10 -17.2 0 0"/>
+      <param name="home_head" value="-38 0 -18 -22 0 0"/>
       <param name="command_clients" value="reaching grasping"/>
     </plugin>
     <!-- The eye cameras and a wide view from the front right (for watching, like Figure 68). -->
@@ -71,7 +71,7 @@
       <param name="colour_blue" value="200 250 0.5 1 0.12 1"/>
       <param name="colour_magenta" value="280 325 0.45 1 0.15 1"/>
       <param name="attend" value="none"/>
-      <param name="gaze_home" value="-34.4 0 -10 -17.2 0 0"/>
+      <param name="gaze_home" value="-38 0 -18 -22 0 0"/>
     </plugin>
     <plugin name="speech" rate="100">
       <param name="model" value="models/enactive_commands.speech-model"/>

@@ -14,7 +14,8 @@ namespace {
 nlohmann::json run_grounding(const std::string& name, const std::string& options) {
   const auto dir = scratch(name);
   const auto out = run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR + "/grounding.world.xml " +
-                              options + " --report " + (dir / "r.json").string());
+                              options + " --report " + (dir / "r.json").string() +
+                              " --output " + (dir / "out").string());
   EXPECT_EQ(out.exit_code, 0) << out.output;
   return read_json(dir / "r.json");
 }
