@@ -113,7 +113,9 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
         return;
       case Stage::Listen:
         watch_contacts();
-        if (seq_.heard > heard_before_ && seq_.complete) enter(Stage::Verdict, t);
+        if (!speak_ && seq_.heard > heard_before_ + 1)  // the next scheduled command came first
+          judge(t, "not complete when the next command came");
+        else if (seq_.heard > heard_before_ && seq_.complete) enter(Stage::Verdict, t);
         else if (t - record_.said_at > episode_timeout_) judge(t, "timed out in phase " + seq_.phase);
         return;
       case Stage::Verdict:
@@ -131,6 +133,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   }
 
   void stop() override {
+    if (stage_ == Stage::Listen || stage_ == Stage::Verdict)  // judge what is under way
+      record_verdict(host().sim_time(), "not complete when the run ended");
     if (!speak_)  // scheduled commands the robot never took count as failures
       for (int i = static_cast<int>(records_.size()); i < episodes_; ++i) {
         EpisodeRecord missed;
@@ -310,6 +314,22 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   }
 
   void judge(double t, const std::string& failure) {
+    record_verdict(t, failure);
+    if (!speak_) {  // the next command comes when it is scheduled; the sequencer takes it
+      heard_before_ = std::max(heard_before_ + 1, seq_.heard - 1);
+      if (seq_.heard > heard_before_) {  // already heard: it begins now
+        ++episode_;
+        if (episode_ < episodes_)
+          begin_episode(commands_[static_cast<size_t>(episode_) % commands_.size()], "microphone", t);
+        return;
+      }
+      return next_episode(t);
+    }
+    reset_.publish({"reset"});
+    enter(Stage::Reset, t);
+  }
+
+  void record_verdict(double t, const std::string& failure) {
     const std::vector<bool> done = achieved();
     const size_t named = named_body(command_);
     record_.success = done[named];
@@ -326,12 +346,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
                 (record_.goal.empty() ? "none" : record_.goal) + ": " +
                 (record_.success ? "success" : "FAILURE (" + record_.failure + ")") +
                 (record_.wrong_object ? ", wrong object" : ""));
-    if (!speak_) {  // the next command comes when it is scheduled; the sequencer takes it
-      heard_before_ = seq_.heard;
-      return next_episode(t);
-    }
-    reset_.publish({"reset"});
-    enter(Stage::Reset, t);
+    stage_ = Stage::Finished;
   }
 
   void next_episode(double t) {
