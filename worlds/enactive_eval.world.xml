@@ -22,7 +22,7 @@
           color="0.9 0.1 0.1 1" mu="1.0"/>
   <object name="green_ball" shape="sphere" radius="0.028" xyz="0.36 0.06 0.578" mass="0.04"
           color="0.1 0.8 0.2 1" mu="1.0"/>
-  <object name="blue_cube" shape="box" size="0.04 0.04 0.04" xyz="0.22 -0.11 0.57" mass="0.04"
+  <object name="blue_cube" shape="box" size="0.04 0.04 0.04" xyz="0.24 -0.09 0.57" mass="0.04"
           color="0.1 0.2 0.9 1" mu="1.0"/>
   <object name="red_cube" shape="box" size="0.04 0.04 0.04" xyz="0.29 -0.09 0.57" mass="0.04"
           color="0.9 0.1 0.1 1" mu="1.0"/>

@@ -117,8 +117,8 @@ void TaskSequence::start(double time, Actions& out) {
 
 void TaskSequence::attend_named(Actions& out, const std::string& colour,
                                 const std::optional<size_t>& seen) {
-  if (!seen) {
-    out.attend = colour;
+  if (!seen) {  // hold the home gaze until vision sees it, rather than look at another one
+    out.attend = "none";
     return;
   }
   char text[96];
@@ -136,11 +136,22 @@ bool TaskSequence::fixated(const Perception& in, const std::optional<ObjectName>
   } else {  // the basket: the largest object of its colour
     seen = cubsim::enactive::select_object(objects_, s_.colours, {s_.basket_colour, "basket"});
   }
-  if (!seen || !gaze_->tracking) {
+  if (!seen) {
     centred_since_.reset();
     return false;
   }
   const SeenObject& o = objects_[*seen];
+  const auto hint = [&] {
+    if (in.time - last_hint_ > 0.5) {
+      attend_named(out, name ? name->colour : s_.basket_colour, seen);
+      last_hint_ = in.time;
+    }
+  };
+  if (!gaze_->tracking) {
+    centred_since_.reset();
+    hint();
+    return false;
+  }
   // Where the tracked object is: the gaze error is measured from the image centre.
   const double tracked_x = 0.5 + gaze_->error_x_px / s_.image_width,
                tracked_y = 0.5 + gaze_->error_y_px / s_.image_height;
@@ -148,10 +159,7 @@ bool TaskSequence::fixated(const Perception& in, const std::optional<ObjectName>
                                      (o.image_y - tracked_y) * s_.image_height);
   if (apart_px > 3 * s_.fixation_px) {  // the tracker holds another object of that colour
     centred_since_.reset();
-    if (in.time - last_hint_ > 0.5) {
-      attend_named(out, name ? name->colour : s_.basket_colour, seen);
-      last_hint_ = in.time;
-    }
+    hint();
     return false;
   }
   if (std::hypot(gaze_->error_x_px, gaze_->error_y_px) > s_.fixation_px) {

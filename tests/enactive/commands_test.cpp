@@ -48,12 +48,13 @@ const std::vector<std::string> kColours{"red", "yellow", "green", "blue", "magen
 }  // namespace
 
 TEST(SelectObject, BallIsTheRounderCubeTheLessRoundOfOneColour) {
-  const std::vector<SeenObject> objects{seen(3, 0.80, 300), seen(0, 0.93, 250), seen(3, 0.92, 260)};
+  const std::vector<SeenObject> objects{seen(3, 0.80, 300), seen(0, 0.96, 250), seen(3, 0.92, 260)};
   EXPECT_EQ(select_object(objects, kColours, {"blue", "ball"}), 2u);
   EXPECT_EQ(select_object(objects, kColours, {"blue", "cube"}), 0u);
   EXPECT_EQ(select_object(objects, kColours, {"red", "ball"}), 1u);
-  // A lone red object is the one meant, whatever its measured roundness; no green object at all.
-  EXPECT_EQ(select_object(objects, kColours, {"red", "cube"}), 1u);
+  // A lone red object as round as a ball is no cube; a lone red cube-ish one is; no green at all.
+  EXPECT_FALSE(select_object(objects, kColours, {"red", "cube"}));
+  EXPECT_EQ(select_object({seen(0, 0.88, 250)}, kColours, {"red", "cube"}), 0u);
   EXPECT_FALSE(select_object(objects, kColours, {"green", "cube"}));
   EXPECT_FALSE(select_object(objects, kColours, {"purple", "cube"}));
 }

@@ -49,6 +49,10 @@ std::optional<size_t> select_object(const std::vector<SeenObject>& objects,
   const auto area = [](const SeenObject& o) { return o.area; };
   if (name.shape == "ball" || name.shape == "cube") {
     const bool ball = name.shape == "ball";
+    if (candidates.size() == 1) {  // a lone object only when its roundness does not rule it out
+      const double r = objects[candidates[0]].roundness;
+      if (ball ? r < kLeastBallRoundness : r > kMostCubeRoundness) return std::nullopt;
+    }
     return ball ? *std::max_element(candidates.begin(), candidates.end(), by(roundness))
                 : *std::min_element(candidates.begin(), candidates.end(), by(roundness));
   }

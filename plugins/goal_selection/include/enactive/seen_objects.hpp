@@ -23,6 +23,7 @@ struct SeenObject {
 };
 
 inline constexpr int kObjectFields = 10;
+inline constexpr double kMostCubeRoundness = 0.93, kLeastBallRoundness = 0.80;
 
 // The values of one /vision/objects message (count, then 10 per object). Throws
 // std::invalid_argument when the count does not match the number of values.
@@ -36,9 +37,9 @@ std::array<double, 7> attention_features(const SeenObject& object, size_t object
 
 // The seen object a name refers to: of the objects of its colour class (`colours` in the vision
 // plugin's order), the roundest for a ball, the least round for a cube, the largest for the
-// teddy bear or any other shape; a lone object of the colour whatever its roundness (measured
-// roundness overlaps: spheres 0.87-0.97, cubes 0.75-0.89 on the enactive scene). Nothing when
-// no object has the colour.
+// teddy bear or any other shape. A lone object of the colour unless its roundness rules it out
+// (measured: spheres 0.87-0.97, cubes 0.75-0.89 on the enactive scene; a lone blue ball must not
+// be taken for the blue cube that vision missed). Nothing when no object has the colour.
 std::optional<size_t> select_object(const std::vector<SeenObject>& objects,
                                     const std::vector<std::string>& colours,
                                     const ObjectName& name);
