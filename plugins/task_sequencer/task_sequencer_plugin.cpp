@@ -158,7 +158,7 @@ class TaskSequencerPlugin : public cubsim::Plugin {
 
   std::string outcome() const {
     if (!sequence_->command()) return "no command heard";
-    if (sequence_->phase() == Phase::Failed) return "failed";
+    if (sequence_->phase() == Phase::Failed || !sequence_->failure().empty()) return "failed";
     return sequence_->complete() ? "completed" : "unfinished";
   }
   std::string command_text() const {
