@@ -23,7 +23,7 @@ struct SeenObject {
 };
 
 inline constexpr int kObjectFields = 10;
-inline constexpr double kMostCubeRoundness = 0.93, kLeastBallRoundness = 0.80;
+inline constexpr double kMostCubeRoundness = 0.93, kLeastBallRoundness = 0.85;
 
 // The values of one /vision/objects message (count, then 10 per object). Throws
 // std::invalid_argument when the count does not match the number of values.
