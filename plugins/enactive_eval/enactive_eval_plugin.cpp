@@ -8,8 +8,8 @@
 #include <cubsim/plugin.hpp>
 #include <filesystem>
 #include <map>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "enactive/commands.hpp"
 #include "episode_record.hpp"
@@ -43,7 +43,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     if (episodes_ < 1) throw std::runtime_error("enactive_eval: episodes must be at least 1");
     const std::string layout = param<std::string>("layout", "fixed");
     if (layout != "fixed" && layout != "random")
-      throw std::runtime_error("enactive_eval: layout '" + layout + "' is neither fixed nor random");
+      throw std::runtime_error("enactive_eval: layout '" + layout +
+                               "' is neither fixed nor random");
     random_layout_ = layout == "random";
     say_at_ = param<double>("say_at", 2.0);
     speak_ = param<bool>("speak", true);
@@ -59,7 +60,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     basket_body_ = basket.empty() ? -1 : body_index(basket);
     for (const Command& c : commands_)
       if (c.goal == Goal::Drop && basket_body_ < 0)
-        throw std::runtime_error("enactive_eval: '" + c.text + "' needs a basket (parameter basket)");
+        throw std::runtime_error("enactive_eval: '" + c.text +
+                                 "' needs a basket (parameter basket)");
     const auto inner = param<std::vector<double>>("basket_inner", {0.14, 0.14});
     if (inner.size() != 2) throw std::runtime_error("enactive_eval: basket_inner needs x y (m)");
     basket_.inner_x = inner[0], basket_.inner_y = inner[1];
@@ -106,7 +108,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
         return;
       case Stage::Settle:
         if (!speak_) {
-          if (seq_.heard > heard_before_) begin_episode(commands_[episode_ % commands_.size()], "microphone", t);
+          if (seq_.heard > heard_before_)
+            begin_episode(commands_[episode_ % commands_.size()], "microphone", t);
         } else if (t - stage_start_ >= settle_s_ && t >= (episode_ == 0 ? say_at_ : 0)) {
           say_command(t);
         }
@@ -115,8 +118,10 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
         watch_contacts();
         if (!speak_ && seq_.heard > heard_before_ + 1)  // the next scheduled command came first
           judge(t, "not complete when the next command came");
-        else if (seq_.heard > heard_before_ && seq_.complete) enter(Stage::Verdict, t);
-        else if (t - record_.said_at > episode_timeout_) judge(t, "timed out in phase " + seq_.phase);
+        else if (seq_.heard > heard_before_ && seq_.complete)
+          enter(Stage::Verdict, t);
+        else if (t - record_.said_at > episode_timeout_)
+          judge(t, "timed out in phase " + seq_.phase);
         return;
       case Stage::Verdict:
         watch_contacts();
@@ -161,8 +166,12 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     host().report_json("success_rate_by_goal", by_goal.dump());
     nlohmann::json list = nlohmann::json::array();
     for (const EpisodeRecord& e : records_)
-      list.push_back({{"command", e.command}, {"heard", e.heard}, {"goal", e.goal},
-                      {"success", e.success}, {"final_phase", e.phase}, {"sim_s", e.sim_s},
+      list.push_back({{"command", e.command},
+                      {"heard", e.heard},
+                      {"goal", e.goal},
+                      {"success", e.success},
+                      {"final_phase", e.phase},
+                      {"sim_s", e.sim_s},
                       {"failure", e.failure}});
     if (records_.size() <= 10) host().report_json("episode_list", list.dump());
     const std::filesystem::path out = host().output_dir();
@@ -204,8 +213,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
       clear.push_back({basket[0], basket[1]});
     }
     const auto spots = random_layout(object_bodies_.size(), region_, min_distance_, clear,
-                                     basket_clearance_,
-                                     [this] { return host().random_uniform(); });
+                                     basket_clearance_, [this] { return host().random_uniform(); });
     for (size_t i = 0; i < spots.size(); ++i)
       host().place_body(body_index(object_bodies_[i]),
                         {spots[i].x, spots[i].y, rest_z_[i], 1, 0, 0, 0});
@@ -289,7 +297,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
                              basket_with_pose());
           break;
         case Goal::Grasp:
-          out[i] = hand_bodies_touching(last_contacts_, object_bodies_[i], hand_prefixes_).size() >= 2;
+          out[i] =
+              hand_bodies_touching(last_contacts_, object_bodies_[i], hand_prefixes_).size() >= 2;
           break;
         case Goal::Reach:
           out[i] = touched_.count(i) > 0;
@@ -320,7 +329,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
       if (seq_.heard > heard_before_) {  // already heard: it begins now
         ++episode_;
         if (episode_ < episodes_)
-          begin_episode(commands_[static_cast<size_t>(episode_) % commands_.size()], "microphone", t);
+          begin_episode(commands_[static_cast<size_t>(episode_) % commands_.size()], "microphone",
+                        t);
         return;
       }
       return next_episode(t);

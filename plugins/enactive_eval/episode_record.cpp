@@ -16,7 +16,9 @@ std::string goal_of(const std::string& command) {
   return c ? cubsim::enactive::goal_name(c->goal) : "unknown";
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+std::string quoted(const std::string& s) {
+  return "\"" + s + "\"";
+}
 
 }  // namespace
 
@@ -45,7 +47,8 @@ EvaluationSummary summarise(const std::vector<EpisodeRecord>& episodes) {
   s.wrong_object_rate /= n;
   s.mean_episode_sim_s = time / n;
   s.heard_right_rate = heard_right / n;
-  s.success_rate_when_heard_right = heard_right ? static_cast<double>(heard_right_success) / heard_right : 0;
+  s.success_rate_when_heard_right =
+      heard_right ? static_cast<double>(heard_right_success) / heard_right : 0;
   s.goal_selection_accuracy = heard ? static_cast<double>(goal_right) / heard : 0;
   for (const char* goal : cubsim::enactive::kGoalNames)
     if (by_goal.count(goal))
@@ -60,8 +63,8 @@ void write_episodes_csv(const std::string& path, const std::vector<EpisodeRecord
          "failure\n";
   for (const EpisodeRecord& e : episodes)
     out << e.index << ',' << quoted(e.command) << ',' << e.voice << ',' << quoted(e.heard) << ','
-        << e.goal << ',' << e.phase << ',' << e.success << ',' << e.wrong_object << ','
-        << e.said_at << ',' << e.sim_s << ',' << quoted(e.failure) << '\n';
+        << e.goal << ',' << e.phase << ',' << e.success << ',' << e.wrong_object << ',' << e.said_at
+        << ',' << e.sim_s << ',' << quoted(e.failure) << '\n';
 }
 
 void write_success_plot(const std::string& path, const EvaluationSummary& summary) {

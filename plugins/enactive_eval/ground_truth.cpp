@@ -9,7 +9,8 @@ namespace {
 
 Eigen::Isometry3d isometry(const double* pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(pose[3], pose[4], pose[5], pose[6]).normalized().toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(pose[3], pose[4], pose[5], pose[6]).normalized().toRotationMatrix();
   t.translation() = Eigen::Vector3d(pose[0], pose[1], pose[2]);
   return t;
 }
@@ -43,8 +44,7 @@ double pixels_from_centre(const cubsim::Image& camera, const std::array<double, 
   const Eigen::Vector3d p =
       isometry(camera.pose.data()).inverse() * Eigen::Vector3d(point[0], point[1], point[2]);
   if (p.z() <= 0) return -1;
-  const double u = camera.fx * p.x() / p.z() + camera.cx,
-               v = camera.fy * p.y() / p.z() + camera.cy;
+  const double u = camera.fx * p.x() / p.z() + camera.cx, v = camera.fy * p.y() / p.z() + camera.cy;
   return std::hypot(u - camera.width / 2.0, v - camera.height / 2.0);
 }
 

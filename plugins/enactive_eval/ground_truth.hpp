@@ -13,9 +13,9 @@ namespace enactive_eval {
 using Pose = std::array<double, 7>;  // x y z qw qx qy qz
 
 struct Basket {
-  Pose pose{};                         // its floor's centre
+  Pose pose{};                            // its floor's centre
   double inner_x = 0.14, inner_y = 0.14;  // inside width and depth, m
-  double height = 0.10;                // how far above the floor "inside" reaches, m
+  double height = 0.10;                   // how far above the floor "inside" reaches, m
 };
 
 bool in_basket(const Pose& object, const Basket& basket);

@@ -20,7 +20,8 @@ void Voice::say(const std::string& text, const std::string& voice, int64_t start
       synthesiser_->say(text, cubsim::speech::parse_spoken_voice(voice)), rate_);
   const int64_t from = std::max(start, end_);
   const auto offset = static_cast<size_t>(from - next_);
-  if (pending_.size() < offset + clip.samples.size()) pending_.resize(offset + clip.samples.size(), 0);
+  if (pending_.size() < offset + clip.samples.size())
+    pending_.resize(offset + clip.samples.size(), 0);
   std::copy(clip.samples.begin(), clip.samples.end(), pending_.begin() + static_cast<long>(offset));
   end_ = from + static_cast<int64_t>(clip.samples.size());
 }

@@ -12,7 +12,9 @@ using cubsim::enactive::ObjectName;
 
 constexpr Position kHome{0, 0, 0};
 
-Position plus(const Position& a, const Position& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Position plus(const Position& a, const Position& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
 
 double distance(const Position& a, const Position& b) {
   return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
@@ -34,7 +36,7 @@ Position median(std::vector<Position> positions) {
 
 const char* phase_name(Phase phase) {
   static constexpr const char* kNames[] = {
-      "waiting", "attend", "select_goal", "fixate", "reach",   "grasp", "holding",
+      "waiting", "attend",      "select_goal",  "fixate",  "reach", "grasp", "holding",
       "lift",    "find_basket", "reach_basket", "release", "home",  "done",  "failed"};
   return kNames[static_cast<int>(phase)];
 }

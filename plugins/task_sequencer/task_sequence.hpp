@@ -77,20 +77,20 @@ struct Perception {
 
 // What to publish this tick; unset fields publish nothing.
 struct Actions {
-  std::optional<std::string> attend;       // /vision/attend
-  std::optional<Position> reach_target;    // /reaching/target (0 0 0 = home: sent as no values)
-  std::optional<std::string> grasp;        // /grasping/command: grasp | release
+  std::optional<std::string> attend;     // /vision/attend
+  std::optional<Position> reach_target;  // /reaching/target (0 0 0 = home: sent as no values)
+  std::optional<std::string> grasp;      // /grasping/command: grasp | release
 };
 
 struct SequencerSettings {
   std::vector<std::string> colours{"red", "yellow", "green", "blue", "magenta"};
   std::string basket_colour = "magenta";
   double image_width = 320, image_height = 240;
-  double fixation_px = 10;     // gaze error under which the target counts as centred
-  double fixation_s = 0.4;     // how long it must stay centred
-  Position object_offset{0, 0, 0};    // added to the object's position for reaching it
-  Position lift_offset{0, 0, 0.10};   // from the object's position, once grasped
-  Position basket_offset{0, 0, 0.15}; // from the basket's position: above it
+  double fixation_px = 10;             // gaze error under which the target counts as centred
+  double fixation_s = 0.4;             // how long it must stay centred
+  Position object_offset{0, 0, 0};     // added to the object's position for reaching it
+  Position lift_offset{0, 0, 0.10};    // from the object's position, once grasped
+  Position basket_offset{0, 0, 0.15};  // from the basket's position: above it
   double phase_timeout_s = 15;
   double target_match_m = 0.002;  // a reaching status belongs to our target within this
 };

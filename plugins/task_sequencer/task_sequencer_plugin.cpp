@@ -90,7 +90,8 @@ class TaskSequencerPlugin : public cubsim::Plugin {
 
   void stop() override {
     nlohmann::json phases = nlohmann::json::array();
-    for (const PhaseEntry& p : sequence_->phases()) phases.push_back({{"name", p.name}, {"t", p.time}});
+    for (const PhaseEntry& p : sequence_->phases())
+      phases.push_back({{"name", p.name}, {"t", p.time}});
     host().report_json("phases", phases.dump());
     host().report_json("outcome", nlohmann::json(outcome()).dump());
     host().report_json("command", nlohmann::json(command_text()).dump());
@@ -112,7 +113,8 @@ class TaskSequencerPlugin : public cubsim::Plugin {
         host().info("task_sequencer: t=" + seconds(time) + " s heard \"" + heard.word + "\"");
       }
     }
-    if (auto m = objects_.take_new()) in.objects = cubsim::enactive::parse_seen_objects(m->payload.values);
+    if (auto m = objects_.take_new())
+      in.objects = cubsim::enactive::parse_seen_objects(m->payload.values);
     if (auto m = gaze_.take_new())
       in.gaze = Gaze{field(m->payload, "tracking") > 0.5, field(m->payload, "error_x_px"),
                      field(m->payload, "error_y_px")};

@@ -1,8 +1,9 @@
+#include "enactive/commands.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "enactive/commands.hpp"
 #include "enactive/heard_word.hpp"
 #include "enactive/seen_objects.hpp"
 

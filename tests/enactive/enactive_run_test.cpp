@@ -13,9 +13,9 @@ namespace {
 
 nlohmann::json run_grounding(const std::string& name, const std::string& options) {
   const auto dir = scratch(name);
-  const auto out = run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR + "/grounding.world.xml " +
-                              options + " --report " + (dir / "r.json").string() +
-                              " --output " + (dir / "out").string());
+  const auto out =
+      run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR + "/grounding.world.xml " + options +
+                 " --report " + (dir / "r.json").string() + " --output " + (dir / "out").string());
   EXPECT_EQ(out.exit_code, 0) << out.output;
   return read_json(dir / "r.json");
 }
@@ -33,9 +33,9 @@ TEST(EnactiveRun, NothingHappensWithoutACommandEvenWithCubesInView) {
 }
 
 TEST(EnactiveRun, HearingBlueCubeTheRobotFixatesTheBlueCube) {
-  const auto r = run_grounding(
-      "blue", "--duration 5 --set \"microphone.say=1.0|en-gb+m3|blue cube\" "
-              "--set \"experimenter.command=blue cube\"");
+  const auto r = run_grounding("blue",
+                               "--duration 5 --set \"microphone.say=1.0|en-gb+m3|blue cube\" "
+                               "--set \"experimenter.command=blue cube\"");
   const auto& m = r["metrics"];
   EXPECT_EQ(m["task_sequencer"]["command"], "blue cube");
   EXPECT_EQ(m["task_sequencer"]["goal"], "idle");

@@ -1,11 +1,11 @@
+#include "enactive/goal_network.hpp"
+
 #include <gtest/gtest.h>
 
-#include <cubsim/nn/model_file.hpp>
 #include <cstdlib>
+#include <cubsim/nn/model_file.hpp>
 #include <filesystem>
 #include <random>
-
-#include "enactive/goal_network.hpp"
 
 using namespace cubsim::enactive;
 

@@ -14,7 +14,8 @@ TEST(SceneLayout, SevenObjectsApartInsideTheRegionAndClearOfTheBasket) {
   std::uniform_real_distribution<double> u(0, 1);
   const Region region{0.20, 0.42, -0.10, 0.12};
   for (int trial = 0; trial < 50; ++trial) {
-    const auto spots = random_layout(7, region, 0.07, {{0.38, -0.165}}, 0.13, [&] { return u(rng); });
+    const auto spots =
+        random_layout(7, region, 0.07, {{0.38, -0.165}}, 0.13, [&] { return u(rng); });
     ASSERT_EQ(spots.size(), 7u);
     for (size_t i = 0; i < spots.size(); ++i) {
       EXPECT_TRUE(spots[i].x >= region.x_min && spots[i].x <= region.x_max);

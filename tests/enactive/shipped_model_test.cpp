@@ -11,14 +11,16 @@ using namespace cubsim::enactive;
 
 TEST(ShippedGoalSelection, GivesTheGoalOfEachOfThe28Commands) {
   const std::string root = SOURCE_DIR;
-  const auto speech =
-      cubsim::nn::load_model<cubsim::speech::SpeechModel>(root + "/models/enactive_commands.speech-model");
+  const auto speech = cubsim::nn::load_model<cubsim::speech::SpeechModel>(
+      root + "/models/enactive_commands.speech-model");
   std::map<std::string, Eigen::Vector2d> pbs;
-  for (size_t i = 0; i < speech.labels().size(); ++i) pbs[speech.labels()[i]] = speech.word_pbs()[i];
+  for (size_t i = 0; i < speech.labels().size(); ++i)
+    pbs[speech.labels()[i]] = speech.word_pbs()[i];
   const auto frames =
       read_recorded_objects(root + "/plugins/goal_selection/data/enactive_vision_objects.csv");
   const auto views = object_views(frames, {"red", "yellow", "green", "blue", "magenta"}, 1);
-  const GoalNetwork net(cubsim::nn::load_model<cubsim::nn::Mlp>(root + "/models/goal_selection.model"));
+  const GoalNetwork net(
+      cubsim::nn::load_model<cubsim::nn::Mlp>(root + "/models/goal_selection.model"));
   const auto samples = goal_samples(pbs, views);
   int wrong = 0;
   for (const GoalSample& s : samples)

@@ -20,7 +20,9 @@ std::vector<SeenObject> scene() {
 }
 
 // The gaze centred on the object at image_x `x` (every other object is off-centre).
-Gaze centred_on(double x) { return {true, (x - 0.5) * 0, 0}; }
+Gaze centred_on(double x) {
+  return {true, (x - 0.5) * 0, 0};
+}
 
 struct Rig {
   TaskSequence sequence{SequencerSettings{}};
@@ -83,7 +85,7 @@ TEST(TaskSequence, DropRunsEveryPhaseInOrderAndTargetsTheCubeThenAboveTheBasket)
   const Actions first = rig.tick(heard);
   ASSERT_TRUE(first.attend);
   EXPECT_EQ(first.attend->rfind("blue 0.55", 0), 0u) << *first.attend;  // the cube, not the ball
-  rig.ticks(60, {}, 0.55);  // fixated for 0.6 s
+  rig.ticks(60, {}, 0.55);                                              // fixated for 0.6 s
   ASSERT_EQ(rig.sequence.phase(), Phase::SelectGoal);
   Perception decided;
   decided.goal = GoalDecision{Goal::Drop, 1};
@@ -156,7 +158,8 @@ TEST(TaskSequence, IdleGoalKeepsLookingAndAStalledPhaseFailsAndLetsGo) {
   rig.tick(there);
   ASSERT_EQ(rig.sequence.phase(), Phase::Grasp);
   bool released = false;
-  for (int i = 0; i < 1700; ++i) released |= rig.tick({}).grasp == std::optional<std::string>("release");
+  for (int i = 0; i < 1700; ++i)
+    released |= rig.tick({}).grasp == std::optional<std::string>("release");
   EXPECT_EQ(rig.sequence.phase(), Phase::Failed);
   EXPECT_TRUE(released);
   EXPECT_NE(rig.sequence.failure().find("grasp"), std::string::npos) << rig.sequence.failure();

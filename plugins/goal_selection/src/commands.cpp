@@ -4,7 +4,9 @@
 
 namespace cubsim::enactive {
 
-std::string goal_name(Goal goal) { return kGoalNames[static_cast<size_t>(goal)]; }
+std::string goal_name(Goal goal) {
+  return kGoalNames[static_cast<size_t>(goal)];
+}
 
 Goal goal_from_name(const std::string& name) {
   for (int g = 0; g < kGoalCount; ++g)
@@ -12,11 +14,13 @@ Goal goal_from_name(const std::string& name) {
   throw std::invalid_argument("no goal '" + name + "': use idle, reach, grasp or drop");
 }
 
-std::string ObjectName::text() const { return shape == "bear" ? "teddy bear" : colour + " " + shape; }
+std::string ObjectName::text() const {
+  return shape == "bear" ? "teddy bear" : colour + " " + shape;
+}
 
 const std::vector<ObjectName>& object_names() {
-  static const std::vector<ObjectName> names{{"blue", "ball"},  {"red", "ball"},  {"green", "ball"},
-                                             {"blue", "cube"},  {"red", "cube"},  {"green", "cube"},
+  static const std::vector<ObjectName> names{{"blue", "ball"},  {"red", "ball"}, {"green", "ball"},
+                                             {"blue", "cube"},  {"red", "cube"}, {"green", "cube"},
                                              {"yellow", "bear"}};
   return names;
 }

@@ -20,16 +20,18 @@ void write_rmse_plot(const std::filesystem::path& png,
     top = top > 0 ? top : 1;
     const double last = curve.back().first;
     const auto at = [&](const std::pair<int, double>& p) {
-      return cv::Point(kMargin + static_cast<int>((kWidth - 2 * kMargin) * p.first / last),
-                       kHeight - kMargin - static_cast<int>((kHeight - 2 * kMargin) * p.second / top));
+      return cv::Point(
+          kMargin + static_cast<int>((kWidth - 2 * kMargin) * p.first / last),
+          kHeight - kMargin - static_cast<int>((kHeight - 2 * kMargin) * p.second / top));
     };
     for (size_t i = 1; i < curve.size(); ++i)
       cv::line(image, at(curve[i - 1]), at(curve[i]), cv::Scalar(200, 60, 0), 2);
     cv::putText(image, cv::format("%.3f", top), {5, kMargin + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
                 black);
-    cv::putText(image, cv::format("%d iterations; final RMSE %.4f", curve.back().first,
-                                  curve.back().second),
-                {kMargin, kHeight - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black);
+    cv::putText(
+        image,
+        cv::format("%d iterations; final RMSE %.4f", curve.back().first, curve.back().second),
+        {kMargin, kHeight - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black);
   }
   if (!cv::imwrite(png.string(), image)) throw std::runtime_error("cannot write " + png.string());
 }

@@ -23,12 +23,9 @@ std::vector<SeenObject> parse_seen_objects(const std::vector<double>& values) {
 std::array<double, 7> attention_features(const SeenObject& o, size_t object_count,
                                          double image_area, double max_depth, int max_objects) {
   const auto unit = [](double v) { return std::clamp(v, 0.0, 1.0); };
-  return {unit(o.image_x),
-          unit(o.image_y),
-          unit(o.depth / max_depth),
-          unit(o.hue / 360.0),
-          unit(o.roundness),
-          unit(static_cast<double>(object_count) / max_objects),
+  return {unit(o.image_x),           unit(o.image_y),
+          unit(o.depth / max_depth), unit(o.hue / 360.0),
+          unit(o.roundness),         unit(static_cast<double>(object_count) / max_objects),
           unit(o.area / image_area)};
 }
 

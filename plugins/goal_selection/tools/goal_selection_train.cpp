@@ -78,7 +78,8 @@ int main(int argc, char** argv) {
     GoalNetwork network(rng);
     const bool terminal = isatty(STDERR_FILENO);
     const auto result = network.train(samples, settings, rng, [&](int it) {
-      if (terminal) std::fprintf(stderr, "\rgoal selection: iteration %d/%d", it, settings.iterations);
+      if (terminal)
+        std::fprintf(stderr, "\rgoal selection: iteration %d/%d", it, settings.iterations);
     });
     if (terminal) std::fprintf(stderr, "\n");
     cubsim::nn::save_model(model, network.mlp());
@@ -91,8 +92,7 @@ int main(int argc, char** argv) {
     const auto commands = one_per_command(samples);
     std::printf("{\n  \"samples\": %zu,\n  \"iterations\": %d,\n  \"learning_rate\": %g,\n",
                 samples.size(), settings.iterations, settings.learning_rate);
-    std::printf("  \"rmse\": %.6g,\n  \"accuracy_samples\": %.6g,\n", result.rmse,
-                result.accuracy);
+    std::printf("  \"rmse\": %.6g,\n  \"accuracy_samples\": %.6g,\n", result.rmse, result.accuracy);
     std::printf("  \"accuracy_28_commands\": %.6g\n}\n", network.accuracy(commands));
     return 0;
   } catch (const std::exception& e) {

@@ -21,8 +21,8 @@ std::string goal_name(Goal goal);
 Goal goal_from_name(const std::string& name);
 
 struct ObjectName {
-  std::string colour;  // a vision colour class: blue, red, green; yellow for the teddy bear
-  std::string shape;   // ball, cube or bear
+  std::string colour;        // a vision colour class: blue, red, green; yellow for the teddy bear
+  std::string shape;         // ball, cube or bear
   std::string text() const;  // "blue cube", "teddy bear"
 };
 

@@ -18,7 +18,7 @@ namespace cubsim::enactive {
 inline constexpr int kFeatureCount = 7, kPbCount = 2, kHiddenUnits = 15;
 
 struct GoalSample {
-  std::string label;  // the command, for reports
+  std::string label;      // the command, for reports
   Eigen::VectorXd input;  // 7 features then 2 PBs
   Goal goal;
 };
