@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <cubsim/nn/model_file.hpp>
 #include <cubsim/nn/random.hpp>
+#include <limits>
 #include <microphone/wav_file.hpp>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -163,6 +164,16 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
           fraction(mean_correct, static_cast<long>(heard.size()))};
 }
 
+// The smallest distance between two words' learned PBs: how far apart /speech/pb puts them.
+double smallest_pb_separation(const SpeechModel& model) {
+  double smallest = std::numeric_limits<double>::infinity();
+  const auto& pbs = model.word_pbs();
+  for (size_t a = 0; a < pbs.size(); ++a)
+    for (size_t b = a + 1; b < pbs.size(); ++b)
+      smallest = std::min(smallest, (pbs[a] - pbs[b]).norm());
+  return smallest;
+}
+
 }  // namespace
 
 bool VoiceSplit::held_out(const std::string& voice) const {
@@ -174,15 +185,27 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
                                  const EvaluationSettings& settings, nn::Rng& rng,
                                  const std::filesystem::path& model_out) {
   const CorpusSplit split = split_corpus(corpus, vocabulary, settings);
-  FeatureExtractor extractor(settings.features);
-  const auto trained =
-      train_speech_model(training_patterns(split.training, extractor), vocabulary.labels,
-                         settings.features, settings.training, rng);
+  std::optional<SpeechModel> given;
+  if (!settings.trained_model.empty()) given = nn::load_model<SpeechModel>(settings.trained_model);
+  FeatureExtractor extractor(given ? given->features() : settings.features);
+  auto trained =
+      given ? TrainedSpeech{*given, {}}
+            : train_speech_model(training_patterns(split.training, extractor), vocabulary.labels,
+                                 settings.features, settings.training, rng);
+  if (trained.model.labels() != vocabulary.labels)
+    throw std::runtime_error(settings.trained_model.string() + ": not a model of the '" +
+                             vocabulary.name + "' vocabulary");
+  if (settings.recognition_feedback >= 0)
+    trained.model.recognition().feedback = settings.recognition_feedback;
+  if (settings.rejection_scale != 1.0) {
+    auto& r = trained.model.recognition();
+    r.rejection_error *= settings.rejection_scale;
+    for (double& t : r.word_rejection_error) t *= settings.rejection_scale;
+  }
   if (!model_out.empty()) nn::save_model(model_out, trained.model);
   const int rate = settings.features.sample_rate;
   const Scores known = score(trained.model, extractor, split.test_known, rate, 0, nullptr);
-  const Scores trained_voices =
-      score(trained.model, extractor, split.training, rate, 0, nullptr);
+  const Scores trained_voices = score(trained.model, extractor, split.training, rate, 0, nullptr);
   const Scores unknown = score(trained.model, extractor, split.test_unknown, rate, 0, nullptr);
   const Scores noisy =
       score(trained.model, extractor, split.test_known, rate, settings.snr_db, &rng);
@@ -209,11 +232,13 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["accuracy_at_snr_db"] = settings.snr_db;
   m["accuracy_in_noise"] = fraction(noisy.correct, noisy.count);
   m["som_feature_performance"] = trained.record.som_feature_performance;
-  m["rnnpb_final_square_error"] = trained.record.epoch_error.back();
+  if (!trained.record.epoch_error.empty())
+    m["rnnpb_final_square_error"] = trained.record.epoch_error.back();
   m["ms_per_second_of_audio"] = 1000 * known.recognition_seconds / known.audio_seconds;
   m["som_training_seconds"] = trained.record.som_seconds;
   m["rnnpb_training_seconds"] = trained.record.rnnpb_seconds;
   m["rejection_error"] = trained.model.recognition().rejection_error;
+  m["smallest_pb_separation"] = smallest_pb_separation(trained.model);
   return report;
 }
 
