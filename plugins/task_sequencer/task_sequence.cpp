@@ -59,7 +59,12 @@ void TaskSequence::enter(Phase phase, double time, Actions& out) {
 
 Actions TaskSequence::update(const Perception& in) {
   Actions out;
-  if (in.objects) objects_ = *in.objects;
+  if (in.objects) {
+    objects_ = *in.objects;
+    const auto basket =
+        cubsim::enactive::select_object(objects_, s_.colours, {s_.basket_colour, "basket"});
+    if (command_ && basket && objects_[*basket].depth > 0) basket_seen_.push_back(objects_[*basket].root);
+  }
   if (in.gaze) gaze_ = in.gaze;
   if (in.reset) reset(in.time, out);
   if (in.heard) hear(*in.heard, in.time, out);
@@ -112,6 +117,7 @@ void TaskSequence::start(double time, Actions& out) {
   failure_.clear();
   object_position_.reset();
   basket_position_.reset();
+  basket_seen_.clear();
   enter(Phase::Attend, time, out);
   attend_named(out, command_->object.colour,
                cubsim::enactive::select_object(objects_, s_.colours, command_->object));
@@ -265,8 +271,9 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
       }
       return;
     case Phase::FindBasket:
-      if (fixated(in, std::nullopt, out)) {
-        basket_position_ = median(fixated_positions_);
+      if (fixated(in, std::nullopt, out) ||
+          (t - phase_start_ >= s_.basket_search_s && !basket_seen_.empty())) {
+        basket_position_ = median(fixated_positions_.empty() ? basket_seen_ : fixated_positions_);
         reach(plus(*basket_position_, s_.basket_offset), t, out);
         enter(Phase::ReachBasket, t, out);
       } else if (timed_out) {

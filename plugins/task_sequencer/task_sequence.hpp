@@ -92,6 +92,9 @@ struct SequencerSettings {
   Position lift_offset{0, 0, 0.10};    // from the object's position, once grasped
   Position basket_offset{0, 0, 0.15};  // from the basket's position: above it
   double phase_timeout_s = 15;
+  // After this long looking for the basket without fixating it (the arm and the object in hand
+  // hide part of it), the median of where it was seen since the command is used.
+  double basket_search_s = 4;
   double target_match_m = 0.002;  // a reaching status belongs to our target within this
 };
 
@@ -144,6 +147,7 @@ class TaskSequence {
   double last_hint_ = -1;
   std::vector<Position> fixated_positions_;
   std::optional<Position> object_position_, basket_position_;
+  std::vector<Position> basket_seen_;  // where the basket was seen since the command
   Position sent_target_{};
   double sent_time_ = 0;
   bool hand_closed_ = false, arm_away_ = false;

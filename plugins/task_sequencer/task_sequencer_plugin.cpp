@@ -41,6 +41,7 @@ class TaskSequencerPlugin : public cubsim::Plugin {
     s.fixation_px = param<double>("fixation_px", s.fixation_px);
     s.fixation_s = param<double>("fixation_s", s.fixation_s);
     s.phase_timeout_s = param<double>("phase_timeout", s.phase_timeout_s);
+    s.basket_search_s = param<double>("basket_search", s.basket_search_s);
     if (s.fixation_px <= 0 || s.fixation_s < 0 || s.phase_timeout_s <= 0)
       throw std::runtime_error(
           "task_sequencer: fixation_px and phase_timeout must be > 0, fixation_s >= 0");
