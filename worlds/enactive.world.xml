@@ -11,7 +11,7 @@
            erp="0.2" cfm="1e-5" mu="0.8" bounce="0.0"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
   <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"
-         joints="neck_pitch=-0.663 neck_yaw=-0.314 eyes_tilt=-0.384"/>
+         joints="neck_pitch=-0.663 neck_yaw=-0.314 eyes_tilt=-0.384 r_shoulder_pitch=-0.5236 r_shoulder_roll=0.5236 r_elbow=0.7854 l_shoulder_pitch=-0.5236 l_shoulder_roll=0.5236 l_elbow=0.7854"/>
 
   <object name="table" shape="box" size="0.6 1.0 0.05" xyz="0.45 0 0.525" mass="0"
           color="0.6 0.4 0.2 1" static="true"/>
