@@ -12,7 +12,7 @@
          joints="neck_pitch=-0.6 eyes_tilt=-0.3"/>
 
   <object name="table" shape="box" size="0.6 1.0 0.05" xyz="0.45 0 0.525" mass="0"
-          color="0.4 0.27 0.14 1" static="true"/>
+          color="0.6 0.4 0.2 1" static="true"/>
   <object name="blue_cube" shape="box" size="0.045 0.045 0.045" xyz="0.33 -0.10 0.5725"
           mass="0.05" color="0.1 0.2 0.9 1"/>
   <object name="red_cube" shape="box" size="0.045 0.045 0.045" xyz="0.33 0.0 0.5725"
