@@ -30,7 +30,7 @@ EvaluationSummary summarise(const std::vector<EpisodeRecord>& episodes) {
   double time = 0;
   int heard_right = 0, heard_right_success = 0, heard = 0, goal_right = 0;
   for (const EpisodeRecord& e : episodes) {
-    if (!e.heard.empty()) {
+    if (!e.heard.empty() && !e.goal.empty()) {  // heard, and goal selection answered
       ++heard;
       goal_right += goal_of(e.heard) == e.goal;
     }
