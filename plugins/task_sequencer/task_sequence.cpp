@@ -63,7 +63,8 @@ Actions TaskSequence::update(const Perception& in) {
     objects_ = *in.objects;
     const auto basket =
         cubsim::enactive::select_object(objects_, s_.colours, {s_.basket_colour, "basket"});
-    if (command_ && basket && objects_[*basket].depth > 0) basket_seen_.push_back(objects_[*basket].root);
+    if (command_ && basket && objects_[*basket].depth > 0)
+      basket_seen_.push_back(objects_[*basket].root);
   }
   if (in.gaze) gaze_ = in.gaze;
   if (in.reset) reset(in.time, out);
