@@ -80,17 +80,26 @@ void TaskSequence::hear(const std::string& word, double time, Actions& out) {
   if (!command) return;
   ++heard_;
   pending_ = command;
+  if (!put_away(time, out)) start(time, out);
+}
+
+// Lets go of what the hand holds, else brings the arm home; false when both are done already.
+bool TaskSequence::put_away(double time, Actions& out) {
   if (hand_closed_) {
-    out.grasp = "release";
-    hand_closed_ = false;
-    sent_time_ = time;
+    command_hand("release", time, out);
     enter(Phase::Release, time, out);
-  } else if (arm_away_) {
-    reach(kHome, time, out);
-    enter(Phase::Home, time, out);
-  } else {
-    start(time, out);
+    return true;
   }
+  if (!arm_away_) return false;
+  reach(kHome, time, out);
+  enter(Phase::Home, time, out);
+  return true;
+}
+
+void TaskSequence::command_hand(const std::string& command, double time, Actions& out) {
+  out.grasp = command;
+  sent_time_ = time;
+  hand_closed_ = command == "grasp";
 }
 
 // Between episodes of an evaluation: whatever the robot is doing, it lets go, looks and goes
@@ -98,17 +107,7 @@ void TaskSequence::hear(const std::string& word, double time, Actions& out) {
 void TaskSequence::reset(double time, Actions& out) {
   pending_.reset();
   out.attend = "none";
-  if (hand_closed_) {
-    out.grasp = "release";
-    hand_closed_ = false;
-    sent_time_ = time;
-    enter(Phase::Release, time, out);
-  } else if (arm_away_) {
-    reach(kHome, time, out);
-    enter(Phase::Home, time, out);
-  } else {
-    enter(Phase::Done, time, out);
-  }
+  if (!put_away(time, out)) enter(Phase::Done, time, out);
 }
 
 void TaskSequence::start(double time, Actions& out) {
@@ -245,9 +244,7 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
           reach(kHome, t, out);
           return enter(Phase::Home, t, out);
         }
-        out.grasp = "grasp";
-        sent_time_ = t;
-        hand_closed_ = true;
+        command_hand("grasp", t, out);
         enter(Phase::Grasp, t, out);
       } else if (timed_out) {
         fail("the arm did not reach the object", t, out);
@@ -283,9 +280,7 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
       return;
     case Phase::ReachBasket:
       if (reached(in)) {
-        out.grasp = "release";
-        sent_time_ = t;
-        hand_closed_ = false;
+        command_hand("release", t, out);
         enter(Phase::Release, t, out);
       } else if (timed_out) {
         fail("the arm did not reach above the basket", t, out);

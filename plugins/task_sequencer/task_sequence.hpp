@@ -123,6 +123,8 @@ class TaskSequence {
   void enter(Phase phase, double time, Actions& out);
   void hear(const std::string& word, double time, Actions& out);
   void reset(double time, Actions& out);
+  bool put_away(double time, Actions& out);
+  void command_hand(const std::string& command, double time, Actions& out);
   void start(double time, Actions& out);
   void attend_named(Actions& out, const std::string& colour, const std::optional<size_t>& seen);
   // Advances fixation on the object `name` refers to (nothing: the basket); true once fixated.

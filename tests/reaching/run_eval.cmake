@@ -1,13 +1,7 @@
 # A short reaching evaluation with the shipped model: targets in, arm commands out, and the
 # hand must end near each object.
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${CUBSIM} run worlds/reaching_eval.world.xml --set reaching_eval.trials=4
-                        --report ${OUT}/r.json --output ${OUT}
-                WORKING_DIRECTORY ${ROOT} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "cubsim run failed (${status}):\n${out}\n${err}")
-endif()
-file(READ ${OUT}/r.json report)
+include(${CMAKE_CURRENT_LIST_DIR}/run_world.cmake)
+run_world(worlds/reaching_eval.world.xml --set reaching_eval.trials=4)
 string(JSON trials GET ${report} metrics reaching_eval trials)
 string(JSON median GET ${report} metrics reaching_eval hand_error_median_m)
 string(JSON rmse GET ${report} metrics reaching_eval test_rmse)
