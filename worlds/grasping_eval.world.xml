@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- Grasping evaluation (thesis section 6.3.2.1, Figure 50): the trained network from
      models/grasping_right.model, without exploration or learning, grasps each object once at every
-     position; an object held for 250 ticks (2.5 s) counts as a success, after which the arm
+     of ten positions; an object held for 250 ticks (2.5 s) counts as a success, after which the arm
      lifts and swings it (30 deg/s) and brings it back: the carry test. Reports under
      metrics.grasping_eval: attempts_trained and, per object, success_rate, carry_success_rate,
      mean_held_steps. -->
@@ -50,6 +50,11 @@
       <param name="mode" value="eval"/>
       <param name="objects" value="cube ball teddy box"/>
       <param name="repeats" value="1"/>
+      <!-- Ten positions: the nominal place, 5 mm across and along the palm either way, and the
+           four diagonals 3.5 mm out, and 2.5 mm towards the fingertips. -->
+      <param name="offsets" value="0 0  0.005 0  -0.005 0  0 0.005  0 -0.005
+                                   0.0035 0.0035  -0.0035 0.0035  0.0035 -0.0035
+                                   -0.0035 -0.0035  0 0.0025"/>
       <param name="carry_client" value="experiment"/>
     </plugin>
   </plugins>

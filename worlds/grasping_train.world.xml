@@ -49,6 +49,11 @@
       <param name="mode" value="train"/>
       <param name="objects" value="cube ball teddy box"/>
       <param name="attempts" value="50"/>
+      <!-- Ten training positions around the nominal place, 6 mm out along and across the palm
+           and 3 mm out on the diagonals: apart from the centre, not the evaluation's. -->
+      <param name="offsets" value="0 0  0.006 0  -0.006 0  0 0.006  0 -0.006
+                                   0.003 0.003  -0.003 -0.003  0.003 -0.003  -0.003 0.003
+                                   0 -0.0025"/>
     </plugin>
   </plugins>
 </world>

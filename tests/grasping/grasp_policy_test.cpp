@@ -21,12 +21,13 @@ struct ToyHand {
   Eigen::VectorXd target =
       (Eigen::VectorXd(8) << 0.9, 0.4, 0.5, 0.9, 0.8, 0.9, 0.8, 0.7).finished();
 
-  double attempt(GraspPolicy& policy, bool exploring, cubsim::nn::Rng& rng) const {
+  double attempt(GraspPolicy& policy, bool exploring, cubsim::nn::Rng& rng,
+                 const LearningSettings& settings = {}) const {
     policy.begin_attempt();
     Eigen::VectorXd touch = Eigen::VectorXd::Zero(6);
     Eigen::VectorXd posture;
     for (int step = 0; step < 4; ++step) {
-      posture = policy.act(touch, exploring, 0.15, rng);
+      posture = policy.act(touch, exploring, policy.exploration(settings), rng);
       touch[2] = posture[3] > 0.5 ? 1 : 0;  // index
       touch[1] = posture[1] > 0.3 ? 1 : 0;  // thumb
     }
@@ -55,7 +56,7 @@ TEST(GraspPolicy, RewardPenaltyLearningRaisesTheRewardFromRewardAlone) {
   const double before = mean_greedy_reward(policy, hand, rng);
   LearningSettings settings;
   for (int attempt = 0; attempt < 300; ++attempt) {
-    const double reward = hand.attempt(policy, true, rng);
+    const double reward = hand.attempt(policy, true, rng, settings);
     ASSERT_TRUE(policy.learn(reward, settings));
   }
   const double after = mean_greedy_reward(policy, hand, rng);

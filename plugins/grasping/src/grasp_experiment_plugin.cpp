@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cubsim/plugin.hpp>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "grasping/attempt_log.hpp"
@@ -32,6 +33,7 @@ struct TestObject {
   std::string name;
   int32_t body = -1;
   double top = 0;
+  double bottom = 0;
   cubsim::Pose parking{};
 };
 
@@ -72,6 +74,7 @@ class GraspExperiment : public cubsim::Plugin {
     read_offsets(
         param<std::vector<double>>("offsets", {0, 0, 0.005, 0, -0.005, 0, 0, 0.005, 0, -0.005}));
     read_objects(param<std::vector<std::string>>("objects", {"cube"}));
+    read_support(param<std::string>("support", ""));
     check_settings();
 
     hand_body_ = host().find_body(robot_ + "/" + (hand_ == "right" ? "r_hand" : "l_hand"));
@@ -100,7 +103,11 @@ class GraspExperiment : public cubsim::Plugin {
         if (now >= start_delay_ && hand_is(0)) begin_attempt(now);
         break;
       case Phase::Placing:
-        place_current();
+        if (!support_)
+          place_current();
+        else if (!placed_on_support_)
+          place_on_support();
+        hold_support();
         if (now - phase_start_ >= place_time_) {
           command_.publish(cubsim::Text{"grasp"});
           enter(Phase::Closing, now);
@@ -108,11 +115,14 @@ class GraspExperiment : public cubsim::Plugin {
         }
         break;
       case Phase::Closing:
-        place_current();
+        if (!support_) place_current();
+        hold_support();
         if (status("state") == 1) seen_closing_ = true;
         if (seen_closing_ && hand_is(2)) {
           current_.touching = static_cast<int>(status("touching"));
           hold_reference_ = object_in_hand();
+          current_.pushed = (object_in_hand() - placed_in_hand_).norm();
+          if (support_) host().place_body(support_->body, support_->parking);
           enter(Phase::Holding, now);
         }
         break;
@@ -166,9 +176,35 @@ class GraspExperiment : public cubsim::Plugin {
         throw std::runtime_error("parameter 'objects': '" + name +
                                  "' is not a movable object of the world");
       o.top = top_height(body);
+      o.bottom = bottom_depth(body);
       std::copy(std::begin(body.pose), std::end(body.pose), o.parking.begin());
       objects_.push_back(o);
     }
+  }
+
+  // The table-top case: the object stands on `name`, a movable slab held under it while the hand
+  // closes and taken away when gravity is let act, as when the hand has reached an object on a
+  // table.
+  void read_support(const std::string& name) {
+    if (name.empty()) return;
+    const cubsim_scene& scene = host().scene();
+    TestObject s;
+    s.name = name;
+    s.body = host().find_body(name);
+    if (s.body < 0 || static_cast<uint32_t>(s.body) >= scene.body_count)
+      throw std::runtime_error("parameter 'support': the world has no object '" + name + "'");
+    const cubsim_body& body = scene.bodies[s.body];
+    if (body.is_static || std::string(body.model) != name)
+      throw std::runtime_error("parameter 'support': '" + name +
+                               "' is not a movable object of the world (a slab to stand the "
+                               "objects on)");
+    for (const TestObject& o : objects_)
+      if (o.name == name)
+        throw std::invalid_argument("parameter 'support': '" + name +
+                                    "' is also one of the 'objects'");
+    s.top = top_height(body);
+    std::copy(std::begin(body.pose), std::end(body.pose), s.parking.begin());
+    support_ = s;
   }
 
   void check_settings() const {
@@ -215,6 +251,7 @@ class GraspExperiment : public cubsim::Plugin {
     current_.number = next_ + 1;
     current_.object = objects_[static_cast<size_t>(object)].name;
     current_.position = position;
+    placed_on_support_ = false;
     enter(Phase::Placing, now);
   }
 
@@ -227,6 +264,25 @@ class GraspExperiment : public cubsim::Plugin {
     const Eigen::Vector2d offset = offsets_[static_cast<size_t>(schedule_[next_].second)];
     host().place_body(o.body,
                       pose_under_palm(host().body_pose(hand_body_), palm_, o.top, gap_, offset));
+    placed_in_hand_ = object_in_hand();
+  }
+
+  // Table-top case: the object is put once, at rest, on the slab under the palm; from then on
+  // only the slab is held and the object is free.
+  void place_on_support() {
+    const TestObject& o = current_object();
+    const Eigen::Vector2d offset = offsets_[static_cast<size_t>(schedule_[next_].second)];
+    const cubsim::Pose pose =
+        upright_pose_under_palm(host().body_pose(hand_body_), palm_, o.top, gap_, offset);
+    support_pose_ = support_pose_under(pose, o.bottom, support_->top);
+    host().place_body(support_->body, support_pose_);
+    host().place_body(o.body, pose);
+    placed_in_hand_ = object_in_hand();
+    placed_on_support_ = true;
+  }
+
+  void hold_support() {
+    if (support_) host().place_body(support_->body, support_pose_);
   }
 
   // The object's centre in the hand's frame.
@@ -351,10 +407,11 @@ class GraspExperiment : public cubsim::Plugin {
   void report_per_object() {
     for (const TestObject& o : objects_) {
       int n = 0, held = 0, carried = 0, released = 0, last = 0, last_held = 0;
-      double steps = 0;
+      double steps = 0, pushed = 0;
       for (const Attempt& a : log_.attempts()) {
         if (a.object != o.name) continue;
         ++n;
+        pushed += a.pushed;
         held += a.grabbed ? 1 : 0;
         carried += a.carried ? 1 : 0;
         released += a.released ? 1 : 0;
@@ -371,6 +428,7 @@ class GraspExperiment : public cubsim::Plugin {
       json << "{\"attempts\": " << n << ", \"success_rate\": " << double(held) / n
            << ", \"mean_held_steps\": " << steps / n
            << ", \"release_rate\": " << double(released) / n
+           << ", \"mean_pushed_m\": " << pushed / n
            << ", \"last_10_success_rate\": " << double(last_held) / std::max(last, 1);
       if (!carry_client_.empty()) json << ", \"carry_success_rate\": " << double(carried) / n;
       json << "}";
@@ -399,13 +457,16 @@ class GraspExperiment : public cubsim::Plugin {
 
   Phase phase_ = Phase::Waiting;
   double phase_start_ = 0;
-  bool seen_closing_ = false, carry_out_ = false;
+  bool seen_closing_ = false, carry_out_ = false, placed_on_support_ = false;
   double carry_leg_time_ = 0;
   std::vector<std::string> carry_names_;
   std::vector<double> carry_home_;
   int next_ = 0;
   Attempt current_;
   Eigen::Vector3d hold_reference_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d placed_in_hand_ = Eigen::Vector3d::Zero();
+  std::optional<TestObject> support_;
+  cubsim::Pose support_pose_{};
   AttemptLog log_;
   std::chrono::steady_clock::time_point wall_start_;
 };

@@ -34,11 +34,12 @@ Eigen::VectorXd GraspPolicy::act(const Eigen::VectorXd& touch, bool exploring, d
   if (touch.size() != kTouchSensors)
     throw std::invalid_argument("the grasping network takes 6 touch flags, got " +
                                 std::to_string(touch.size()));
-  nn::MlpTrace trace = network_.trace(touch);
-  Eigen::VectorXd action = trace.output();
+  Eigen::VectorXd input(touch.size() + network_.state().size());
+  input << touch, network_.state();
+  Eigen::VectorXd action = network_.core().forward(input);
   if (exploring) {
-    action = nn::sample_gaussian(trace.output(), exploration, rng);
-    episode_.push_back({std::move(trace), action, exploration});
+    action = nn::sample_gaussian(action, exploration, rng);
+    episode_.push_back({std::move(input), action, exploration});
   }
   const Eigen::VectorXd clamped = action.cwiseMax(0.0).cwiseMin(1.0);
   // The state units see the posture actually commanded.
@@ -54,15 +55,27 @@ bool GraspPolicy::learn(double reward, const LearningSettings& settings) {
   if (episode_.empty()) return false;
   if (!(reward >= 0.0 && reward <= 1.0))
     throw std::invalid_argument("a grasp reward must lie in [0, 1], got " + std::to_string(reward));
-  const double success = reward >= 1.0 || reward > baseline_ ? 1.0 : 0.0;
+  const double success = is_success(reward, settings) ? 1.0 : 0.0;
   baseline_ += settings.baseline_rate * (reward - baseline_);
+  for (int pass = 0; pass < settings.passes; ++pass) update(success, settings);
+  episode_.clear();
+  ++attempts_trained_;
+  return true;
+}
+
+bool GraspPolicy::is_success(double reward, const LearningSettings& settings) const {
+  return reward >= 1.0 || (reward > baseline_ && reward >= settings.success_reward);
+}
+
+void GraspPolicy::update(double success, const LearningSettings& settings) {
   nn::Mlp& core = network_.core();
   // The whole episode is scored at its end: accumulate every step's A_R-P gradient first.
   std::vector<Eigen::MatrixXd> total;
   for (const Step& s : episode_) {
-    const Eigen::VectorXd delta = nn::arp_continuous_delta(
-        s.trace.output(), s.action, s.exploration, success, settings.penalty_factor);
-    const nn::MlpGradients g = core.backward(s.trace, delta);
+    const nn::MlpTrace trace = core.trace(s.input);
+    const Eigen::VectorXd delta = nn::arp_continuous_delta(trace.output(), s.action, s.exploration,
+                                                           success, settings.penalty_factor);
+    const nn::MlpGradients g = core.backward(trace, delta);
     if (total.empty())
       total = g.weights;
     else
@@ -70,9 +83,6 @@ bool GraspPolicy::learn(double reward, const LearningSettings& settings) {
   }
   const double per_step = settings.learning_rate / static_cast<double>(episode_.size());
   core.apply(total, per_step, 0.0);
-  episode_.clear();
-  ++attempts_trained_;
-  return true;
 }
 
 void GraspPolicy::save(cubsim::StateWriter& out) const {

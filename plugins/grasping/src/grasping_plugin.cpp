@@ -40,6 +40,8 @@ class GraspingPlugin : public cubsim::Plugin {
     learning_.exploration = param<double>("exploration", learning_.exploration);
     learning_.min_exploration = param<double>("min_exploration", learning_.min_exploration);
     learning_.baseline_rate = param<double>("baseline_rate", learning_.baseline_rate);
+    learning_.success_reward = param<double>("success_reward", learning_.success_reward);
+    learning_.passes = param<int>("passes", learning_.passes);
     network_period_ = param<double>("network_period", 0.2);
     max_network_steps_ = param<int>("max_network_steps", 4);
     finger_speed_ = param<double>("finger_speed", 120.0);
@@ -95,10 +97,12 @@ class GraspingPlugin : public cubsim::Plugin {
     if (!(learning_.learning_rate > 0) || !(learning_.exploration > 0) ||
         !(learning_.min_exploration > 0) ||
         !(learning_.penalty_factor >= 0 && learning_.penalty_factor <= 1) ||
-        !(learning_.baseline_rate > 0 && learning_.baseline_rate <= 1))
+        !(learning_.baseline_rate > 0 && learning_.baseline_rate <= 1) ||
+        !(learning_.success_reward >= 0 && learning_.success_reward <= 1) || learning_.passes < 1 ||
+        learning_.passes > 1000)
       throw std::invalid_argument(
           "grasping: learning_rate, exploration and min_exploration must be > 0, penalty_factor "
-          "in [0, 1] and baseline_rate in (0, 1]");
+          "and success_reward in [0, 1], baseline_rate in (0, 1] and passes in 1..1000");
     if (!(network_period_ > 0) || max_network_steps_ < 1 || !(finger_speed_ > 0) ||
         !(stopped_speed_ > 0) || !(max_motion_time_ > 0))
       throw std::invalid_argument(

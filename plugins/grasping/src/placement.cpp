@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace grasping {
 
@@ -14,6 +15,9 @@ Eigen::Quaterniond rotation_of(const cubsim::Pose& pose) {
 Eigen::Vector3d position_of(const cubsim::Pose& pose) {
   return {pose[0], pose[1], pose[2]};
 }
+
+// How far a geom reaches from its body's origin along the body's +z (sign = 1) or -z (-1).
+double reach_along_z(const cubsim_geom& g, double sign);
 
 double half_extent_along_z(const cubsim_geom& g) {
   const Eigen::Quaterniond q(g.pose[3], g.pose[4], g.pose[5], g.pose[6]);
@@ -31,6 +35,10 @@ double half_extent_along_z(const cubsim_geom& g) {
   }
 }
 
+double reach_along_z(const cubsim_geom& g, double sign) {
+  return sign * g.pose[2] + half_extent_along_z(g);
+}
+
 }  // namespace
 
 PalmFrame icub_palm(bool right_hand) {
@@ -43,9 +51,19 @@ double top_height(const cubsim_body& body) {
   for (uint32_t i = 0; i < body.geom_count; ++i) {
     const cubsim_geom& g = body.geoms[i];
     if (!g.collides) continue;
-    top = std::max(top, g.pose[2] + half_extent_along_z(g));
+    top = std::max(top, reach_along_z(g, 1.0));
   }
   return top;
+}
+
+double bottom_depth(const cubsim_body& body) {
+  double bottom = 0;
+  for (uint32_t i = 0; i < body.geom_count; ++i) {
+    const cubsim_geom& g = body.geoms[i];
+    if (!g.collides) continue;
+    bottom = std::max(bottom, reach_along_z(g, -1.0));
+  }
+  return bottom;
 }
 
 cubsim::Pose pose_under_palm(const cubsim::Pose& hand, const PalmFrame& palm, double top,
@@ -61,6 +79,33 @@ cubsim::Pose pose_under_palm(const cubsim::Pose& hand, const PalmFrame& palm, do
   axes.col(1) = axes.col(2).cross(axes.col(0));
   const Eigen::Quaterniond q = (hand_rotation * Eigen::Quaterniond(axes)).normalized();
   return {centre.x(), centre.y(), centre.z(), q.w(), q.x(), q.y(), q.z()};
+}
+
+cubsim::Pose upright_pose_under_palm(const cubsim::Pose& hand, const PalmFrame& palm, double top,
+                                     double gap, const Eigen::Vector2d& offset) {
+  const cubsim::Pose tilted = pose_under_palm(hand, palm, top, gap, offset);
+  const Eigen::Quaterniond hand_rotation = rotation_of(hand);
+  const Eigen::Vector3d normal = hand_rotation * palm.normal;
+  const Eigen::Vector3d on_palm = position_of(hand) + hand_rotation * palm.centre;
+  if (std::abs(normal.z()) < 0.5)
+    throw std::runtime_error(
+        "the palm does not face down (its normal is more than 60 degrees from vertical): an "
+        "object cannot stand on a table under it");
+  // The palm plane's height above the object's centre, then the object's top `gap` below it.
+  const double cx = tilted[0], cy = tilted[1];
+  const double plane_z =
+      on_palm.z() -
+      (normal.x() * (cx - on_palm.x()) + normal.y() * (cy - on_palm.y())) / normal.z();
+  const Eigen::Vector3d across = hand_rotation * palm.across;
+  const double yaw = std::atan2(across.y(), across.x());
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  return {cx, cy, plane_z - gap - top, q.w(), q.x(), q.y(), q.z()};
+}
+
+cubsim::Pose support_pose_under(const cubsim::Pose& object, double bottom, double half_thickness) {
+  cubsim::Pose support = object;
+  support[2] = object[2] - bottom - half_thickness;
+  return support;
 }
 
 Eigen::Vector3d palm_point(const cubsim::Pose& hand, const PalmFrame& palm, double distance) {

@@ -17,7 +17,8 @@ struct Attempt {
   int held_steps = 0;  // of the hold test's maximum
   double reward = 0;   // in [0, 1]; 0 = dropped at once
   bool grabbed = false;
-  int touching = 0;  // sensors on when the hand had closed
+  int touching = 0;   // sensors on when the hand had closed
+  double pushed = 0;  // m the object moved in the hand's frame while the fingers closed
   bool carried = false;
   bool released = false;  // the object had left the hand after `release`
 };

@@ -8,9 +8,15 @@
 // back-propagating that signal. No training patterns exist anywhere.
 //
 // A_R-P takes a success/failure reinforcement. The experiment's reward (ticks held / 250) is
-// turned into one by reinforcement comparison: an attempt that holds longer than the running
-// average of recent attempts (or the full 250 ticks) is a success, any other a failure. Without
-// the comparison every partial hold would reinforce whatever the hand did.
+// turned into one by reinforcement comparison: an attempt that holds the full 250 ticks, or
+// longer than both the running average of recent attempts and `success_reward`, is a success,
+// any other a failure. Without the comparison every partial hold would reinforce whatever the
+// hand did; without the floor a 10-tick slip would count as a success while the average is low.
+//
+// One reward per attempt is scarce, so each attempt is learnt in `passes` A_R-P updates over
+// the closing sequence, each pass recomputing the network's outputs from the recorded inputs
+// and state units: a success pulls the outputs most of the way to the actions that held, without
+// the overshoot one large step would give through the sigmoid units.
 #ifndef GRASPING_GRASP_POLICY_HPP
 #define GRASPING_GRASP_POLICY_HPP
 
@@ -22,11 +28,13 @@
 namespace grasping {
 
 struct LearningSettings {
-  double learning_rate = 4.0;
-  double penalty_factor = 0.1;  // A_R-P's lambda: how strongly a penalty pushes away
-  double exploration = 0.2;     // sd of the exploratory actions, in normalised units
-  double baseline_rate = 0.2;   // how fast the running average of rewards follows them
+  double learning_rate = 1.0;
+  double penalty_factor = 0.05;  // A_R-P's lambda: how strongly a penalty pushes away
+  double exploration = 0.3;      // sd of the exploratory actions, in normalised units
+  double baseline_rate = 0.2;    // how fast the running average of rewards follows them
   double min_exploration = 0.05;
+  double success_reward = 0.4;  // a partial hold below this never counts as a success
+  int passes = 10;              // A_R-P updates per attempt
 };
 
 class GraspPolicy {
@@ -45,6 +53,8 @@ class GraspPolicy {
   // A_R-P on every step of the last attempt with reward r in [0, 1] (1 = held to the end, 0 =
   // dropped at once). Returns false when there was nothing to learn from.
   bool learn(double reward, const LearningSettings& settings);
+  // Whether the reward counts as a success against the current baseline.
+  bool is_success(double reward, const LearningSettings& settings) const;
 
   // The exploration sd shrinks as the running average reward grows (as Gullapalli's stochastic
   // real-valued units do): a hand that mostly holds its objects searches less.
@@ -60,11 +70,14 @@ class GraspPolicy {
  private:
   GraspPolicy(cubsim::nn::JordanNetwork network, long attempts, double baseline);
 
+  // The network's input at one closing step (touch flags and state units) and the action taken.
   struct Step {
-    cubsim::nn::MlpTrace trace;
+    Eigen::VectorXd input;
     Eigen::VectorXd action;
     double exploration;
   };
+
+  void update(double success, const LearningSettings& settings);
 
   cubsim::nn::JordanNetwork network_;
   long attempts_trained_ = 0;

@@ -25,10 +25,23 @@ PalmFrame icub_palm(bool right_hand);
 // object's collision geoms in the scene.
 double top_height(const cubsim_body& body);
 
+// The distance from an object's origin down to its lowest point along its local -z.
+double bottom_depth(const cubsim_body& body);
+
 // The world pose of an object whose top lies `gap` below the palm surface, its centre moved by
 // `offset` (metres along the palm's width and towards the fingertips).
 cubsim::Pose pose_under_palm(const cubsim::Pose& hand, const PalmFrame& palm, double top,
                              double gap, const Eigen::Vector2d& offset);
+
+// Where an object stands upright on a horizontal table top under the palm: its centre below
+// the place pose_under_palm gives, turned about the vertical to the palm's width, its top `gap`
+// below the palm plane.
+cubsim::Pose upright_pose_under_palm(const cubsim::Pose& hand, const PalmFrame& palm, double top,
+                                     double gap, const Eigen::Vector2d& offset);
+
+// The pose of a table-top slab of half-thickness `half_thickness` whose upper face touches the
+// bottom (`bottom` below the centre) of an upright object at `object`.
+cubsim::Pose support_pose_under(const cubsim::Pose& object, double bottom, double half_thickness);
 
 // The point `distance` metres out from the palm's centre, in the world (to judge a drop).
 Eigen::Vector3d palm_point(const cubsim::Pose& hand, const PalmFrame& palm, double distance);
