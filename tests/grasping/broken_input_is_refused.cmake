@@ -24,3 +24,8 @@ expect_refused("odd offsets" "'offsets' needs pairs" --set "grasping_eval.offset
 expect_refused("unknown object" "no object 'unicorn'" --set grasping_eval.objects=unicorn)
 expect_refused("bad mode" "'mode' = 'play'" --set grasping_eval.mode=play)
 expect_refused("bad closure" "fixed_closure needs 8 numbers" --set "grasping.fixed_closure=1 1")
+expect_refused("no A_R-P pass" "passes in 1..1000" --set grasping.passes=0)
+expect_refused("unknown table top" "'support': the world has no object 'plank'"
+               --set grasping_eval.support=plank)
+expect_refused("table top that is a test object" "is also one of the 'objects'"
+               --set grasping_eval.support=cube)

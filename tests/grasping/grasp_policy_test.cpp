@@ -36,6 +36,26 @@ struct ToyHand {
   }
 };
 
+// A stand-in closer to the real hand: the object stays (reward 1) only when the closure lands in
+// a holding region (thumb opposed, fingers closed, thumb not pressed flat); anything else slips
+// out after a few ticks (reward 0.02).
+struct ToyHoldingHand {
+  static bool holds(const Eigen::VectorXd& p) {
+    return p[0] > 0.55 && p[1] < 0.6 && p[3] > 0.55 && p[5] > 0.55 && p[7] > 0.5;
+  }
+  double attempt(GraspPolicy& policy, bool exploring, cubsim::nn::Rng& rng,
+                 const LearningSettings& settings = {}) const {
+    policy.begin_attempt();
+    Eigen::VectorXd touch = Eigen::VectorXd::Zero(6);
+    Eigen::VectorXd posture;
+    for (int step = 0; step < 4 && touch.tail(5).sum() == 0; ++step) {
+      posture = policy.act(touch, exploring, policy.exploration(settings), rng);
+      touch[2] = posture[3] > 0.6 ? 1 : 0;  // the index meets the object
+    }
+    return holds(posture) ? 1.0 : 0.02;
+  }
+};
+
 double mean_greedy_reward(GraspPolicy& policy, const ToyHand& hand, cubsim::nn::Rng& rng) {
   return hand.attempt(policy, false, rng);
 }
@@ -64,6 +84,30 @@ TEST(GraspPolicy, RewardPenaltyLearningRaisesTheRewardFromRewardAlone) {
   EXPECT_GT(after, before + 0.2) << "before " << before << " after " << after;
   std::cout << "toy reward before " << before << " after " << after << "\n";
   EXPECT_GT(after, 0.75);
+}
+
+// The real experiment's budget: 50 attempts, one reward each. Over several seeds the rule must
+// find the holding region from reward alone and keep it.
+TEST(GraspPolicy, FindsAndKeepsAHoldingClosureWithinFiftyAttempts) {
+  int learnt = 0;
+  const int seeds = 8;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    cubsim::nn::Rng rng(static_cast<uint64_t>(seed));
+    GraspPolicy policy(rng);
+    ToyHoldingHand hand;
+    LearningSettings settings;
+    int held_late = 0;
+    for (int attempt = 0; attempt < 50; ++attempt) {
+      const double reward = hand.attempt(policy, true, rng, settings);
+      if (attempt >= 40 && reward >= 1.0) ++held_late;
+      ASSERT_TRUE(policy.learn(reward, settings));
+    }
+    const double greedy = hand.attempt(policy, false, rng);
+    std::cout << "seed " << seed << ": held " << held_late << " of the last 10, greedy " << greedy
+              << "\n";
+    if (greedy >= 1.0) ++learnt;
+  }
+  EXPECT_GE(learnt, seeds - 2);
 }
 
 TEST(GraspPolicy, NothingToLearnWithoutAnExploringAttempt) {

@@ -13,7 +13,9 @@
 // Figures 48 and 49 into the output folder.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cubsim/plugin.hpp>
 #include <map>
@@ -285,6 +287,15 @@ class GraspExperiment : public cubsim::Plugin {
     if (support_) host().place_body(support_->body, support_pose_);
   }
 
+  // How far the palm's normal leans from straight down: the table-top case stands the objects
+  // upright, so a tilted palm meets their tops at a slant.
+  double palm_tilt_deg() {
+    const cubsim::Pose h = host().body_pose(hand_body_);
+    const Eigen::Quaterniond q(h[3], h[4], h[5], h[6]);
+    const double down = -(q.normalized() * palm_.normal).z();
+    return std::acos(std::clamp(down, -1.0, 1.0)) * 180.0 / M_PI;
+  }
+
   // The object's centre in the hand's frame.
   Eigen::Vector3d object_in_hand() {
     const cubsim::Pose h = host().body_pose(hand_body_);
@@ -355,6 +366,8 @@ class GraspExperiment : public cubsim::Plugin {
     current_.reward = static_cast<double>(current_.held_steps) / hold_steps_;
     reward_.publish(cubsim::Vector{{current_.reward}, {"reward"}});
     log_.add(current_);
+    // Written after every attempt, so that a long run that is stopped keeps its record.
+    log_.write_csv(host().output_dir() + "/attempts.csv");
     show_progress();
     command_.publish(cubsim::Text{"release"});
     enter(Phase::Releasing, now);
@@ -396,6 +409,7 @@ class GraspExperiment : public cubsim::Plugin {
     host().report("attempts", static_cast<double>(log_.attempts().size()));
     host().report("wall_time_s", wall);
     host().report("sim_time_s", host().sim_time());
+    host().report("palm_tilt_deg", palm_tilt_deg());
     host().report("attempts_trained", status("attempts_trained"));
     int grabbed = 0;
     for (const Attempt& a : log_.attempts()) grabbed += a.grabbed ? 1 : 0;
