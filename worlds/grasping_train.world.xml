@@ -4,7 +4,7 @@
      fingers, gravity is let act and the reward (ticks held, up to 250) trains the network by
      associative reward-penalty. Writes attempts.csv, reward_per_attempt.png (Figure 48) and
      objects_used_grabbed_lost.png (Figure 49); saves models/grasping_right.model. -->
-<world name="grasping_train" seed="1" gravity="0 0 -9.81" ground="true" duration="600">
+<world name="grasping_train" seed="2" gravity="0 0 -9.81" ground="true" duration="600">
   <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
            erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>

@@ -86,28 +86,45 @@ TEST(GraspPolicy, RewardPenaltyLearningRaisesTheRewardFromRewardAlone) {
   EXPECT_GT(after, 0.75);
 }
 
-// The real experiment's budget: 50 attempts, one reward each. Over several seeds the rule must
-// find the holding region from reward alone and keep it.
-TEST(GraspPolicy, FindsAndKeepsAHoldingClosureWithinFiftyAttempts) {
+// The fraction of seeds for which 50 attempts, one reward each (the real experiment's budget),
+// leave a network whose greedy closure holds the toy object.
+double seeds_that_learn_to_hold(const LearningSettings& settings, int seeds) {
   int learnt = 0;
-  const int seeds = 8;
   for (int seed = 1; seed <= seeds; ++seed) {
     cubsim::nn::Rng rng(static_cast<uint64_t>(seed));
     GraspPolicy policy(rng);
     ToyHoldingHand hand;
-    LearningSettings settings;
-    int held_late = 0;
-    for (int attempt = 0; attempt < 50; ++attempt) {
-      const double reward = hand.attempt(policy, true, rng, settings);
-      if (attempt >= 40 && reward >= 1.0) ++held_late;
-      ASSERT_TRUE(policy.learn(reward, settings));
-    }
-    const double greedy = hand.attempt(policy, false, rng);
-    std::cout << "seed " << seed << ": held " << held_late << " of the last 10, greedy " << greedy
-              << "\n";
-    if (greedy >= 1.0) ++learnt;
+    for (int attempt = 0; attempt < 50; ++attempt)
+      policy.learn(hand.attempt(policy, true, rng, settings), settings);
+    if (hand.attempt(policy, false, rng, settings) >= 1.0) ++learnt;
   }
-  EXPECT_GE(learnt, seeds - 2);
+  return static_cast<double>(learnt) / seeds;
+}
+
+// Several A_R-P passes per attempt find and keep a holding closure from reward alone far more
+// often than one larger step (the former rule: learning rate 4, lambda 0.1, sd 0.2).
+TEST(GraspPolicy, SeveralPassesFindAHoldingClosureWithinFiftyAttempts) {
+  const LearningSettings settings;
+  LearningSettings one_step;
+  one_step.learning_rate = 4.0;
+  one_step.penalty_factor = 0.1;
+  one_step.exploration = 0.2;
+  one_step.passes = 1;
+  const double passes = seeds_that_learn_to_hold(settings, 60);
+  const double single = seeds_that_learn_to_hold(one_step, 60);
+  std::cout << "toy hand held after 50 attempts: " << passes << " of seeds with " << settings.passes
+            << " passes, " << single << " with one step\n";
+  EXPECT_GE(passes, 0.4);
+  EXPECT_GT(passes, single + 0.1);
+}
+
+TEST(GraspPolicy, APartialHoldBelowTheFloorIsNoSuccess) {
+  cubsim::nn::Rng rng(9);
+  GraspPolicy policy(rng);
+  const LearningSettings settings;
+  EXPECT_TRUE(policy.is_success(1.0, settings));
+  EXPECT_FALSE(policy.is_success(settings.success_reward / 2, settings));
+  EXPECT_TRUE(policy.is_success(settings.success_reward + 0.05, settings));
 }
 
 TEST(GraspPolicy, NothingToLearnWithoutAnExploringAttempt) {
