@@ -9,7 +9,11 @@
   <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
            erp="0.2" cfm="1e-5" mu="0.9" bounce="0.0"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
-  <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"/>
+  <!-- The arms start at home: from the URDF's zero posture (arms hanging) the homing move
+       swings the hands forward under the table top, where they stay stuck. -->
+  <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"
+         joints="l_shoulder_pitch=-0.5236 l_shoulder_roll=0.5236 l_elbow=0.7854 l_thumb_oppose=0.17454
+                 r_shoulder_pitch=-0.5236 r_shoulder_roll=0.5236 r_elbow=0.7854 r_thumb_oppose=0.17454"/>
 
   <!-- Table top at 0.565 m; the cube's side faces sit where the palms' touch pads land in the
        grasp posture (x 0.19 m, 5 cm either side of the midline, 0.615 m high). -->

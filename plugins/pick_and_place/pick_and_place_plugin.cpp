@@ -13,9 +13,11 @@
 #include <cubsim/plugin.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 
+#include "contact_log.hpp"
 #include "keyframes.hpp"
 #include "torque_plot.hpp"
 
@@ -63,6 +65,9 @@ class PickAndPlace : public cubsim::Plugin {
   void configure() override {
     robot_ = param<std::string>("robot", "icub");
     object_ = param<std::string>("object", "cube");
+    const std::string table = param<std::string>("table", "table");
+    contact_log_.emplace(robot_,
+                         std::map<std::string, std::string>{{"cube", object_}, {"table", table}});
     const std::string side = param<std::string>("arm", "left");
     if (side != "left" && side != "right")
       throw std::runtime_error("pick_and_place: arm must be 'left' or 'right', not '" + side + "'");
@@ -94,6 +99,7 @@ class PickAndPlace : public cubsim::Plugin {
     right_arm_ = output<cubsim::JointCommand>("/" + robot_ + "/right_arm/command");
     joints_ = input<cubsim::JointState>("/" + robot_ + "/state");
     poses_ = input<cubsim::Poses>("/physics/poses");
+    contacts_ = input<cubsim::Contacts>("/physics/contacts");
     series_.assign(recorded_joints().size(), {});
   }
 
@@ -101,6 +107,7 @@ class PickAndPlace : public cubsim::Plugin {
     const double start = schedule_->keys().front().time;
     if (t + 1e-9 >= start && t < schedule_->end_time() + dt) command(t, dt);
     if (t + 1e-9 >= start) record(t - start);
+    if (auto contacts = contacts_.latest()) contact_log_->add(contacts->payload, t, dt);
     if (t >= schedule_->end_time() + settle_ && !finished_) {
       finished_ = true;
       host().request_stop(false, "pick_and_place: routine done");
@@ -221,6 +228,7 @@ class PickAndPlace : public cubsim::Plugin {
     host().report("object_displacement_m", moved);
     host().report_json("object_lifted", rise > lift_threshold_ && put_down ? "true" : "false");
     host().report("duration_s", time_.back());
+    host().report_json("robot_contacts", contact_log_->json());
   }
 
   std::string robot_, object_, prefix_;
@@ -230,6 +238,8 @@ class PickAndPlace : public cubsim::Plugin {
   cubsim::Output<cubsim::JointCommand> torso_, left_arm_, right_arm_;
   cubsim::Input<cubsim::JointState> joints_;
   cubsim::Input<cubsim::Poses> poses_;
+  cubsim::Input<cubsim::Contacts> contacts_;
+  std::optional<ContactLog> contact_log_;
   std::vector<int> slots_;
   std::vector<double> time_;
   std::vector<std::vector<double>> series_;
