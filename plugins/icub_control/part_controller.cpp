@@ -91,7 +91,12 @@ void PartController::apply(const cubsim::JointCommand& c, std::vector<MotorGoal>
 void PartController::move(MotorGoal& goal, size_t motor, double target, double mean_speed, double t,
                           double measured) const {
   const MotorInfo& info = map_.motors()[motor];
-  const double from = goal.drives_position() ? goal.reference : measured;
+  // A move that replaces a running one starts where that one is now, not where its reference
+  // was last tick: a stream of commands (one per tick) must not restart from a stale point
+  // and stall there.
+  const double from = goal.mode == CUBSIM_JOINT_MODE_POSITION ? goal.trajectory.position(t)
+                      : goal.drives_position()                ? goal.reference
+                                                              : measured;
   const double to = std::clamp(target, info.lower, info.upper);
   double duration = std::abs(to - from) / mean_speed;
   if (info.max_speed > 0)  // the trajectory's peak must stay within the joints' speed limits

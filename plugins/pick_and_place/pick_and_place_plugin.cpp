@@ -177,6 +177,26 @@ class PickAndPlace : public cubsim::Plugin {
       if (object_z_.empty()) start_xyz_ = {x, y, z};
       object_z_.push_back(z);
       final_xyz_ = {x, y, z};
+      note_key_posture(p, time);
+    }
+  }
+
+  // At each keyframe time: where the palms and the cube are (the geometry's ground truth).
+  void note_key_posture(const cubsim::Poses& p, double time) {
+    const auto& keys = schedule_->keys();
+    const double start = keys.front().time;
+    while (next_key_ < keys.size() && time + start + 1e-9 >= keys[next_key_].time) {
+      std::ostringstream out;
+      out.precision(4);
+      out << (key_postures_.empty() ? "" : ",") << "{\"time_s\":" << keys[next_key_].time - start
+          << ",\"phase\":\"" << keys[next_key_].phase << "\"";
+      for (const std::string& body : {robot_ + "/l_hand", robot_ + "/r_hand", object_})
+        for (size_t i = 0; i < p.names.size(); ++i)
+          if (p.names[i] == body)
+            out << ",\"" << body << "\":[" << p.poses[7 * i] << "," << p.poses[7 * i + 1] << ","
+                << p.poses[7 * i + 2] << "]";
+      key_postures_ += out.str() + "}";
+      ++next_key_;
     }
   }
 
@@ -229,6 +249,7 @@ class PickAndPlace : public cubsim::Plugin {
     host().report_json("object_lifted", rise > lift_threshold_ && put_down ? "true" : "false");
     host().report("duration_s", time_.back());
     host().report_json("robot_contacts", contact_log_->json());
+    host().report_json("key_postures", "[" + key_postures_ + "]");
   }
 
   std::string robot_, object_, prefix_;
@@ -246,6 +267,8 @@ class PickAndPlace : public cubsim::Plugin {
   std::vector<double> object_z_;
   std::array<double, 3> start_xyz_{}, final_xyz_{};
   int object_slot_ = -1;
+  size_t next_key_ = 0;
+  std::string key_postures_;
   bool finished_ = false;
 };
 

@@ -38,6 +38,7 @@ class IcubProbe : public cubsim::Plugin {
 
   void configure() override {
     scenario_ = param<std::string>("scenario", "sweep");
+    hold_time_ = param<double>("hold_time", 60.0);
     const cubsim_scene& scene = host().scene();
     for (uint32_t p = 0; p < scene.part_count; ++p) {
       const cubsim_part& part = scene.parts[p];
@@ -109,13 +110,20 @@ class IcubProbe : public cubsim::Plugin {
     if (t < kSettle) return;
     std::vector<double> now = all_motor_positions();
     if (reference_.empty()) reference_ = now;
+    drift_.resize(now.size(), 0.0);
     for (size_t i = 0; i < now.size(); ++i) {
       const double drift = std::abs(now[i] - reference_[i]);
+      drift_[i] = std::max(drift_[i], drift);
       if (drift > max_drift_) max_drift_ = drift, worst_ = motor_name(i);
     }
-    if (t >= kSettle + 60) {
+    if (t >= kSettle + hold_time_) {
       host().report("max_drift_deg", max_drift_);
       host().report_json("worst_motor", "\"" + worst_ + "\"");
+      std::string json = "{";  // the motors that drifted more than a tenth of a degree
+      for (size_t i = 0; i < drift_.size(); ++i)
+        if (drift_[i] > 0.1)
+          json += (json.size() > 1 ? ",\"" : "\"") + motor_name(i) + "\":" + json_number(drift_[i]);
+      host().report_json("drift_deg", json + "}");
       finish();
     }
   }
@@ -276,6 +284,8 @@ class IcubProbe : public cubsim::Plugin {
   std::vector<double> reference_;
   double max_drift_ = 0;
   std::string worst_;
+  std::vector<double> drift_;
+  double hold_time_ = 60;
   std::array<double, 12> sum_{};
   int samples_ = 0;
   std::map<std::string, double> skin_, force_;
