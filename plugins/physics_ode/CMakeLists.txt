@@ -7,5 +7,6 @@ cubsim_add_plugin(physics_ode
   contact_stage.cpp
   joint_controllers.cpp
   model_ports.cpp
-  settings.cpp)
+  settings.cpp
+  freeze_plan.cpp)
 target_link_libraries(physics_ode PRIVATE PkgConfig::ODE Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -110,13 +110,15 @@ void place_static_geom(dGeomID geom, const Frame& world) {
 
 }  // namespace
 
-BodySet::BodySet(const cubsim_scene& scene, OdeWorld& world, Host& host) {
+BodySet::BodySet(const cubsim_scene& scene, const std::vector<bool>& static_body, OdeWorld& world,
+                 Host& host) {
   bodies_.reserve(scene.body_count);
   for (uint32_t i = 0; i < scene.body_count; ++i)
-    add_body(scene.bodies[i], static_cast<int32_t>(i), world, host);
+    add_body(scene.bodies[i], static_cast<int32_t>(i), static_body[i], world, host);
 }
 
-void BodySet::add_body(const cubsim_body& b, int32_t index, OdeWorld& world, Host& host) {
+void BodySet::add_body(const cubsim_body& b, int32_t index, bool is_static, OdeWorld& world,
+                       Host& host) {
   BodyRecord record;
   record.name = text(b.name);
   record.is_object = record.name == text(b.model) && record.name == text(b.link);
@@ -128,7 +130,7 @@ void BodySet::add_body(const cubsim_body& b, int32_t index, OdeWorld& world, Hos
                                 "' has a pose that is not finite (NaN or infinite); fix its "
                                 "xyz/rpy in the world or URDF file");
   const Frame frame = frame_of(b.pose);
-  if (b.is_static) {
+  if (is_static) {
     record.static_frame = frame;
   } else {
     record.com = {b.com[0], b.com[1], b.com[2]};

@@ -38,7 +38,10 @@ inline constexpr double kTinyInertia = 1e-6;
 
 class BodySet {
  public:
-  BodySet(const cubsim_scene& scene, OdeWorld& world, Host& host);
+  // static_body: per scene body, whether it is static geometry (the scene's own static bodies
+  // and the frozen links).
+  BodySet(const cubsim_scene& scene, const std::vector<bool>& static_body, OdeWorld& world,
+          Host& host);
 
   // The static plane z = 0, with the world's default surface.
   void add_ground_plane(dSpaceID space);
@@ -61,7 +64,8 @@ class BodySet {
   void load(StateReader& in);
 
  private:
-  void add_body(const cubsim_body& body, int32_t index, OdeWorld& world, Host& host);
+  void add_body(const cubsim_body& body, int32_t index, bool is_static, OdeWorld& world,
+                Host& host);
   void add_geoms(const cubsim_body& body, int32_t index, BodyRecord& record, dSpaceID space,
                  Host& host);
   const BodyRecord& checked(int32_t index) const;

@@ -18,8 +18,13 @@ double clamp_magnitude(double value, double limit) {
 
 }  // namespace
 
-JointControllers::JointControllers(JointSet& joints, const PidGains& gains, bool hold_initial)
-    : joints_(joints), gains_(gains), goals_(joints.size()) {
+JointControllers::JointControllers(JointSet& joints, const PidGains& gains, bool hold_initial,
+                                   Host& host)
+    : joints_(joints),
+      host_(host),
+      warned_frozen_(joints.size(), false),
+      gains_(gains),
+      goals_(joints.size()) {
   if (!hold_initial) return;
   for (size_t i = 0; i < goals_.size(); ++i) {
     goals_[i].mode = CUBSIM_JOINT_MODE_POSITION;
@@ -35,11 +40,26 @@ void JointControllers::command(size_t joint, int32_t mode, double value, double 
   if (!std::isfinite(value))
     throw std::invalid_argument("physics_ode: joint '" + joints_[joint].urdf_name +
                                 "' was sent a value that is not finite");
+  if (joints_.is_frozen(joint)) warn_if_moving_frozen(joint, mode, value);
   JointGoal& goal = goals_[joint];
   if (goal.mode != mode) goal = JointGoal{};  // a new mode starts without PID history
   goal.mode = mode;
   goal.value = value;
   goal.ref_speed = std::isfinite(ref_speed) ? ref_speed : 0.0;
+}
+
+// A frozen joint holding its position is what the freeze assumes; asking it to move is a setup
+// mistake worth one warning, not a stopped run.
+void JointControllers::warn_if_moving_frozen(size_t joint, int32_t mode, double value) {
+  constexpr double kTolerance = 0.01;  // rad or m
+  const bool holds = (mode == CUBSIM_JOINT_MODE_POSITION &&
+                      std::abs(value - joints_.position(joint)) <= kTolerance) ||
+                     (mode != CUBSIM_JOINT_MODE_POSITION && value == 0);
+  if (holds || warned_frozen_[joint]) return;
+  warned_frozen_[joint] = true;
+  host_.warn("physics_ode: joint '" + joints_[joint].name +
+             "' is frozen (parameter 'freeze') and stays at its initial position; a command asked "
+             "it to move. Remove it from 'freeze' to move it");
 }
 
 double JointControllers::max_effort(size_t joint) const {

@@ -21,7 +21,7 @@ struct JointGoal {
 
 class JointControllers {
  public:
-  JointControllers(JointSet& joints, const PidGains& gains, bool hold_initial);
+  JointControllers(JointSet& joints, const PidGains& gains, bool hold_initial, Host& host);
 
   // Throws for an unknown mode or a non-finite value, naming the joint.
   void command(size_t joint, int32_t mode, double value, double ref_speed);
@@ -37,7 +37,11 @@ class JointControllers {
   double position_speed(size_t joint, double dt);
   double max_effort(size_t joint) const;
 
+  void warn_if_moving_frozen(size_t joint, int32_t mode, double value);
+
   JointSet& joints_;
+  Host& host_;
+  std::vector<bool> warned_frozen_;
   PidGains gains_;
   std::vector<JointGoal> goals_;
 };

@@ -15,7 +15,7 @@ bool is_hinge(int32_t type) {
   return type == CUBSIM_JOINT_REVOLUTE || type == CUBSIM_JOINT_CONTINUOUS;
 }
 
-void check_joint(const cubsim_joint& j, const BodySet& bodies) {
+void check_joint(const cubsim_joint& j, bool frozen, const BodySet& bodies) {
   const std::string name = text(j.name);
   if (j.type < CUBSIM_JOINT_REVOLUTE || j.type > CUBSIM_JOINT_FIXED)
     throw std::invalid_argument("physics_ode: joint '" + name + "' has unknown type " +
@@ -25,7 +25,7 @@ void check_joint(const cubsim_joint& j, const BodySet& bodies) {
     throw std::invalid_argument("physics_ode: joint '" + name + "' connects bodies " +
                                 std::to_string(j.parent) + " and " + std::to_string(j.child) +
                                 ", but the scene has " + std::to_string(count));
-  if (bodies.ode_body(j.child) == nullptr)
+  if (!frozen && bodies.ode_body(j.child) == nullptr)
     throw std::invalid_argument("physics_ode: joint '" + name + "' moves body '" +
                                 bodies[static_cast<size_t>(j.child)].name +
                                 "', which is static; a joint's child must be dynamic");
@@ -39,15 +39,16 @@ void check_joint(const cubsim_joint& j, const BodySet& bodies) {
 
 }  // namespace
 
-JointSet::JointSet(const cubsim_scene& scene, const BodySet& bodies, OdeWorld& world, Host& host)
+JointSet::JointSet(const cubsim_scene& scene, const std::vector<bool>& frozen,
+                   const BodySet& bodies, OdeWorld& world, Host& host)
     : joints_(scene.joint_count) {
   for (uint32_t i = 0; i < scene.joint_count; ++i)
-    create(scene.joints[i], bodies, world, host, joints_[i]);
+    create(scene.joints[i], frozen[i], bodies, world, host, joints_[i]);
 }
 
-void JointSet::create(const cubsim_joint& j, const BodySet& bodies, OdeWorld& world, Host& host,
-                      JointRecord& record) {
-  check_joint(j, bodies);
+void JointSet::create(const cubsim_joint& j, bool frozen, const BodySet& bodies, OdeWorld& world,
+                      Host& host, JointRecord& record) {
+  check_joint(j, frozen, bodies);
   record.name = text(j.name);
   record.urdf_name = text(j.joint);
   record.model = text(j.model);
@@ -57,6 +58,8 @@ void JointSet::create(const cubsim_joint& j, const BodySet& bodies, OdeWorld& wo
   record.speed_limit = j.velocity;
   record.damping = std::max(0.0, j.damping);
   record.friction = std::max(0.0, j.friction);
+  record.frozen = frozen;
+  if (frozen) return;
   // Child first: ODE's angle and rate are then those of the child relative to the parent.
   dBodyID child = bodies.ode_body(j.child);
   dBodyID parent = bodies.ode_body(j.parent);
@@ -110,6 +113,7 @@ void JointSet::set_limits(const cubsim_joint& j, JointRecord& record, Host& host
 
 double JointSet::position(size_t i) const {
   const JointRecord& r = joints_[i];
+  if (r.frozen) return r.type == CUBSIM_JOINT_FIXED ? 0 : r.initial;
   if (is_hinge(r.type)) return dJointGetHingeAngle(r.joint) + r.initial;
   if (r.type == CUBSIM_JOINT_PRISMATIC) return dJointGetSliderPosition(r.joint) + r.initial;
   return 0;
@@ -117,6 +121,7 @@ double JointSet::position(size_t i) const {
 
 double JointSet::velocity(size_t i) const {
   const JointRecord& r = joints_[i];
+  if (r.frozen) return 0;
   if (is_hinge(r.type)) return dJointGetHingeAngleRate(r.joint);
   if (r.type == CUBSIM_JOINT_PRISMATIC) return dJointGetSliderPositionRate(r.joint);
   return 0;
@@ -124,6 +129,7 @@ double JointSet::velocity(size_t i) const {
 
 void JointSet::set_motor(size_t i, double speed, double max_effort) {
   const JointRecord& r = joints_[i];
+  if (r.frozen) return;
   if (is_hinge(r.type)) {
     dJointSetHingeParam(r.joint, dParamVel, speed);
     dJointSetHingeParam(r.joint, dParamFMax, max_effort);
@@ -135,6 +141,7 @@ void JointSet::set_motor(size_t i, double speed, double max_effort) {
 
 void JointSet::add_effort(size_t i, double effort) {
   JointRecord& r = joints_[i];
+  if (r.frozen) return;
   if (is_hinge(r.type))
     dJointAddHingeTorque(r.joint, effort);
   else if (r.type == CUBSIM_JOINT_PRISMATIC)
@@ -147,7 +154,7 @@ void JointSet::add_effort(size_t i, double effort) {
 void JointSet::begin_step() {
   for (JointRecord& r : joints_) {
     r.added_effort = 0;
-    if (r.type == CUBSIM_JOINT_FIXED) continue;
+    if (r.type == CUBSIM_JOINT_FIXED || r.frozen) continue;
     // The solver's forces belong to the configuration before the step.
     dVector3 axis, anchor;
     if (r.type == CUBSIM_JOINT_PRISMATIC) {
@@ -164,7 +171,7 @@ void JointSet::begin_step() {
 
 void JointSet::measure_efforts() {
   for (JointRecord& r : joints_) {
-    if (r.type == CUBSIM_JOINT_FIXED) continue;
+    if (r.type == CUBSIM_JOINT_FIXED || r.frozen) continue;
     const Eigen::Vector3d force = vector_of(r.feedback.f1);
     if (r.type == CUBSIM_JOINT_PRISMATIC) {
       r.applied_effort = force.dot(r.axis) + r.added_effort;

@@ -24,17 +24,22 @@ struct JointRecord {
   Eigen::Vector3d lever = Eigen::Vector3d::Zero();  // anchor to child com, before the step
   Eigen::Vector3d axis = Eigen::Vector3d::Zero();   // world axis, before the step
   double applied_effort = 0;  // motor + stops + added, measured after the step
+  bool frozen = false;        // no ODE joint: its child is static (see freeze_plan.hpp)
 };
 
 class JointSet {
  public:
-  JointSet(const cubsim_scene& scene, const BodySet& bodies, OdeWorld& world, Host& host);
+  // frozen: per scene joint, whether its child was merged into the static world (it then
+  // stays at its initial position: velocity and effort 0, motor commands have no effect).
+  JointSet(const cubsim_scene& scene, const std::vector<bool>& frozen, const BodySet& bodies,
+           OdeWorld& world, Host& host);
   JointSet(const JointSet&) = delete;  // ODE keeps pointers to the feedback records
   JointSet& operator=(const JointSet&) = delete;
 
   size_t size() const { return joints_.size(); }
   const JointRecord& operator[](size_t i) const { return joints_[i]; }
   bool is_moving(size_t i) const { return joints_[i].type != CUBSIM_JOINT_FIXED; }
+  bool is_frozen(size_t i) const { return joints_[i].frozen; }
 
   double position(size_t i) const;  // rad or m, in the scene's convention
   double velocity(size_t i) const;
@@ -49,8 +54,8 @@ class JointSet {
   void measure_efforts();  // after the ODE step, from the joint feedback
 
  private:
-  void create(const cubsim_joint& j, const BodySet& bodies, OdeWorld& world, Host& host,
-              JointRecord& record);
+  void create(const cubsim_joint& j, bool frozen, const BodySet& bodies, OdeWorld& world,
+              Host& host, JointRecord& record);
   void set_limits(const cubsim_joint& j, JointRecord& record, Host& host);
 
   std::vector<JointRecord> joints_;  // never resized after construction

@@ -10,6 +10,7 @@
 
 #include "body_set.hpp"
 #include "contact_stage.hpp"
+#include "freeze_plan.hpp"
 #include "joint_controllers.hpp"
 #include "joint_set.hpp"
 #include "model_ports.hpp"
@@ -46,11 +47,12 @@ class PhysicsOde final : public PhysicsPlugin {
     for (double g : scene.gravity)
       if (!std::isfinite(g)) throw std::invalid_argument("physics_ode: gravity is not finite");
     world_ = std::make_unique<OdeWorld>(settings_, scene.gravity);
-    bodies_ = std::make_unique<BodySet>(scene, *world_, host());
-    joints_ = std::make_unique<JointSet>(scene, *bodies_, *world_, host());
+    const FreezePlan frozen = plan_freeze(scene, settings_.freeze);
+    bodies_ = std::make_unique<BodySet>(scene, frozen.static_body, *world_, host());
+    joints_ = std::make_unique<JointSet>(scene, frozen.frozen_joint, *bodies_, *world_, host());
     contacts_ = std::make_unique<ContactStage>(settings_, scene.gravity, bodies_->size());
     controllers_ = std::make_unique<JointControllers>(*joints_, settings_.position_gains,
-                                                      settings_.hold_initial);
+                                                      settings_.hold_initial, host());
     model_ports_ = std::make_unique<ModelPorts>(*this, scene, *joints_);
     if (scene.ground_plane) bodies_->add_ground_plane(world_->space());
     poses_message_.names.clear();

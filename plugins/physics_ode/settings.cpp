@@ -1,5 +1,6 @@
 #include "settings.hpp"
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -64,6 +65,8 @@ Settings read_settings(Plugin& plugin) {
   s.position_gains = read_gains(plugin);
   s.self_collision = plugin.param("self_collision", s.self_collision);
   s.hold_initial = read_initial_mode(plugin);
+  std::istringstream freeze(plugin.param<std::string>("freeze", ""));
+  for (std::string pattern; freeze >> pattern;) s.freeze.push_back(pattern);
   return s;
 }
 

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cubsim/plugin.hpp>
+#include <string>
+#include <vector>
 
 namespace cubsim::ode {
 
@@ -26,8 +28,9 @@ struct Settings {
   int max_contacts = 8;          // per geom pair
   double max_speed = 100.0;      // m/s; faster means the simulation blew up
   PidGains position_gains;
-  bool self_collision = false;  // links of one robot collide with each other
-  bool hold_initial = false;    // joints start in position mode at their initial position
+  bool self_collision = false;      // links of one robot collide with each other
+  bool hold_initial = false;        // joints start in position mode at their initial position
+  std::vector<std::string> freeze;  // joint name patterns whose links become static
 };
 
 // Reads and validates every parameter; throws naming the parameter and its allowed values.

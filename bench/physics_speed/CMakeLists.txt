@@ -1,0 +1,4 @@
+add_executable(bench_physics_speed physics_speed.cpp)
+target_link_libraries(bench_physics_speed PRIVATE cubsim_host_core)
+target_compile_definitions(bench_physics_speed PRIVATE CUBSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(bench_physics_speed physics_ode icub_control)
