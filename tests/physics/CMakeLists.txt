@@ -10,6 +10,7 @@ add_executable(physics_ode_tests
   robustness_test.cpp
   reproducibility_test.cpp
   ports_test.cpp
+  freeze_test.cpp
 
 
 

@@ -1,0 +1,167 @@
+// The freeze parameter: links of joints that never move become static geometry. A robot fixed
+// to the world (base, a leg hanging from it, an arm held against gravity) is simulated with
+// and without its base and leg frozen; the arm must behave the same and the leg stay put.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "scene_builder.hpp"
+
+namespace cubsim::test {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180;
+
+struct Robot {
+  SceneBuilder builder;
+  int32_t base = -1, leg = -1, arm = -1;
+};
+
+Robot fixed_base_robot() {
+  Robot r;
+  LinkSpec base;
+  base.model = "bot";
+  base.link = "base";
+  base.pose = at(0, 0, 1);
+  base.mass = 5;
+  base.shapes = {box(0.2, 0.2, 0.1)};
+  r.base = r.builder.link(base);
+  JointSpec fixed;
+  fixed.model = "bot";
+  fixed.name = "world_fixed";
+  fixed.type = CUBSIM_JOINT_FIXED;
+  fixed.parent = -1;
+  fixed.child = r.base;
+  fixed.anchor = {0, 0, 1};
+  r.builder.joint(fixed);
+
+  LinkSpec leg;
+  leg.model = "bot";
+  leg.link = "leg";
+  leg.pose = at(0, 0, 0.95);
+  leg.mass = 1.5;
+  leg.com = {0, 0, -0.2};
+  Shape shin = cylinder(0.03, 0.3);
+  shin.pose = at(0, 0, -0.2);
+  leg.shapes = {shin};
+  r.leg = r.builder.link(leg);
+  JointSpec hip;
+  hip.model = "bot";
+  hip.name = "hip";
+  hip.parent = r.base;
+  hip.child = r.leg;
+  hip.anchor = {0, 0, 0.95};
+  hip.axis = {0, 1, 0};
+  hip.effort = 50;
+  hip.initial_position = 0.3;  // the leg swung forward: gravity pulls it back
+  r.builder.joint(hip);
+
+  LinkSpec arm;
+  arm.model = "bot";
+  arm.link = "arm";
+  arm.pose = at(0, 0.1, 1.05);
+  arm.mass = 1;
+  arm.com = {0, 0.25, 0};
+  Shape hand = sphere(0.03);
+  hand.pose = at(0, 0.25, 0);
+  arm.shapes = {hand};
+  r.arm = r.builder.link(arm);
+  JointSpec shoulder;
+  shoulder.model = "bot";
+  shoulder.name = "shoulder";
+  shoulder.parent = r.base;
+  shoulder.child = r.arm;
+  shoulder.anchor = {0, 0.1, 1.05};
+  shoulder.axis = {1, 0, 0};
+  shoulder.effort = 10;
+  r.builder.joint(shoulder);
+  return r;
+}
+
+JointCommand hold(double hip, double shoulder) {
+  JointCommand c;
+  c.names = {"hip", "shoulder"};
+  c.modes = {CUBSIM_JOINT_MODE_POSITION, CUBSIM_JOINT_MODE_POSITION};
+  c.values = {hip, shoulder};
+  c.ref_speed = {0, 0};
+  return c;
+}
+
+// Shoulder angle over 2 s of a move to 0.4 rad, sampled every 10 ms.
+std::vector<double> shoulder_trajectory(PhysicsHarness& harness) {
+  harness.publish("/bot/command", hold(0.3, 0.4));
+  std::vector<double> q;
+  for (int i = 0; i < 200; ++i) {
+    harness.step(10);
+    q.push_back(harness.latest<JointState>("/bot/state")->position[1]);
+  }
+  return q;
+}
+
+}  // namespace
+
+TEST(Freeze, FrozenLinksStayPutAndTheRestMovesAsWithoutIt) {
+  Robot plain = fixed_base_robot();
+  PhysicsHarness reference({{"initial_mode", "position"}});
+  reference.build(plain.builder.scene());
+  const std::vector<double> expected = shoulder_trajectory(reference);
+
+  Robot robot = fixed_base_robot();
+  PhysicsHarness frozen({{"initial_mode", "position"}, {"freeze", "bot/world_fixed bot/hip"}});
+  frozen.build(robot.builder.scene());
+  const Pose leg_before = frozen.body_pose(robot.leg);
+  const std::vector<double> got = shoulder_trajectory(frozen);
+
+  double worst = 0;
+  for (size_t i = 0; i < got.size(); ++i) worst = std::max(worst, std::abs(got[i] - expected[i]));
+  // Measured 0.07 deg: without the freeze the base yields a little on its fixed joint.
+  EXPECT_LT(worst, 0.1 * kDegree) << "the arm moves differently with the base and leg frozen";
+  EXPECT_NEAR(got.back(), 0.4, 0.5 * kDegree);
+  const Pose leg_after = frozen.body_pose(robot.leg);
+  for (int k = 0; k < CUBSIM_POSE_SIZE; ++k) EXPECT_EQ(leg_after[k], leg_before[k]) << k;
+  const JointState s = frozen.latest<JointState>("/bot/state").value();
+  ASSERT_EQ(s.names[0], "hip");
+  EXPECT_EQ(s.position[0], 0.3);
+  EXPECT_EQ(s.velocity[0], 0);
+  EXPECT_TRUE(frozen.log().empty()) << frozen.log().front();
+}
+
+TEST(Freeze, ACommandThatWouldMoveAFrozenJointWarnsOnce) {
+  Robot robot = fixed_base_robot();
+  PhysicsHarness harness({{"freeze", "bot/*"}});
+  harness.build(robot.builder.scene());
+  for (int i = 0; i < 3; ++i) {
+    harness.publish("/bot/command", hold(0.8, 0.0));
+    harness.step(5);
+  }
+  // The hip is asked to move (0.3 -> 0.8 rad), the shoulder to stay where it is frozen.
+  ASSERT_EQ(harness.log().size(), 1u);
+  EXPECT_NE(harness.log()[0].find("'bot/hip' is frozen"), std::string::npos) << harness.log()[0];
+  EXPECT_EQ(harness.latest<JointState>("/bot/state")->position[0], 0.3);
+}
+
+TEST(Freeze, BadPatternsAreRefusedWithTheirName) {
+  {
+    Robot robot = fixed_base_robot();
+    PhysicsHarness harness({{"freeze", "bot/knee"}});
+    try {
+      harness.build(robot.builder.scene());
+      FAIL() << "a pattern matching no joint was accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("'bot/knee' matches no joint"), std::string::npos)
+          << e.what();
+    }
+  }
+  Robot robot = fixed_base_robot();
+  PhysicsHarness harness({{"freeze", "bot/hip"}});  // its parent, the base, still moves
+  try {
+    harness.build(robot.builder.scene());
+    FAIL() << "a joint under a moving link was frozen";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("'bot/hip' cannot be frozen"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace cubsim::test
