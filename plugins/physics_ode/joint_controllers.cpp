@@ -11,6 +11,15 @@ namespace {
 constexpr double kUnlimitedEffort = 1e6;
 constexpr double kIntegralZone = 0.05;  // rad or m
 constexpr double kIntegralSpeed = 0.5;  // rad/s or m/s
+// Position targets stay this far inside the joint's limits (rad or m). Held exactly at a stop,
+// the stop's row and the motor's fight in QuickStep and the joint jitters by up to a degree
+// (measured on the iCub's fingers at home, all at their lower stop); 0.2 deg off it, it is still.
+constexpr double kStopMargin = 0.0035;
+
+double inside_limits(const JointRecord& joint, double target) {
+  if (!joint.has_limits || joint.upper - joint.lower <= 2 * kStopMargin) return target;
+  return std::clamp(target, joint.lower + kStopMargin, joint.upper - kStopMargin);
+}
 
 double clamp_magnitude(double value, double limit) {
   return limit > 0 ? std::clamp(value, -limit, limit) : value;
@@ -69,7 +78,7 @@ double JointControllers::max_effort(size_t joint) const {
 
 double JointControllers::position_speed(size_t joint, double dt) {
   JointGoal& goal = goals_[joint];
-  const double error = goal.value - joints_.position(joint);
+  const double error = inside_limits(joints_[joint], goal.value) - joints_.position(joint);
   // Anti-windup: integrate only near the target, and let the integral alone ask for at most
   // kIntegralSpeed; far from it the proportional term does the work.
   if (std::abs(error) < kIntegralZone) goal.integral += error * dt;

@@ -93,6 +93,9 @@ void JointSet::set_limits(const cubsim_joint& j, JointRecord& record, Host& host
   if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper)
     throw std::invalid_argument("physics_ode: joint '" + record.name +
                                 "' has limits that are not finite or lower > upper");
+  record.has_limits = true;
+  record.lower = j.lower;
+  record.upper = j.upper;
   double lo = j.lower - record.initial, hi = j.upper - record.initial;
   if (j.type == CUBSIM_JOINT_PRISMATIC) {
     dJointSetSliderParam(record.joint, dParamLoStop, lo);

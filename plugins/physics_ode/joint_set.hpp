@@ -25,6 +25,8 @@ struct JointRecord {
   Eigen::Vector3d axis = Eigen::Vector3d::Zero();   // world axis, before the step
   double applied_effort = 0;  // motor + stops + added, measured after the step
   bool frozen = false;        // no ODE joint: its child is static (see freeze_plan.hpp)
+  bool has_limits = false;
+  double lower = 0, upper = 0;  // scene convention, when has_limits
 };
 
 class JointSet {
