@@ -6,7 +6,10 @@
      torques_trunk_arm.png (Figure 25) and torques_wrist.png (Figure 26) into the output folder.
      The grasp postures come from plugins/pick_and_place/plan_postures.py. -->
 <world name="pick_and_place" seed="1" gravity="0 0 -9.81" ground="true" duration="47.5">
-  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
+  <!-- freeze: the base and the legs never move here; as static geometry they cost the solver
+       nothing (docs/performance.md). -->
+  <physics plugin="physics_ode" step="0.001" position_gains="20 50 0"
+           freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_*" substeps="1" solver="quickstep" iterations="80"
            erp="0.2" cfm="1e-5" mu="0.9" bounce="0.0"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
   <!-- The arms start at home: from the URDF's zero posture (arms hanging) the homing move

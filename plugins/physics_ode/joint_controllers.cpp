@@ -11,6 +11,9 @@ namespace {
 constexpr double kUnlimitedEffort = 1e6;
 constexpr double kIntegralZone = 0.05;  // rad or m
 constexpr double kIntegralSpeed = 0.5;  // rad/s or m/s
+// The integral starts once the target has held still this long (s): longer than the period of
+// a controller streaming a trajectory (icub_control: 10 ms), whose lag must not wind it up.
+constexpr double kHoldBeforeIntegrating = 0.05;
 // Position targets stay this far inside the joint's limits (rad or m). Held exactly at a stop,
 // the stop's row and the motor's fight in QuickStep and the joint jitters by up to a degree
 // (measured on the iCub's fingers at home, all at their lower stop); 0.2 deg off it, it is still.
@@ -52,6 +55,7 @@ void JointControllers::command(size_t joint, int32_t mode, double value, double 
   if (joints_.is_frozen(joint)) warn_if_moving_frozen(joint, mode, value);
   JointGoal& goal = goals_[joint];
   if (goal.mode != mode) goal = JointGoal{};  // a new mode starts without PID history
+  if (goal.value != value) goal.held_time = 0;
   goal.mode = mode;
   goal.value = value;
   goal.ref_speed = std::isfinite(ref_speed) ? ref_speed : 0.0;
@@ -79,9 +83,12 @@ double JointControllers::max_effort(size_t joint) const {
 double JointControllers::position_speed(size_t joint, double dt) {
   JointGoal& goal = goals_[joint];
   const double error = inside_limits(joints_[joint], goal.value) - joints_.position(joint);
-  // Anti-windup: integrate only near the target, and let the integral alone ask for at most
+  // Anti-windup: integrate only near a target that holds still (a streamed trajectory's lag
+  // would wind it up and overshoot at the end), and let the integral alone ask for at most
   // kIntegralSpeed; far from it the proportional term does the work.
-  if (std::abs(error) < kIntegralZone) goal.integral += error * dt;
+  goal.held_time += dt;
+  if (std::abs(error) < kIntegralZone && goal.held_time >= kHoldBeforeIntegrating)
+    goal.integral += error * dt;
   if (gains_.ki > 0)
     goal.integral =
         std::clamp(goal.integral, -kIntegralSpeed / gains_.ki, kIntegralSpeed / gains_.ki);
@@ -126,10 +133,11 @@ void JointControllers::save(StateWriter& out) const {
     out.put(g.integral);
     out.put(g.previous_error);
     out.put(static_cast<uint8_t>(g.has_previous));
+    out.put(g.held_time);
   }
 }
 
-void JointControllers::load(StateReader& in) {
+void JointControllers::load(StateReader& in, uint32_t version) {
   const auto count = in.get<uint64_t>();
   if (count != goals_.size())
     throw std::runtime_error("physics_ode: the state holds " + std::to_string(count) +
@@ -142,6 +150,7 @@ void JointControllers::load(StateReader& in) {
     g.integral = in.get<double>();
     g.previous_error = in.get<double>();
     g.has_previous = in.get<uint8_t>() != 0;
+    g.held_time = version >= 2 ? in.get<double>() : kHoldBeforeIntegrating;
   }
 }
 

@@ -17,6 +17,7 @@ struct JointGoal {
   double integral = 0;   // of the position error, rad s
   double previous_error = 0;
   bool has_previous = false;
+  double held_time = 0;  // s since the target last changed
 };
 
 class JointControllers {
@@ -31,7 +32,7 @@ class JointControllers {
   const JointGoal& goal(size_t joint) const { return goals_[joint]; }
 
   void save(StateWriter& out) const;
-  void load(StateReader& in);
+  void load(StateReader& in, uint32_t version);  // version of the blob: 1 had no held_time
 
  private:
   double position_speed(size_t joint, double dt);

@@ -20,7 +20,7 @@
 namespace cubsim::ode {
 namespace {
 
-constexpr uint32_t kStateVersion = 1;
+constexpr uint32_t kStateVersion = 2;  // 2: joint goals know whether their target held
 constexpr const char* kPluginName = "physics_ode";
 
 template <typename F>
@@ -97,9 +97,9 @@ class PhysicsOde final : public PhysicsPlugin {
 
   void load_state(const std::vector<uint8_t>& state) override {
     if (!world_) throw std::logic_error("physics_ode: load_state() before build()");
-    StateReader in(state, kPluginName, kStateVersion, kStateVersion);
+    StateReader in(state, kPluginName, 1, kStateVersion);
     bodies_->load(in);
-    controllers_->load(in);
+    controllers_->load(in, in.version());
     world_->set_random_seed(static_cast<unsigned long>(in.get<uint64_t>()));
     if (!in.at_end()) throw std::runtime_error("physics_ode: the state has trailing bytes");
   }

@@ -195,6 +195,11 @@ class PickAndPlace : public cubsim::Plugin {
           if (p.names[i] == body)
             out << ",\"" << body << "\":[" << p.poses[7 * i] << "," << p.poses[7 * i + 1] << ","
                 << p.poses[7 * i + 2] << "]";
+      if (object_slot_ >= 0) {  // how far the cube's up axis leans from the vertical
+        const double* q = &p.poses[7 * static_cast<size_t>(object_slot_) + 3];
+        const double lean = 2 * std::asin(std::min(1.0, std::hypot(q[1], q[2])));
+        out << ",\"" << object_ << "_tilt_deg\":" << lean * 180 / M_PI;
+      }
       key_postures_ += out.str() + "}";
       ++next_key_;
     }

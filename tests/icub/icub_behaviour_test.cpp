@@ -48,9 +48,9 @@ TEST(IcubControl, EveryMotorReachesBothLimitsWithoutPassingThem) {
   EXPECT_LT(m["max_limit_violation_deg"].get<double>(), 0.25) << m["violating_joint"];
 }
 
-// Disabled: measured 1.71 deg of drift on r_thumb_distal over 60 s (the issue asks < 0.5 deg on
-// every joint); the light coupled finger phalanges under QuickStep are the open problem.
-TEST(IcubControl, DISABLED_HomePostureDriftsLessThanHalfADegreeIn60s) {
+// Measured 0.36 deg (torso pitch) over 60 s, with the PID integral of the iCub worlds and
+// position targets kept 0.2 deg inside the stops (the fingers sit at theirs at home).
+TEST(IcubControl, HomePostureDriftsLessThanHalfADegreeIn60s) {
   const nlohmann::json m = run_scenario("hold", 70);
   ASSERT_TRUE(m.contains("max_drift_deg")) << m.dump();
   EXPECT_LT(m["max_drift_deg"].get<double>(), 0.5) << m["worst_motor"];

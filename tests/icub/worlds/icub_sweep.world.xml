@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- Test world: icub_probe runs its "sweep" scenario on the iCub under icub_control. -->
 <world name="icub_sweep" seed="1" gravity="0 0 -9.81" ground="true">
-  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="50"
+  <physics plugin="physics_ode" step="0.001" position_gains="20 50 0" substeps="1" solver="quickstep" iterations="50"
            erp="0.2" cfm="1e-5" mu="0.8" bounce="0.0"/>
   <robot name="icub" urdf="../../../robots/icub.urdf" xyz="0 0 1.0" rpy="0 0 0" base="fixed"/>
 

@@ -5,7 +5,7 @@
      of robots/icub.urdf, plugins/pick_and_place/plan_postures.py). The arms start at home, so
      that the hands do not sweep through the box while icub_control homes them. -->
 <world name="icub_touch" seed="1" gravity="0 0 -9.81" ground="true">
-  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="50"
+  <physics plugin="physics_ode" step="0.001" position_gains="20 50 0" substeps="1" solver="quickstep" iterations="50"
            erp="0.2" cfm="1e-5" mu="0.8" bounce="0.0"/>
   <robot name="icub" urdf="../../../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"
          joints="l_shoulder_pitch=-0.5236 l_shoulder_roll=0.5236 l_elbow=0.7854 l_thumb_oppose=0.1746 r_shoulder_pitch=-0.5236 r_shoulder_roll=0.5236 r_elbow=0.7854 r_thumb_oppose=0.1746"/>
