@@ -87,7 +87,9 @@ double JointControllers::position_speed(size_t joint, double dt) {
   // would wind it up and overshoot at the end), and let the integral alone ask for at most
   // kIntegralSpeed; far from it the proportional term does the work.
   goal.held_time += dt;
-  if (std::abs(error) < kIntegralZone && goal.held_time >= kHoldBeforeIntegrating)
+  if (std::abs(error) >= kIntegralZone)
+    goal.integral = 0;  // what it learnt about the load there does not hold at the next target
+  else if (goal.held_time >= kHoldBeforeIntegrating)
     goal.integral += error * dt;
   if (gains_.ki > 0)
     goal.integral =
