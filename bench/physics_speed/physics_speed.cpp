@@ -4,16 +4,17 @@
 //   bench_physics_speed WORLD [--duration S] [--repeats R] [--set INSTANCE.PARAM=VALUE]...
 //                       [--with INSTANCE.PARAM=VALUE]... [--report FILE]
 //
-// --set applies to both runs, --with to the candidate only. Prints the median wall time of each,
+// --set applies to both runs, --with to the candidate only. Prints the median CPU time of each
+// (the process's CPU clock: on a shared, loaded machine wall time mostly measures the wait),
 // their ratio (baseline / candidate: the speed-up), and how far the candidate's result is from
 // the baseline's: the largest difference of any body's position (m) and of any joint of
 // /<robot>/state (degrees) at the end of the run.
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <map>
 #include <string>
@@ -28,10 +29,16 @@ using namespace cubsim;
 namespace {
 
 struct Outcome {
-  double wall_s = 0;
+  double cpu_s = 0;
   std::map<std::string, std::array<double, 3>> body_positions;
   std::map<std::string, double> joint_positions;  // rad, every /<robot>/state of the run
 };
+
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -64,11 +71,11 @@ Outcome run_once(const std::string& world_file, double duration,
   options.output_dir = std::filesystem::temp_directory_path() / "bench_physics_speed";
   host::apply_run_options(world, options);
   host::Simulation sim(world, options);
-  const auto begin = std::chrono::steady_clock::now();
+  const double begin = cpu_seconds();
   while (sim.tick()) {
   }
   Outcome out;
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  out.cpu_s = cpu_seconds() - begin;
   if (!sim.error().empty()) throw std::runtime_error("the run failed: " + sim.error());
   read_final_state(sim, out);
   return out;
@@ -80,8 +87,8 @@ std::pair<double, std::string> largest_body_difference(const Outcome& a, const O
   for (const auto& [name, p] : a.body_positions) {
     const auto other = b.body_positions.find(name);
     if (other == b.body_positions.end()) continue;
-    const double d = std::hypot(p[0] - other->second[0], p[1] - other->second[1],
-                                p[2] - other->second[2]);
+    const double d =
+        std::hypot(p[0] - other->second[0], p[1] - other->second[1], p[2] - other->second[2]);
     if (d > worst.first) worst = {d, name};
   }
   return worst;
@@ -108,12 +115,18 @@ int main(int argc, char** argv) {
   std::string report;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--duration" && i + 1 < argc) duration = std::atof(argv[++i]);
-    else if (arg == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
-    else if (arg == "--set" && i + 1 < argc) common.push_back(argv[++i]);
-    else if (arg == "--with" && i + 1 < argc) candidate.push_back(argv[++i]);
-    else if (arg == "--report" && i + 1 < argc) report = argv[++i];
-    else world_file = arg;
+    if (arg == "--duration" && i + 1 < argc)
+      duration = std::atof(argv[++i]);
+    else if (arg == "--repeats" && i + 1 < argc)
+      repeats = std::max(1, std::atoi(argv[++i]));
+    else if (arg == "--set" && i + 1 < argc)
+      common.push_back(argv[++i]);
+    else if (arg == "--with" && i + 1 < argc)
+      candidate.push_back(argv[++i]);
+    else if (arg == "--report" && i + 1 < argc)
+      report = argv[++i];
+    else
+      world_file = arg;
   }
   if (candidate.empty()) {
     std::cerr << "bench_physics_speed: give the candidate's overrides with --with "
@@ -129,27 +142,31 @@ int main(int argc, char** argv) {
     for (int r = 0; r < repeats; ++r) {
       base = run_once(world_file, duration, common);
       cand = run_once(world_file, duration, with);
-      base_s.push_back(base.wall_s);
-      with_s.push_back(cand.wall_s);
+      base_s.push_back(base.cpu_s);
+      with_s.push_back(cand.cpu_s);
     }
     const double speedup = median(base_s) / median(with_s);
     const auto [body_m, body] = largest_body_difference(base, cand);
     const auto [joint_deg, joint] = largest_joint_difference(base, cand);
     std::cout << world_file << ", " << duration << " s simulated, " << repeats << " repeats\n"
-              << "baseline:  " << median(base_s) << " s (real-time factor "
+              << "baseline:  " << median(base_s) << " s of CPU (real-time factor "
               << duration / median(base_s) << ")\n"
-              << "candidate: " << median(with_s) << " s (real-time factor "
+              << "candidate: " << median(with_s) << " s of CPU (real-time factor "
               << duration / median(with_s) << ")\n"
               << "speed-up baseline / candidate: " << speedup << '\n'
               << "largest body position difference: " << body_m * 1000 << " mm (" << body << ")\n"
               << "largest joint difference: " << joint_deg << " deg (" << joint << ")\n";
     if (!report.empty())
-      host::write_json_atomically(
-          report, {{"world", world_file},           {"duration_s", duration},
-                   {"repeats", repeats},            {"baseline_s", median(base_s)},
-                   {"candidate_s", median(with_s)}, {"speedup", speedup},
-                   {"body_difference_m", body_m},   {"body", body},
-                   {"joint_difference_deg", joint_deg}, {"joint", joint}});
+      host::write_json_atomically(report, {{"world", world_file},
+                                           {"duration_s", duration},
+                                           {"repeats", repeats},
+                                           {"baseline_s", median(base_s)},
+                                           {"candidate_s", median(with_s)},
+                                           {"speedup", speedup},
+                                           {"body_difference_m", body_m},
+                                           {"body", body},
+                                           {"joint_difference_deg", joint_deg},
+                                           {"joint", joint}});
   } catch (const std::exception& e) {
     std::cerr << "bench_physics_speed: " << e.what() << '\n';
     return 1;

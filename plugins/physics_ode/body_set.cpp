@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "freeze_plan.hpp"
+
 namespace cubsim::ode {
 namespace {
 
@@ -110,11 +112,20 @@ void place_static_geom(dGeomID geom, const Frame& world) {
 
 }  // namespace
 
-BodySet::BodySet(const cubsim_scene& scene, const std::vector<bool>& static_body, OdeWorld& world,
-                 Host& host) {
+BodySet::BodySet(const cubsim_scene& scene, const std::vector<bool>& static_body,
+                 const Settings& settings, OdeWorld& world, Host& host) {
   bodies_.reserve(scene.body_count);
-  for (uint32_t i = 0; i < scene.body_count; ++i)
+  const auto matches = [](const std::vector<std::string>& patterns, const char* name) {
+    for (const std::string& p : patterns)
+      if (matches_glob(p, text(name))) return true;
+    return false;
+  };
+  for (uint32_t i = 0; i < scene.body_count; ++i) {
+    const char* name = scene.bodies[i].name;
+    self_side_ = static_cast<uint8_t>((matches(settings.self_collide_a, name) ? 1 : 0) |
+                                      (matches(settings.self_collide_b, name) ? 2 : 0));
     add_body(scene.bodies[i], static_cast<int32_t>(i), static_body[i], world, host);
+  }
 }
 
 void BodySet::add_body(const cubsim_body& b, int32_t index, bool is_static, OdeWorld& world,
@@ -167,7 +178,8 @@ void BodySet::add_geoms(const cubsim_body& b, int32_t index, BodyRecord& record,
     if (geom == nullptr)
       throw std::invalid_argument("physics_ode: body '" + record.name +
                                   "' has a geom of unknown shape " + std::to_string(g.shape));
-    tags_.push_back({index, record.model, g.mu, g.bounce, static_cast<uint32_t>(tags_.size())});
+    tags_.push_back(
+        {index, record.model, g.mu, g.bounce, static_cast<uint32_t>(tags_.size()), self_side_});
     dGeomSetData(geom, &tags_.back());
     const Frame local = frame_of(g.pose);
     if (record.body == nullptr) {

@@ -14,11 +14,12 @@ namespace cubsim::ode {
 
 // Attached to every ODE geom (dGeomGetData): whose it is and its surface.
 struct GeomTag {
-  int32_t body = -1;   // scene body index; -1 for the ground plane
-  int32_t model = -1;  // index of the body's robot or object; -1 for the ground
-  double mu = -1;      // < 0: the world's default
-  double bounce = -1;  // < 0: the world's default
-  uint32_t order = 0;  // creation order: contacts are sorted by it, for reproducibility
+  int32_t body = -1;      // scene body index; -1 for the ground plane
+  int32_t model = -1;     // index of the body's robot or object; -1 for the ground
+  double mu = -1;         // < 0: the world's default
+  double bounce = -1;     // < 0: the world's default
+  uint32_t order = 0;     // creation order: contacts are sorted by it, for reproducibility
+  uint8_t self_side = 0;  // bit 1: matches self_collide's first list, bit 2: its second
 };
 
 struct BodyRecord {
@@ -40,8 +41,8 @@ class BodySet {
  public:
   // static_body: per scene body, whether it is static geometry (the scene's own static bodies
   // and the frozen links).
-  BodySet(const cubsim_scene& scene, const std::vector<bool>& static_body, OdeWorld& world,
-          Host& host);
+  BodySet(const cubsim_scene& scene, const std::vector<bool>& static_body, const Settings& settings,
+          OdeWorld& world, Host& host);
 
   // The static plane z = 0, with the world's default surface.
   void add_ground_plane(dSpaceID space);
@@ -70,6 +71,7 @@ class BodySet {
                  Host& host);
   const BodyRecord& checked(int32_t index) const;
 
+  uint8_t self_side_ = 0;  // of the body being added
   std::vector<BodyRecord> bodies_;
   std::deque<GeomTag> tags_;  // deque: geoms keep pointers to their tags
   std::vector<std::string> models_;

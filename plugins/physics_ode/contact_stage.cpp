@@ -23,11 +23,16 @@ Eigen::Vector3d point_velocity(dBodyID body, const dReal* point) {
 
 }  // namespace
 
-ContactStage::ContactStage(const Settings& settings, const double gravity[3], size_t body_count)
+ContactStage::ContactStage(const Settings& settings, const double gravity[3],
+                           const cubsim_scene& scene)
     : settings_(settings),
       gravity_(gravity[0], gravity[1], gravity[2]),
       scratch_(static_cast<size_t>(settings.max_contacts)),
-      body_force_(body_count, 0.0) {}
+      body_force_(scene.body_count, 0.0) {
+  // ODE knows joined bodies only while both move; a frozen (static) parent needs this list.
+  for (uint32_t j = 0; j < scene.joint_count; ++j)
+    joined_.emplace(std::minmax(scene.joints[j].parent, scene.joints[j].child));
+}
 
 void ContactStage::collide(dSpaceID space) {
   contacts_.clear();
@@ -37,11 +42,19 @@ void ContactStage::collide(dSpaceID space) {
   // Each pair collides once per step, so (pair, point) is a total order: std::sort needs no
   // temporary buffer, unlike stable_sort, and this runs every step.
   const auto before = [](const ContactRecord& x, const ContactRecord& y) {
-    return std::tuple(x.a->order, x.b->order, x.point) < std::tuple(y.a->order, y.b->order, y.point);
+    return std::tuple(x.a->order, x.b->order, x.point) <
+           std::tuple(y.a->order, y.b->order, y.point);
   };
   // Between steps the order mostly holds: checking is cheaper than moving the records.
   if (!std::is_sorted(contacts_.begin(), contacts_.end(), before))
     std::sort(contacts_.begin(), contacts_.end(), before);
+}
+
+// A pair the self_collide parameter names: one link from each of its two lists, not joined.
+bool ContactStage::self_pair(const GeomTag& a, const GeomTag& b) const {
+  const bool named =
+      ((a.self_side & 1) && (b.self_side & 2)) || ((a.self_side & 2) && (b.self_side & 1));
+  return named && joined_.count(std::minmax(a.body, b.body)) == 0;
 }
 
 void ContactStage::near_callback(void* self, dGeomID g1, dGeomID g2) {
@@ -57,7 +70,7 @@ void ContactStage::collide_pair(dGeomID g1, dGeomID g2) {
   if (b1 == nullptr && b2 == nullptr) return;  // static against static or the ground
   if (b1 == b2) return;
   if (b1 && b2 && dAreConnectedExcluding(b1, b2, dJointTypeContact)) return;
-  if (!settings_.self_collision && a.model >= 0 && a.model == b.model) return;
+  if (!settings_.self_collision && a.model >= 0 && a.model == b.model && !self_pair(a, b)) return;
   const int n = dCollide(g1, g2, settings_.max_contacts, scratch_.data(), sizeof(dContactGeom));
   const dSurfaceParameters surface_parameters = surface(a, b);
   for (int i = 0; i < n; ++i) {

@@ -6,6 +6,8 @@
 // bounce the larger of the two; a geom's value < 0 means the world's default.
 #pragma once
 
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "body_set.hpp"
@@ -22,7 +24,7 @@ struct ContactRecord {
 
 class ContactStage {
  public:
-  ContactStage(const Settings& settings, const double gravity[3], size_t body_count);
+  ContactStage(const Settings& settings, const double gravity[3], const cubsim_scene& scene);
 
   // Finds the contacts of this configuration (dSpaceCollide) without creating joints.
   void collide(dSpaceID space);
@@ -36,6 +38,7 @@ class ContactStage {
 
  private:
   static void near_callback(void* self, dGeomID g1, dGeomID g2);
+  bool self_pair(const GeomTag& a, const GeomTag& b) const;
   void collide_pair(dGeomID g1, dGeomID g2);
   dSurfaceParameters surface(const GeomTag& a, const GeomTag& b) const;
   void set_friction_direction(dContact& contact) const;
@@ -46,6 +49,7 @@ class ContactStage {
   std::vector<dJointFeedback> feedback_;
   std::vector<dContactGeom> scratch_;
   std::vector<double> body_force_;
+  std::set<std::pair<int32_t, int32_t>> joined_;  // (smaller, larger) scene body indices
 };
 
 }  // namespace cubsim::ode

@@ -48,9 +48,9 @@ class PhysicsOde final : public PhysicsPlugin {
       if (!std::isfinite(g)) throw std::invalid_argument("physics_ode: gravity is not finite");
     world_ = std::make_unique<OdeWorld>(settings_, scene.gravity);
     const FreezePlan frozen = plan_freeze(scene, settings_.freeze);
-    bodies_ = std::make_unique<BodySet>(scene, frozen.static_body, *world_, host());
+    bodies_ = std::make_unique<BodySet>(scene, frozen.static_body, settings_, *world_, host());
     joints_ = std::make_unique<JointSet>(scene, frozen.frozen_joint, *bodies_, *world_, host());
-    contacts_ = std::make_unique<ContactStage>(settings_, scene.gravity, bodies_->size());
+    contacts_ = std::make_unique<ContactStage>(settings_, scene.gravity, scene);
     controllers_ = std::make_unique<JointControllers>(*joints_, settings_.position_gains,
                                                       settings_.hold_initial, host());
     model_ports_ = std::make_unique<ModelPorts>(*this, scene, *joints_);

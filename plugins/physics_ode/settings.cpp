@@ -67,6 +67,20 @@ Settings read_settings(Plugin& plugin) {
   s.hold_initial = read_initial_mode(plugin);
   std::istringstream freeze(plugin.param<std::string>("freeze", ""));
   for (std::string pattern; freeze >> pattern;) s.freeze.push_back(pattern);
+  std::istringstream pairs(plugin.param<std::string>("self_collide", ""));
+  bool second = false;
+  for (std::string word; pairs >> word;) {
+    if (word == "|") {
+      require(!second, "parameter 'self_collide' has more than one '|'; give \"A... | B...\"");
+      second = true;
+      continue;
+    }
+    (second ? s.self_collide_b : s.self_collide_a).push_back(word);
+  }
+  require(
+      s.self_collide_a.empty() == s.self_collide_b.empty() && (s.self_collide_a.empty() || second),
+      "parameter 'self_collide' must be two lists of body name patterns separated by ' | ', "
+      "e.g. \"icub/l_hand icub/r_hand | icub/chest icub/root_link\"");
   return s;
 }
 

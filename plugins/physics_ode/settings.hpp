@@ -31,6 +31,9 @@ struct Settings {
   bool self_collision = false;      // links of one robot collide with each other
   bool hold_initial = false;        // joints start in position mode at their initial position
   std::vector<std::string> freeze;  // joint name patterns whose links become static
+  // self_collide "A | B": links of one robot matching A collide with those matching B (body
+  // name patterns, e.g. the hands against the torso), even with self_collision off.
+  std::vector<std::string> self_collide_a, self_collide_b;
 };
 
 // Reads and validates every parameter; throws naming the parameter and its allowed values.

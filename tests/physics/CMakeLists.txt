@@ -11,6 +11,7 @@ add_executable(physics_ode_tests
   reproducibility_test.cpp
   ports_test.cpp
   freeze_test.cpp
+  self_collide_test.cpp
 
 
 
