@@ -7,9 +7,12 @@
        slow sag of the torso under the upper body's weight that QuickStep leaves (0.63 deg in 15 s
        with ki 1; docs/icub.md). -->
   <!-- freeze: the base and the legs never move here; as static geometry they cost the solver
-       nothing (docs/performance.md). -->
+       nothing (docs/performance.md). self_collide: the hands and forearms touch the torso and legs
+       (cylinder pairs never collide in this ODE build: fingers against legs do not). -->
   <physics plugin="physics_ode" step="0.001" position_gains="20 50 0"
-           freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_*" substeps="1" solver="quickstep" iterations="50"
+           freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_*"
+           self_collide="icub/l_hand icub/r_hand icub/l_forearm icub/r_forearm icub/l_thumb_* icub/r_thumb_* icub/l_index_* icub/r_index_* icub/l_middle_* icub/r_middle_* icub/l_ring_* icub/r_ring_* icub/l_little_* icub/r_little_*
+                         | icub/root_link icub/torso_* icub/chest icub/*_hip_* icub/*_upper_leg icub/*_lower_leg icub/*_ankle_1 icub/*_foot" substeps="1" solver="quickstep" iterations="50"
            erp="0.2" cfm="1e-5" mu="0.8" bounce="0.0"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
   <!-- The head starts, and stays, pitched down at the table: neck pitch -34.4 deg, eye tilt -17.2 deg. -->

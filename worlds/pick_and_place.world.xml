@@ -7,9 +7,12 @@
      The grasp postures come from plugins/pick_and_place/plan_postures.py. -->
 <world name="pick_and_place" seed="1" gravity="0 0 -9.81" ground="true" duration="47.5">
   <!-- freeze: the base and the legs never move here; as static geometry they cost the solver
-       nothing (docs/performance.md). -->
+       nothing (docs/performance.md). self_collide: the hands and forearms touch the torso and legs
+       (cylinder pairs never collide in this ODE build: fingers against legs do not). -->
   <physics plugin="physics_ode" step="0.001" position_gains="20 50 0"
-           freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_*" substeps="1" solver="quickstep" iterations="80"
+           freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_*"
+           self_collide="icub/l_hand icub/r_hand icub/l_forearm icub/r_forearm icub/l_thumb_* icub/r_thumb_* icub/l_index_* icub/r_index_* icub/l_middle_* icub/r_middle_* icub/l_ring_* icub/r_ring_* icub/l_little_* icub/r_little_*
+                         | icub/root_link icub/torso_* icub/chest icub/*_hip_* icub/*_upper_leg icub/*_lower_leg icub/*_ankle_1 icub/*_foot" substeps="1" solver="quickstep" iterations="80"
            erp="0.2" cfm="1e-5" mu="0.9" bounce="0.0"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
   <!-- The arms start at home: from the URDF's zero posture (arms hanging) the homing move
