@@ -14,3 +14,12 @@ target_compile_definitions(icub_tests PRIVATE
   SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 add_dependencies(icub_tests cubsim icub_probe icub_control physics_ode)
 gtest_discover_tests(icub_tests TEST_PREFIX "icub." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 400 LABELS icub)
+
+add_executable(pick_and_place_tests pick_and_place_test.cpp)
+target_link_libraries(pick_and_place_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(pick_and_place_tests PRIVATE
+  WORLDS_DIR="${CMAKE_SOURCE_DIR}/worlds"
+  CUBSIM_EXE="cd ${CMAKE_SOURCE_DIR} && $<TARGET_FILE:cubsim>"
+  SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+add_dependencies(pick_and_place_tests cubsim pick_and_place icub_control physics_ode)
+gtest_discover_tests(pick_and_place_tests TEST_PREFIX "icub." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 200 LABELS icub)
