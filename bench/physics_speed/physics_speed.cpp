@@ -2,13 +2,14 @@
 // physics.freeze=...), interleaved in one process so that both see the same machine load.
 //
 //   bench_physics_speed WORLD [--duration S] [--repeats R] [--set INSTANCE.PARAM=VALUE]...
-//                       [--with INSTANCE.PARAM=VALUE]... [--report FILE]
+//                       [--with INSTANCE.PARAM=VALUE]... [--exclude TEXT]... [--report FILE]
 //
 // --set applies to both runs, --with to the candidate only. Prints the median CPU time of each
 // (the process's CPU clock: on a shared, loaded machine wall time mostly measures the wait),
 // their ratio (baseline / candidate: the speed-up), and how far the candidate's result is from
 // the baseline's: the largest difference of any body's position (m) and of any joint of
-// /<robot>/state (degrees) at the end of the run.
+// /<robot>/state (degrees) at the end of the run, leaving out names containing an --exclude text
+// (e.g. the frozen links, to see what freezing them does to the rest).
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -82,9 +83,17 @@ Outcome run_once(const std::string& world_file, double duration,
 }
 
 // Largest difference over the entries both outcomes have.
-std::pair<double, std::string> largest_body_difference(const Outcome& a, const Outcome& b) {
+bool excluded(const std::string& name, const std::vector<std::string>& texts) {
+  for (const std::string& t : texts)
+    if (name.find(t) != std::string::npos) return true;
+  return false;
+}
+
+std::pair<double, std::string> largest_body_difference(const Outcome& a, const Outcome& b,
+                                                       const std::vector<std::string>& exclude) {
   std::pair<double, std::string> worst{0.0, ""};
   for (const auto& [name, p] : a.body_positions) {
+    if (excluded(name, exclude)) continue;
     const auto other = b.body_positions.find(name);
     if (other == b.body_positions.end()) continue;
     const double d =
@@ -94,9 +103,11 @@ std::pair<double, std::string> largest_body_difference(const Outcome& a, const O
   return worst;
 }
 
-std::pair<double, std::string> largest_joint_difference(const Outcome& a, const Outcome& b) {
+std::pair<double, std::string> largest_joint_difference(const Outcome& a, const Outcome& b,
+                                                        const std::vector<std::string>& exclude) {
   std::pair<double, std::string> worst{0.0, ""};
   for (const auto& [name, q] : a.joint_positions) {
+    if (excluded(name, exclude)) continue;
     const auto other = b.joint_positions.find(name);
     if (other == b.joint_positions.end()) continue;
     const double d = std::abs(q - other->second) * 180 / M_PI;
@@ -111,7 +122,7 @@ int main(int argc, char** argv) {
   std::string world_file = std::string(CUBSIM_SOURCE_DIR) + "/worlds/icub_home.world.xml";
   double duration = 5;
   int repeats = 3;
-  std::vector<std::string> common, candidate;
+  std::vector<std::string> common, candidate, exclude;
   std::string report;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -125,6 +136,8 @@ int main(int argc, char** argv) {
       candidate.push_back(argv[++i]);
     else if (arg == "--report" && i + 1 < argc)
       report = argv[++i];
+    else if (arg == "--exclude" && i + 1 < argc)
+      exclude.push_back(argv[++i]);
     else
       world_file = arg;
   }
@@ -146,8 +159,8 @@ int main(int argc, char** argv) {
       with_s.push_back(cand.cpu_s);
     }
     const double speedup = median(base_s) / median(with_s);
-    const auto [body_m, body] = largest_body_difference(base, cand);
-    const auto [joint_deg, joint] = largest_joint_difference(base, cand);
+    const auto [body_m, body] = largest_body_difference(base, cand, exclude);
+    const auto [joint_deg, joint] = largest_joint_difference(base, cand, exclude);
     std::cout << world_file << ", " << duration << " s simulated, " << repeats << " repeats\n"
               << "baseline:  " << median(base_s) << " s of CPU (real-time factor "
               << duration / median(base_s) << ")\n"
