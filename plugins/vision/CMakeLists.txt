@@ -23,5 +23,5 @@ cubsim_add_plugin(vision vision_plugin.cpp vision_settings.cpp)
 target_link_libraries(vision PRIVATE vision_core cubsim_sdk)
 
 # Compares the vision plugin's output with the simulator's truth (worlds/vision_eval.world.xml).
-cubsim_add_plugin(vision_eval vision_eval_plugin.cpp)
+cubsim_add_plugin(vision_eval vision_eval_plugin.cpp scene_layout.cpp eval_scoring.cpp)
 target_link_libraries(vision_eval PRIVATE vision_core cubsim_sdk)

@@ -1,66 +1,86 @@
-// vision_eval: measures the vision plugin against the simulator's truth. From sim time `settle`
-// it compares every /vision/objects message with the true objects in view of both eyes (count,
-// 3-D centre in the robot's root frame, colour class, sphere-or-cube from roundness); at
-// `gaze_start` it asks vision to attend the colour of `gaze_target` and measures how long the
-// gaze takes to bring that object's true centre within `centred_px` of both image centres for
-// good. It reports under metrics.<instance> and draws vision_eval.png in the output folder.
+// vision_eval: measures the vision plugin against the simulator's truth over many random scenes.
+// Scene after scene it lays 1..max_objects objects of its pool on the table (place_body; the
+// others stay parked out of view), waits for fresh images, and scores the first /vision/objects
+// message against the truth (count, 3-D centre in the robot's root frame, colour class, sphere or
+// cube from roundness). Every `gaze_every`-th scene it then asks vision to attend one named object
+// of the scene and times how long the gaze takes to bring its true centre within `centred_px` of
+// both image centres for good, then sends the gaze home. Reports under metrics.<instance>; writes
+// vision_eval.png (the last scene) and vision_eval_scenes.csv into the output folder.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cubsim/plugin.hpp>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "colour_classes.hpp"
+#include "eval_scoring.hpp"
 #include "pose_math.hpp"
+#include "scene_layout.hpp"
 
 namespace {
 
 using cubsim::Image;
 using cubsim::Vector;
 
-struct TrueObject {
+struct PoolEntry {
   std::string name;
   int32_t body = -1;
-  int shape = 0;
   std::string colour;
-  cv::Vec3d root;  // centre in the robot's root frame
-  cv::Vec3d world;
+  vision::PoolObject geometry;
+  std::array<double, 7> parking{};
 };
-
-struct Projection {
-  bool inside = false;
-  cv::Point2d pixel;
-};
-
-Projection project(const Image& image, const cv::Vec3d& world, double margin) {
-  const cv::Vec3d c = vision::from_pose(image.pose).inverse().apply(world);
-  Projection p;
-  if (c[2] <= 0) return p;
-  p.pixel = {image.fx * c[0] / c[2] + image.cx, image.fy * c[1] / c[2] + image.cy};
-  p.inside = p.pixel.x >= margin && p.pixel.y >= margin && p.pixel.x < image.width - margin &&
-             p.pixel.y < image.height - margin;
-  return p;
-}
 
 std::string json_list(const std::vector<double>& values) {
   std::ostringstream out;
-  out.precision(9);
+  out.precision(6);
   out << "[";
-  for (size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
+  for (size_t i = 0; i < values.size(); ++i) {
+    out << (i ? "," : "");
+    if (std::isfinite(values[i]))
+      out << values[i];
+    else
+      out << "null";  // a gaze that never settled
+  }
   out << "]";
   return out.str();
 }
 
-double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(values.begin(), values.end());
-  const double at = q * static_cast<double>(values.size() - 1);
-  const size_t i = static_cast<size_t>(at);
-  const double f = at - static_cast<double>(i);
-  return i + 1 < values.size() ? values[i] * (1 - f) + values[i + 1] * f : values[i];
+vision::EyeView eye_of(const Image& image) {
+  vision::EyeView eye;
+  eye.fx = image.fx, eye.fy = image.fy, eye.cx = image.cx, eye.cy = image.cy;
+  eye.width = static_cast<int>(image.width), eye.height = static_cast<int>(image.height);
+  eye.camera_to_world = vision::from_pose(image.pose);
+  return eye;
+}
+
+vision::PoolObject geometry_of(const cubsim_body& body, const std::string& name) {
+  if (body.geom_count != 1)
+    throw std::runtime_error("vision_eval: object '" + name + "' must have exactly one shape");
+  const cubsim_geom& g = body.geoms[0];
+  vision::PoolObject p;
+  p.shape = g.shape;
+  if (g.shape == CUBSIM_SHAPE_BOX) {
+    p.half_height = g.dims[2] / 2;
+    p.footprint_radius = std::hypot(g.dims[0], g.dims[1]) / 2;
+    p.bounding_radius = std::sqrt(g.dims[0] * g.dims[0] + g.dims[1] * g.dims[1] + g.dims[2] * g.dims[2]) / 2;
+  } else if (g.shape == CUBSIM_SHAPE_SPHERE) {
+    p.half_height = p.footprint_radius = p.bounding_radius = g.dims[0];
+  } else if (g.shape == CUBSIM_SHAPE_CYLINDER) {
+    p.half_height = g.dims[1] / 2;
+    p.footprint_radius = g.dims[0];
+    p.bounding_radius = std::hypot(g.dims[0], g.dims[1] / 2);
+  } else {
+    throw std::runtime_error("vision_eval: object '" + name +
+                             "' must be a box, a sphere or a cylinder");
+  }
+  return p;
 }
 
 class VisionEval : public cubsim::Plugin {
@@ -69,193 +89,300 @@ class VisionEval : public cubsim::Plugin {
 
   void configure() override {
     robot_ = param<std::string>("robot", "icub");
-    settle_ = param<double>("settle", 1.0);
-    gaze_start_ = param<double>("gaze_start", 2.0);
+    scenes_ = param<int>("scenes", 300);
+    max_objects_ = param<int>("max_objects", 5);
+    start_ = param<double>("start", 1.5);
+    settle_ = param<double>("settle", 0.12);
+    gaze_every_ = param<int>("gaze_every", 10);
+    gaze_time_ = param<double>("gaze_time", 2.0);
+    home_time_ = param<double>("home_time", 1.5);
     centred_px_ = param<double>("centred_px", 4.0);
-    margin_px_ = param<double>("margin_px", 10.0);
-    round_threshold_ = param<double>("round_threshold", 0.88);
+    score_.gate_px = param<double>("gate_px", score_.gate_px);
+    score_.round_threshold = param<double>("round_threshold", score_.round_threshold);
     colour_names_ = param<std::vector<std::string>>("colours", {"red", "yellow", "green", "blue"});
-    const auto truth_classes = vision::default_colour_classes();
-    const int32_t root = host().find_body(robot_ + "/root_link");
-    if (root < 0) throw std::runtime_error("vision_eval: robot '" + robot_ + "' has no root_link");
-    std::array<double, 7> root_pose{};
-    std::copy_n(host().scene().bodies[root].pose, 7, root_pose.begin());
-    world_to_root_ = vision::from_pose(root_pose).inverse();
-    for (const std::string& name : required_param<std::vector<std::string>>("objects")) {
-      TrueObject t;
-      t.name = name;
-      t.body = host().find_body(name);
-      if (t.body < 0)
-        throw std::runtime_error("vision_eval: no object '" + name + "' in the world");
-      const cubsim_body& b = host().scene().bodies[t.body];
-      if (b.geom_count == 0)
-        throw std::runtime_error("vision_eval: object '" + name + "' has no shape");
-      t.shape = b.geoms[0].shape;
-      // The true colour class: the object's own RGB through the built-in HSV classes.
-      cv::Mat3b swatch(1, 1,
-                       cv::Vec3b(cv::saturate_cast<uint8_t>(255 * b.geoms[0].rgba[0]),
-                                 cv::saturate_cast<uint8_t>(255 * b.geoms[0].rgba[1]),
-                                 cv::saturate_cast<uint8_t>(255 * b.geoms[0].rgba[2])));
-      const int k = vision::classify_pixels(swatch, truth_classes)(0, 0);
-      t.colour = k >= 0 ? truth_classes[static_cast<size_t>(k)].name : "none";
-      truth_.push_back(t);
-    }
-    gaze_target_ = param<std::string>("gaze_target", truth_.empty() ? "" : truth_.front().name);
+    const auto area = param<std::vector<double>>("area", {0.2, 0.45, -0.25, 0.25});
+    if (scenes_ < 1 || max_objects_ < 1 || settle_ <= 0 || gaze_every_ < 0 || area.size() != 4 ||
+        area[0] >= area[1] || area[2] >= area[3])
+      throw std::runtime_error(
+          "vision_eval: needs scenes >= 1, max_objects >= 1, settle > 0, gaze_every >= 0 and "
+          "area = x_low x_high y_low y_high (m) with low < high");
+    area_.x_low = area[0], area_.x_high = area[1], area_.y_low = area[2], area_.y_high = area[3];
+    read_table(param<std::string>("table", "table"));
+    read_root();
+    read_pool(required_param<std::vector<std::string>>("objects"));
     left_ = input<Image>("/" + robot_ + "/cam/left");
     right_ = input<Image>("/" + robot_ + "/cam/right");
     objects_ = input<Vector>("/vision/objects");
     masks_ = input<Image>("/vision/debug/masks");
     attend_ = output<cubsim::Text>("/vision/attend");
+    progress_ = isatty(STDERR_FILENO) != 0;
   }
 
   void step(double t, double) override {
-    for (TrueObject& o : truth_) {
-      const cubsim::Pose p = host().body_pose(o.body);
-      o.world = cv::Vec3d(p[0], p[1], p[2]);
-      o.root = world_to_root_.apply(o.world);
-    }
     const auto left = left_.latest();
     const auto right = right_.latest();
-    if (!left || !right) return;
-    if (auto seen = objects_.take_new(); seen && t >= settle_ && t < gaze_start_)
-      score_objects(seen->payload, left->payload, right->payload);
-    if (t >= gaze_start_) follow_gaze(t, left->payload, right->payload);
-    if (t >= settle_ && t < gaze_start_) last_left_ = left->payload;
+    auto seen = objects_.take_new();
+    if (!left || !right || t < start_) return;
+    switch (phase_) {
+      case Phase::Place:
+        place_scene(left->payload, right->payload, t);
+        break;
+      case Phase::Settle:
+        if (seen && t >= phase_start_ + settle_) score_scene(seen->payload, left->payload, t);
+        break;
+      case Phase::Gaze:
+        follow_gaze(t, left->payload, right->payload);
+        break;
+      case Phase::Home:
+        if (t >= phase_start_ + home_time_) next_scene();
+        break;
+      case Phase::Done:
+        break;
+    }
   }
 
   void stop() override {
-    const double frames = static_cast<double>(frames_);
-    host().report("frames", frames);
-    host().report("objects_in_view", last_in_view_);
-    host().report("count_accuracy", frames ? count_correct_ / frames : 0.0);
-    host().report("position_error_median_m", quantile(errors_, 0.5));
-    host().report("position_error_p95_m", quantile(errors_, 0.95));
-    host().report("colour_accuracy", matched_ ? colour_correct_ / matched_ : 0.0);
-    host().report("roundness_accuracy", round_total_ ? round_correct_ / round_total_ : 0.0);
-    host().report("gaze_settle_s", settled_at_ >= 0 ? settled_at_ - gaze_start_ : -1.0);
-    host().report("gaze_final_error_px", last_gaze_error_);
-    host().report_json("position_errors_m", json_list(errors_));
-    host().report_json("sphere_roundness", json_list(sphere_roundness_));
-    host().report_json("cube_roundness", json_list(cube_roundness_));
-    host().report("count_correct", count_correct_);
-    host().report("matched", matched_);
-    host().report("colour_correct", colour_correct_);
-    host().report("round_total", round_total_);
-    host().report("round_correct", round_correct_);
+    if (progress_) std::fputc('\n', stderr);
+    const auto ratio = [](long long a, long long b) {
+      return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0;
+    };
+    host().report("scenes", static_cast<double>(tally_.scenes));
+    host().report("count_accuracy", ratio(tally_.count_correct, tally_.scenes));
+    host().report("position_error_median_m", vision::quantile(tally_.position_errors, 0.5));
+    host().report("position_error_p95_m", vision::quantile(tally_.position_errors, 0.95));
+    host().report("roundness_accuracy", ratio(tally_.round_correct, tally_.round_total));
+    host().report("colour_accuracy", ratio(tally_.colour_correct, tally_.matched));
+    host().report("gaze_settle_s", vision::quantile(gaze_settle_, 0.5));
+    host().report("gaze_trials", static_cast<double>(gaze_settle_.size()));
+    host().report("gaze_settled_fraction", settled_fraction());
+    host().report("objects_placed", static_cast<double>(placed_total_));
+    host().report("matched", static_cast<double>(tally_.matched));
+    host().report("missed", static_cast<double>(tally_.missed));
+    host().report("spurious", static_cast<double>(tally_.spurious));
+    host().report("round_threshold", score_.round_threshold);
+    report_range("sphere_roundness", tally_.sphere_roundness);
+    report_range("cube_roundness", tally_.cube_roundness);
+    report_range("can_roundness", tally_.can_roundness);
+    host().report_json("gaze_settle_times_s", json_list(gaze_settle_));
+    host().report_json("gaze_final_errors_px", json_list(gaze_final_error_));
+    write_csv();
     draw_picture();
   }
 
  private:
-  void score_objects(const Vector& seen, const Image& left, const Image& right) {
-    std::vector<const TrueObject*> in_view;
-    for (const TrueObject& o : truth_)
-      if (project(left, o.world, margin_px_).inside && project(right, o.world, margin_px_).inside)
-        in_view.push_back(&o);
-    last_in_view_ = static_cast<double>(in_view.size());
-    const size_t count = seen.values.empty() ? 0 : static_cast<size_t>(seen.values[0]);
-    ++frames_;
-    if (count == in_view.size()) ++count_correct_;
-    constexpr size_t kFields = 10;
-    std::vector<bool> taken(in_view.size(), false);
-    last_seen_.clear();
-    for (size_t i = 0; i < count && 1 + (i + 1) * kFields <= seen.values.size(); ++i) {
-      const double* f = &seen.values[1 + i * kFields];
-      const cv::Vec3d position(f[3], f[4], f[5]);
-      last_seen_.push_back(position);
-      // The nearest true object not matched yet.
-      size_t best = in_view.size();
-      double best_distance = std::numeric_limits<double>::infinity();
-      for (size_t k = 0; k < in_view.size(); ++k) {
-        const double d = cv::norm(in_view[k]->root - position);
-        if (!taken[k] && d < best_distance) best = k, best_distance = d;
-      }
-      if (best == in_view.size()) continue;
-      taken[best] = true;
-      const TrueObject& truth = *in_view[best];
-      errors_.push_back(best_distance);
-      ++matched_;
-      const int colour = static_cast<int>(f[6]);
-      if (colour >= 0 && static_cast<size_t>(colour) < colour_names_.size() &&
-          colour_names_[static_cast<size_t>(colour)] == truth.colour)
-        ++colour_correct_;
-      const double roundness = f[8];
-      if (truth.shape == CUBSIM_SHAPE_SPHERE || truth.shape == CUBSIM_SHAPE_BOX) {
-        const bool says_sphere = roundness >= round_threshold_;
-        ++round_total_;
-        if (says_sphere == (truth.shape == CUBSIM_SHAPE_SPHERE)) ++round_correct_;
-        (truth.shape == CUBSIM_SHAPE_SPHERE ? sphere_roundness_ : cube_roundness_)
-            .push_back(roundness);
-      }
+  enum class Phase { Place, Settle, Gaze, Home, Done };
+
+  void read_table(const std::string& name) {
+    const int32_t table = host().find_body(name);
+    if (table < 0) throw std::runtime_error("vision_eval: no table '" + name + "' (parameter table)");
+    const cubsim_body& b = host().scene().bodies[table];
+    if (b.geom_count < 1 || b.geoms[0].shape != CUBSIM_SHAPE_BOX)
+      throw std::runtime_error("vision_eval: the table '" + name + "' must be a box");
+    area_.table_top = b.pose[2] + b.geoms[0].pose[2] + b.geoms[0].dims[2] / 2;
+  }
+
+  void read_root() {
+    const int32_t root = host().find_body(robot_ + "/root_link");
+    if (root < 0) throw std::runtime_error("vision_eval: robot '" + robot_ + "' has no root_link");
+    std::array<double, 7> root_pose{};
+    std::copy_n(host().scene().bodies[root].pose, 7, root_pose.begin());
+    world_to_root_ = vision::from_pose(root_pose).inverse();
+  }
+
+  void read_pool(const std::vector<std::string>& names) {
+    const auto classes = vision::default_colour_classes();
+    for (const std::string& name : names) {
+      PoolEntry e;
+      e.name = name;
+      e.body = host().find_body(name);
+      if (e.body < 0) throw std::runtime_error("vision_eval: no object '" + name + "' in the world");
+      const cubsim_body& b = host().scene().bodies[e.body];
+      e.geometry = geometry_of(b, name);
+      std::copy_n(b.pose, 7, e.parking.begin());
+      // The true colour class: the object's own RGB through the built-in HSV classes.
+      const cv::Mat3b swatch(1, 1,
+                             cv::Vec3b(cv::saturate_cast<uint8_t>(255 * b.geoms[0].rgba[0]),
+                                       cv::saturate_cast<uint8_t>(255 * b.geoms[0].rgba[1]),
+                                       cv::saturate_cast<uint8_t>(255 * b.geoms[0].rgba[2])));
+      const int k = vision::classify_pixels(swatch, classes)(0, 0);
+      e.colour = k >= 0 ? classes[static_cast<size_t>(k)].name : "none";
+      pool_.push_back(e);
+    }
+    if (pool_.empty()) throw std::runtime_error("vision_eval: parameter 'objects' names none");
+  }
+
+  void place_scene(const Image& left, const Image& right, double t) {
+    for (size_t i : in_scene_) host().place_body(pool_[i].body, pool_[i].parking);
+    in_scene_.clear();
+    std::vector<vision::PoolObject> geometry;
+    for (const PoolEntry& e : pool_) geometry.push_back(e.geometry);
+    const int wanted = 1 + static_cast<int>(host().random_uniform() * max_objects_);
+    const auto layout =
+        vision::random_layout(geometry, static_cast<size_t>(std::min(wanted, max_objects_)), area_,
+                              {eye_of(left), eye_of(right)}, [this] { return host().random_uniform(); });
+    for (const vision::Placement& p : layout) {
+      host().place_body(pool_[p.object].body, p.pose);
+      in_scene_.push_back(p.object);
+    }
+    placed_total_ += static_cast<long long>(layout.size());
+    phase_ = Phase::Settle;
+    phase_start_ = t;
+  }
+
+  std::vector<vision::TruthInView> truth_in_view(const Image& left) {
+    const vision::EyeView eye = eye_of(left);
+    std::vector<vision::TruthInView> truth;
+    for (size_t i : in_scene_) {
+      const PoolEntry& e = pool_[i];
+      const cubsim::Pose p = host().body_pose(e.body);
+      const cv::Vec3d world(p[0], p[1], p[2]);
+      vision::TruthInView t;
+      t.name = e.name, t.shape = e.geometry.shape, t.colour = e.colour;
+      t.root = world_to_root_.apply(world);
+      t.left_pixel = vision::project_disc(eye, world, 0).centre;
+      truth.push_back(t);
+    }
+    return truth;
+  }
+
+  void score_scene(const Vector& seen, const Image& left, double t) {
+    const auto truth = truth_in_view(left);
+    const auto entries = vision::parse_objects(seen.values, static_cast<int>(left.width),
+                                               static_cast<int>(left.height));
+    const long long matched_before = tally_.matched;
+    vision::score_frame(truth, entries, colour_names_, score_, tally_);
+    rows_.push_back({static_cast<double>(truth.size()), static_cast<double>(entries.size()),
+                     static_cast<double>(tally_.matched - matched_before)});
+    last_left_ = left;
+    if (entries.size() != truth.size() && failures_drawn_ < kFailuresDrawn)
+      draw_picture("vision_eval_miscount_" + std::to_string(++failures_drawn_) + ".png");
+    const long long scene = tally_.scenes;
+    if (progress_)
+      std::fprintf(stderr, "\rvision_eval: scene %lld/%d", scene, scenes_), std::fflush(stderr);
+    if (gaze_every_ > 0 && scene % gaze_every_ == 0 && !in_scene_.empty()) {
+      start_gaze(left, t);
+    } else {
+      next_scene();
+      phase_start_ = t;
     }
   }
 
+  void start_gaze(const Image& left, double t) {
+    const PoolEntry& target = pool_[in_scene_.front()];
+    gaze_target_ = in_scene_.front();
+    const cubsim::Pose p = host().body_pose(target.body);
+    const cv::Point2d pixel = vision::project_disc(eye_of(left), {p[0], p[1], p[2]}, 0).centre;
+    std::ostringstream ask;
+    ask << target.colour << " " << pixel.x / left.width << " " << pixel.y / left.height;
+    attend_.publish(cubsim::Text{ask.str()});
+    phase_ = Phase::Gaze;
+    phase_start_ = t;
+    settled_at_ = -1;
+  }
+
   void follow_gaze(double t, const Image& left, const Image& right) {
-    const auto target = std::find_if(truth_.begin(), truth_.end(),
-                                     [&](const TrueObject& o) { return o.name == gaze_target_; });
-    if (target == truth_.end()) return;
-    if (!asked_) {
-      attend_.publish(cubsim::Text{target->colour});
-      asked_ = true;
-    }
-    const Projection l = project(left, target->world, 0), r = project(right, target->world, 0);
-    const double error = std::max(cv::norm(l.pixel - cv::Point2d(left.cx, left.cy)),
-                                  cv::norm(r.pixel - cv::Point2d(right.cx, right.cy)));
-    last_gaze_error_ = error;
+    const cubsim::Pose p = host().body_pose(pool_[gaze_target_].body);
+    const cv::Vec3d world(p[0], p[1], p[2]);
+    const auto off_centre = [&](const Image& image) {
+      return cv::norm(vision::project_disc(eye_of(image), world, 0).centre -
+                      cv::Point2d(image.cx, image.cy));
+    };
+    const double error = std::max(off_centre(left), off_centre(right));
     if (error <= centred_px_) {
       if (settled_at_ < 0) settled_at_ = t;
     } else {
       settled_at_ = -1;  // settled means: stays centred from then on
     }
+    if (t < phase_start_ + gaze_time_) return;
+    gaze_settle_.push_back(settled_at_ >= 0 ? settled_at_ - phase_start_
+                                            : std::numeric_limits<double>::infinity());
+    gaze_final_error_.push_back(error);
+    attend_.publish(cubsim::Text{"none"});
+    phase_ = Phase::Home;
+    phase_start_ = t;
   }
 
-  void draw_picture() {
+  void next_scene() {
+    if (tally_.scenes >= scenes_) {
+      phase_ = Phase::Done;
+      host().request_stop(false, "vision_eval: all scenes measured");
+      return;
+    }
+    phase_ = Phase::Place;
+  }
+
+  double settled_fraction() const {
+    if (gaze_settle_.empty()) return 0;
+    const auto settled = std::count_if(gaze_settle_.begin(), gaze_settle_.end(),
+                                       [](double s) { return std::isfinite(s); });
+    return static_cast<double>(settled) / static_cast<double>(gaze_settle_.size());
+  }
+
+  void report_range(const std::string& key, const std::vector<double>& values) {
+    std::ostringstream out;
+    out << "{\"count\":" << values.size();
+    if (!values.empty())
+      out << ",\"min\":" << vision::quantile(values, 0) << ",\"p05\":" << vision::quantile(values, 0.05)
+          << ",\"median\":" << vision::quantile(values, 0.5)
+          << ",\"p95\":" << vision::quantile(values, 0.95) << ",\"max\":" << vision::quantile(values, 1);
+    out << "}";
+    host().report_json(key, out.str());
+  }
+
+  void write_csv() {
+    std::ofstream csv(std::filesystem::path(host().output_dir()) / "vision_eval_scenes.csv");
+    csv << "scene,objects,seen,matched\n";
+    for (size_t i = 0; i < rows_.size(); ++i)
+      csv << i + 1 << "," << rows_[i][0] << "," << rows_[i][1] << "," << rows_[i][2] << "\n";
+  }
+
+  void draw_picture(const std::string& file_name = "vision_eval.png") {
     auto masks = masks_.latest();
     if (last_left_.pixels.empty()) return;
     cv::Mat3b left(static_cast<int>(last_left_.height), static_cast<int>(last_left_.width),
                    reinterpret_cast<cv::Vec3b*>(last_left_.pixels.data()));
-    cv::Mat3b picture;
-    if (masks && masks->payload.width == last_left_.width) {
-      cv::Mat3b m(static_cast<int>(masks->payload.height), static_cast<int>(masks->payload.width),
-                  reinterpret_cast<cv::Vec3b*>(masks->payload.pixels.data()));
+    cv::Mat3b picture = left.clone();
+    if (masks && masks->payload.width == last_left_.width &&
+        masks->payload.height == last_left_.height) {
+      const cv::Mat3b m(static_cast<int>(masks->payload.height),
+                        static_cast<int>(masks->payload.width),
+                        reinterpret_cast<cv::Vec3b*>(masks->payload.pixels.data()));
       cv::hconcat(left, m, picture);
-    } else {
-      picture = left.clone();
     }
-    for (const TrueObject& o : truth_) {
-      const Projection p = project(last_left_, o.world, 0);
-      if (p.inside)
-        cv::drawMarker(picture, p.pixel, cv::Scalar(255, 255, 255), cv::MARKER_CROSS, 10, 1);
-    }
-    for (const cv::Vec3d& root : last_seen_) {
-      const Projection p = project(last_left_, world_to_root_.inverse().apply(root), 0);
-      if (p.inside) cv::circle(picture, p.pixel, 4, cv::Scalar(0, 0, 0), 1);
-    }
+    for (const auto& t : truth_in_view(last_left_))
+      cv::drawMarker(picture, t.left_pixel, cv::Scalar(255, 255, 255), cv::MARKER_CROSS, 10, 1);
     cv::Mat3b bgr;
     cv::cvtColor(picture, bgr, cv::COLOR_RGB2BGR);
     cv::resize(bgr, bgr, {}, 2, 2, cv::INTER_NEAREST);
-    const auto file = std::filesystem::path(host().output_dir()) / "vision_eval.png";
-    cv::imwrite(file.string(), bgr);
+    cv::imwrite((std::filesystem::path(host().output_dir()) / file_name).string(), bgr);
   }
 
-  std::string robot_, gaze_target_;
-  double settle_ = 1, gaze_start_ = 2, centred_px_ = 4, margin_px_ = 10, round_threshold_ = 0.88;
+  std::string robot_;
+  int scenes_ = 300, max_objects_ = 5, gaze_every_ = 10;
+  double start_ = 1.5, settle_ = 0.12, gaze_time_ = 2, home_time_ = 1.5, centred_px_ = 4;
+  vision::ScoreSettings score_;
+  vision::LayoutArea area_;
   std::vector<std::string> colour_names_;
   vision::RigidTransform world_to_root_;
-  std::vector<TrueObject> truth_;
+  std::vector<PoolEntry> pool_;
+  std::vector<size_t> in_scene_;
+  size_t gaze_target_ = 0;
   cubsim::Input<Image> left_, right_, masks_;
   cubsim::Input<Vector> objects_;
   cubsim::Output<cubsim::Text> attend_;
+  Phase phase_ = Phase::Place;
+  double phase_start_ = 0, settled_at_ = -1;
+  vision::EvalTally tally_;
+  long long placed_total_ = 0;
+  std::vector<double> gaze_settle_, gaze_final_error_;
+  std::vector<std::array<double, 3>> rows_;
   Image last_left_;
-  std::vector<cv::Vec3d> last_seen_;
-  long long frames_ = 0;
-  double count_correct_ = 0, matched_ = 0, colour_correct_ = 0, round_total_ = 0,
-         round_correct_ = 0;
-  double last_in_view_ = 0, settled_at_ = -1, last_gaze_error_ = -1;
-  std::vector<double> errors_, sphere_roundness_, cube_roundness_;
-  bool asked_ = false;
+  bool progress_ = false;
+  static constexpr int kFailuresDrawn = 5;  // the first scenes seen wrong, drawn for a look
+  int failures_drawn_ = 0;
 };
 
 }  // namespace
 
-CUBSIM_PLUGIN(VisionEval, "vision_eval", "1.0.0", CUBSIM_KIND_EXPERIMENT,
-              "measures the vision plugin against the simulator's truth")
+CUBSIM_PLUGIN(VisionEval, "vision_eval", "2.0.0", CUBSIM_KIND_EXPERIMENT,
+              "measures the vision plugin against the simulator's truth over random scenes")
