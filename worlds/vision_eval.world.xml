@@ -64,8 +64,12 @@
 
   <plugins>
     <plugin name="camera_osmesa" instance="camera" rate="30"/>
+    <!-- The arms hang down: swinging to the usual home posture, the hands would catch under the
+         table top and pull the torso over it. -->
     <plugin name="icub_control" instance="control" rate="100">
       <param name="robot" value="icub"/>
+      <param name="home_left_arm" value="0 10 0 0 0 0 0 0 0 0 0 0 0 0 0 0"/>
+      <param name="home_right_arm" value="0 10 0 0 0 0 0 0 0 0 0 0 0 0 0 0"/>
     </plugin>
     <plugin name="vision" instance="vision" rate="30">
       <param name="robot" value="icub"/>

@@ -10,6 +10,7 @@ add_library(vision_core STATIC
   edge_segmentation.cpp
   roundness.cpp
   object_finder.cpp
+  stereo_match.cpp
   template_tracker.cpp
   gaze_controller.cpp
   colour_tracker.cpp

@@ -1,5 +1,7 @@
 #include "colour_classes.hpp"
 
+#include <array>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -32,21 +34,49 @@ std::vector<ColourClass> default_colour_classes() {
           {"blue", 200, 250, 0.5, 1, 0.12, 1}};
 }
 
+namespace {
+// One class in the 8-bit HSV of OpenCV's full-range conversion (hue 0-255 for 0-360 degrees):
+// a table of the hue codes it takes and its saturation and value bounds.
+struct ByteRanges {
+  std::array<bool, 256> hue{};
+  int saturation_low = 0, saturation_high = 255, value_low = 0, value_high = 255;
+};
+
+ByteRanges byte_ranges(const ColourClass& c) {
+  ByteRanges r;
+  for (int h = 0; h < 256; ++h) {
+    const double degrees = h * 360.0 / 256.0;
+    r.hue[static_cast<size_t>(h)] = c.holds(degrees, c.saturation_low, c.value_low);
+  }
+  const auto code = [](double unit) { return static_cast<int>(std::lround(unit * 255.0)); };
+  r.saturation_low = code(c.saturation_low), r.saturation_high = code(c.saturation_high);
+  r.value_low = code(c.value_low), r.value_high = code(c.value_high);
+  return r;
+}
+}  // namespace
+
 cv::Mat1s classify_pixels(const cv::Mat3b& rgb, const std::vector<ColourClass>& classes,
                           cv::Mat1f* hue_out) {
-  cv::Mat3f rgb_float;
-  rgb.convertTo(rgb_float, CV_32F, 1.0 / 255.0);
-  cv::Mat3f hsv;  // float HSV: hue 0-360, saturation and value 0-1
-  cv::cvtColor(rgb_float, hsv, cv::COLOR_RGB2HSV);
+  // 8-bit HSV: about ten times cheaper than float HSV, and hue steps of 1.4 degrees are far
+  // finer than any class's range.
+  cv::Mat3b hsv;
+  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV_FULL);
+  std::vector<ByteRanges> ranges;
+  for (const ColourClass& c : classes) ranges.push_back(byte_ranges(c));
   cv::Mat1s labels(rgb.size(), int16_t{-1});
   if (hue_out) hue_out->create(rgb.size());
   for (int y = 0; y < hsv.rows; ++y) {
+    const cv::Vec3b* row = hsv.ptr<cv::Vec3b>(y);
+    int16_t* label = labels.ptr<int16_t>(y);
+    float* hue = hue_out ? hue_out->ptr<float>(y) : nullptr;
     for (int x = 0; x < hsv.cols; ++x) {
-      const cv::Vec3f p = hsv(y, x);
-      if (hue_out) (*hue_out)(y, x) = p[0];
-      for (size_t k = 0; k < classes.size(); ++k) {
-        if (classes[k].holds(p[0], p[1], p[2])) {
-          labels(y, x) = static_cast<int16_t>(k);
+      const int h = row[x][0], s = row[x][1], v = row[x][2];
+      if (hue) hue[x] = static_cast<float>(h * (360.0 / 256.0));
+      for (size_t k = 0; k < ranges.size(); ++k) {
+        const ByteRanges& r = ranges[k];
+        if (r.hue[static_cast<size_t>(h)] && s >= r.saturation_low && s <= r.saturation_high &&
+            v >= r.value_low && v <= r.value_high) {
+          label[x] = static_cast<int16_t>(k);
           break;
         }
       }

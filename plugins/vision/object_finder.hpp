@@ -1,6 +1,6 @@
-// Finds the objects of a rectified left image: blobs of one colour class whose outline is a
-// closed contour of the edge map, with their roundness, mean hue, and depth and 3-D position
-// from the dense disparity.
+// Finds the objects of one eye image: blobs of one colour class whose outline is a closed contour
+// of the edge map and not cut by the image border, with their area, roundness, centroid and mean
+// hue.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -12,13 +12,9 @@
 namespace vision {
 
 struct ObjectSettings {
-  double min_area = 25;      // pixels
-  double max_area = 20000;   // pixels
-  int border_margin = 2;     // an outline this close to the image border is cut off: not closed
-  int interior_erosion = 2;  // pixels dropped from the blob's rim before taking its disparity
-  // The centre of a convex object lies behind the median visible surface by about this fraction
-  // of its apparent radius (2/3 for a sphere: the mean height of a hemisphere over its disc).
-  double centre_depth_fraction = 2.0 / 3.0;
+  double min_area = 25;     // pixels
+  double max_area = 20000;  // pixels
+  int border_margin = 2;    // an outline this close to the image border is cut off: not closed
 };
 
 struct FoundObject {
@@ -26,23 +22,17 @@ struct FoundObject {
   double mean_hue = 0;
   double area = 0;  // pixels, outline polygon
   double roundness = 0;
-  cv::Point2d centroid;          // rectified left image, pixels
-  double disparity = -1;         // median over the blob's interior, pixels; < 0 unknown
-  double depth = 0;              // camera z of the object centre, m (rectified left frame)
-  cv::Vec3d position_rectified;  // centre in the rectified left camera frame, m
+  cv::Point2d centroid;   // pixels of the image it was found in
+  double disparity = -1;  // pixels, of the rectified pair; < 0: no match in the other eye
+  double depth = 0;       // m, along the left camera's optical axis
+  cv::Vec3d world{0, 0, 0};  // centre, world frame, m (valid when disparity > 0)
   ClosureCheck closure;
   std::vector<cv::Point> outline;
 };
 
-struct RectifiedGeometry {
-  double focal = 0, baseline = 0;
-  cv::Point2d principal;
-};
-
+// edges empty: no closure test (the other eye's blobs, only matched against).
 std::vector<FoundObject> find_objects(const cv::Mat1s& labels, const cv::Mat1f& hue,
-                                      const cv::Mat1b& valid, const cv::Mat1f& disparity,
                                       const cv::Mat1b& edges, size_t colour_count,
-                                      const RectifiedGeometry& geometry,
                                       const ObjectSettings& settings,
                                       const EdgeSettings& edge_settings);
 

@@ -36,10 +36,20 @@ std::optional<Placed> try_place(const PoolObject& object, const LayoutArea& area
                                 const std::vector<EyeView>& eyes,
                                 const std::vector<Placed>& placed,
                                 const std::function<double()>& uniform) {
+  // A random pixel of the first eye, its ray down to the height of the object's centre: the
+  // positions in view, drawn evenly over the image rather than over the whole table.
+  const EyeView& eye = eyes.front();
+  const cv::Vec3d in_camera((uniform() * eye.width - eye.cx) / eye.fx,
+                            (uniform() * eye.height - eye.cy) / eye.fy, 1.0);
+  const cv::Vec3d ray = eye.camera_to_world.rotation * in_camera;
+  const cv::Vec3d origin = eye.camera_to_world.translation;
+  const double height = area.table_top + object.half_height;
+  if (ray[2] >= -1e-6) return std::nullopt;  // above the horizon
   Placed p;
-  p.centre = {area.x_low + (area.x_high - area.x_low) * uniform(),
-              area.y_low + (area.y_high - area.y_low) * uniform(),
-              area.table_top + object.half_height};
+  p.centre = origin + ray * ((height - origin[2]) / ray[2]);
+  if (p.centre[0] < area.x_low || p.centre[0] > area.x_high || p.centre[1] < area.y_low ||
+      p.centre[1] > area.y_high)
+    return std::nullopt;
   p.footprint = object.footprint_radius;
   for (const Placed& other : placed) {
     const double dx = p.centre[0] - other.centre[0], dy = p.centre[1] - other.centre[1];

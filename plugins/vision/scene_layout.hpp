@@ -29,7 +29,7 @@ struct ImageDisc {
 ImageDisc project_disc(const EyeView& eye, const cv::Vec3d& world, double radius);
 
 struct LayoutArea {
-  double x_low = 0.2, x_high = 0.45, y_low = -0.25, y_high = 0.25;  // world, m
+  double x_low = 0.17, x_high = 0.74, y_low = -0.49, y_high = 0.49;  // world, m: on the table
   double table_top = 0.55;                                          // world z, m
   double margin_px = 8;   // every object's disc this far inside both images
   double gap_px = 4;      // between any two discs in either eye
@@ -49,8 +49,8 @@ struct Placement {
   std::array<double, 7> pose;  // world: x y z qw qx qy qz
 };
 
-// Chooses `count` distinct pool objects and places them at random; fewer when the area has no
-// room left. `uniform()` gives numbers in [0, 1).
+// Chooses `count` distinct pool objects and places them at random in view of the first eye (and
+// checked in all); fewer when there is no room left. `uniform()` gives numbers in [0, 1).
 std::vector<Placement> random_layout(const std::vector<PoolObject>& pool, size_t count,
                                      const LayoutArea& area, const std::vector<EyeView>& eyes,
                                      const std::function<double()>& uniform);

@@ -25,6 +25,9 @@ void StereoRectifier::update(const PinholeCamera& left, const PinholeCamera& rig
                               left_map_y_);
   cv::initUndistortRectifyMap(k_right, no_distortion, r2, p2, right.size, CV_16SC2, right_map_x_,
                               right_map_y_);
+  // And back: for every original left pixel, where it lies in the rectified left image.
+  cv::initUndistortRectifyMap(p1.colRange(0, 3), no_distortion, r1.t(), k_left, left.size,
+                              CV_16SC2, back_map_x_, back_map_y_);
   rectify_left_ = cv::Matx33d(r1);
   focal_ = p1.at<double>(0, 0);
   cx_ = p1.at<double>(0, 2);
@@ -36,6 +39,12 @@ void StereoRectifier::rectify(const cv::Mat& left_image, const cv::Mat& right_im
                               cv::Mat& left_out, cv::Mat& right_out) const {
   cv::remap(left_image, left_out, left_map_x_, left_map_y_, cv::INTER_LINEAR);
   cv::remap(right_image, right_out, right_map_x_, right_map_y_, cv::INTER_LINEAR);
+}
+
+cv::Mat StereoRectifier::to_original_left(const cv::Mat& rectified) const {
+  cv::Mat out;
+  cv::remap(rectified, out, back_map_x_, back_map_y_, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
+  return out;
 }
 
 cv::Vec3d StereoRectifier::rectified_to_world(const cv::Vec3d& p) const {

@@ -28,6 +28,9 @@ class StereoRectifier {
   double baseline() const { return baseline_; }
   cv::Point2d principal_point() const { return {cx_, cy_}; }
 
+  // A picture of the rectified left image (one channel) resampled into the original left image.
+  cv::Mat to_original_left(const cv::Mat& rectified) const;
+
   // A point in the rectified left camera frame, in world coordinates.
   cv::Vec3d rectified_to_world(const cv::Vec3d& p) const;
   // A rectified left pixel as a pixel of the original left image.
@@ -38,7 +41,7 @@ class StereoRectifier {
  private:
   PinholeCamera left_;
   cv::Matx33d rectify_left_ = cv::Matx33d::eye();  // original left frame -> rectified frame
-  cv::Mat left_map_x_, left_map_y_, right_map_x_, right_map_y_;
+  cv::Mat left_map_x_, left_map_y_, right_map_x_, right_map_y_, back_map_x_, back_map_y_;
   double focal_ = 0, baseline_ = 0, cx_ = 0, cy_ = 0;
 };
 

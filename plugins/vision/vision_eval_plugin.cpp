@@ -91,7 +91,7 @@ class VisionEval : public cubsim::Plugin {
     robot_ = param<std::string>("robot", "icub");
     scenes_ = param<int>("scenes", 300);
     max_objects_ = param<int>("max_objects", 5);
-    start_ = param<double>("start", 1.5);
+    start_ = param<double>("start", 2.5);
     settle_ = param<double>("settle", 0.12);
     gaze_every_ = param<int>("gaze_every", 10);
     gaze_time_ = param<double>("gaze_time", 2.0);
@@ -100,7 +100,7 @@ class VisionEval : public cubsim::Plugin {
     score_.gate_px = param<double>("gate_px", score_.gate_px);
     score_.round_threshold = param<double>("round_threshold", score_.round_threshold);
     colour_names_ = param<std::vector<std::string>>("colours", {"red", "yellow", "green", "blue"});
-    const auto area = param<std::vector<double>>("area", {0.2, 0.45, -0.25, 0.25});
+    const auto area = param<std::vector<double>>("area", {0.17, 0.74, -0.49, 0.49});
     if (scenes_ < 1 || max_objects_ < 1 || settle_ <= 0 || gaze_every_ < 0 || area.size() != 4 ||
         area[0] >= area[1] || area[2] >= area[3])
       throw std::runtime_error(
@@ -115,6 +115,8 @@ class VisionEval : public cubsim::Plugin {
     objects_ = input<Vector>("/vision/objects");
     masks_ = input<Image>("/vision/debug/masks");
     attend_ = output<cubsim::Text>("/vision/attend");
+    torso_dbg_ = input<Vector>("/" + robot_ + "/torso/state");
+    head_dbg_ = input<Vector>("/" + robot_ + "/head/state");
     progress_ = isatty(STDERR_FILENO) != 0;
   }
 
@@ -122,6 +124,14 @@ class VisionEval : public cubsim::Plugin {
     const auto left = left_.latest();
     const auto right = right_.latest();
     auto seen = objects_.take_new();
+    if (std::getenv("VISION_EVAL_DEBUG") && left && torso_dbg_.latest() && head_dbg_.latest() && static_cast<int>(t * 30) % 10 == 0) {
+      const auto& a = torso_dbg_.latest()->payload.values; const auto& h = head_dbg_.latest()->payload.values;
+      for (const char* link : {"icub/r_hand", "icub/l_hand", "icub/r_forearm", "icub/l_forearm"}) {
+        const int32_t b = host().find_body(link);
+        if (b >= 0) { const auto q = host().body_pose(b); std::fprintf(stderr, "%s %.3f %.3f %.3f\n", link, q[0], q[1], q[2]); }
+      }
+      std::fprintf(stderr, "t %.2f eye %.3f %.3f %.3f torso %.1f %.1f %.1f head %.1f %.1f %.1f %.1f %.1f %.1f\n", t, left->payload.pose[0], left->payload.pose[1], left->payload.pose[2], a[0], a[1], a[2], h[0], h[1], h[2], h[3], h[4], h[5]);
+    }
     if (!left || !right || t < start_) return;
     switch (phase_) {
       case Phase::Place:
@@ -160,6 +170,7 @@ class VisionEval : public cubsim::Plugin {
     host().report("missed", static_cast<double>(tally_.missed));
     host().report("spurious", static_cast<double>(tally_.spurious));
     host().report("round_threshold", score_.round_threshold);
+    host().report("table_top_m", area_.table_top);
     report_range("sphere_roundness", tally_.sphere_roundness);
     report_range("cube_roundness", tally_.cube_roundness);
     report_range("can_roundness", tally_.can_roundness);
@@ -225,6 +236,9 @@ class VisionEval : public cubsim::Plugin {
       in_scene_.push_back(p.object);
     }
     placed_total_ += static_cast<long long>(layout.size());
+    if (std::getenv("VISION_EVAL_DEBUG"))
+      for (const vision::Placement& p : layout)
+        std::fprintf(stderr, "eye %.3f %.3f %.3f  obj %s %.3f %.3f %.3f\n", left.pose[0], left.pose[1], left.pose[2], pool_[p.object].name.c_str(), p.pose[0], p.pose[1], p.pose[2]);
     phase_ = Phase::Settle;
     phase_start_ = t;
   }
@@ -359,7 +373,7 @@ class VisionEval : public cubsim::Plugin {
 
   std::string robot_;
   int scenes_ = 300, max_objects_ = 5, gaze_every_ = 10;
-  double start_ = 1.5, settle_ = 0.12, gaze_time_ = 2, home_time_ = 1.5, centred_px_ = 4;
+  double start_ = 2.5, settle_ = 0.12, gaze_time_ = 2, home_time_ = 1.5, centred_px_ = 4;
   vision::ScoreSettings score_;
   vision::LayoutArea area_;
   std::vector<std::string> colour_names_;
@@ -368,7 +382,7 @@ class VisionEval : public cubsim::Plugin {
   std::vector<size_t> in_scene_;
   size_t gaze_target_ = 0;
   cubsim::Input<Image> left_, right_, masks_;
-  cubsim::Input<Vector> objects_;
+  cubsim::Input<Vector> objects_, torso_dbg_, head_dbg_;
   cubsim::Output<cubsim::Text> attend_;
   Phase phase_ = Phase::Place;
   double phase_start_ = 0, settled_at_ = -1;

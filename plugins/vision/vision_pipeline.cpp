@@ -24,44 +24,61 @@ class StageClock {
 VisionPipeline::VisionPipeline(const PipelineSettings& settings)
     : settings_(settings), matcher_(settings.disparity) {}
 
+cv::Mat1b label_boundaries(const cv::Mat1s& labels) {
+  cv::Mat1b out(labels.size(), uint8_t{0});
+  for (int y = 0; y < labels.rows; ++y) {
+    const int16_t* row = labels.ptr<int16_t>(y);
+    const int16_t* below = y + 1 < labels.rows ? labels.ptr<int16_t>(y + 1) : nullptr;
+    uint8_t* o = out.ptr<uint8_t>(y);
+    for (int x = 0; x < labels.cols; ++x) {
+      const int16_t here = row[x];
+      if (x + 1 < labels.cols && row[x + 1] != here) o[x] = o[x + 1] = 255;
+      if (below && below[x] != here) o[x] = 255, out(y + 1, x) = 255;
+    }
+  }
+  return out;
+}
+
 StereoFrame VisionPipeline::process(const cv::Mat3b& left, const cv::Mat3b& right,
                                     const PinholeCamera& left_camera,
                                     const PinholeCamera& right_camera) {
   StereoFrame frame;
+  frame.left = left;
   StageClock clock(frame.stage_ms);
-  rectifier_.update(left_camera, right_camera);
-  cv::Mat left_rectified, right_rectified;
-  rectifier_.rectify(left, right, left_rectified, right_rectified);
-  cv::Mat1b valid, all_set(left.size(), uint8_t{255}), unused;
-  rectifier_.rectify(all_set, all_set, valid, unused);
-  frame.left_rectified = left_rectified;
-  clock.lap("rectify");
-
   cv::Mat1b left_grey, right_grey;
-  cv::cvtColor(left_rectified, left_grey, cv::COLOR_RGB2GRAY);
-  cv::cvtColor(right_rectified, right_grey, cv::COLOR_RGB2GRAY);
-  frame.disparity = matcher_.compute(left_grey, right_grey);
-  clock.lap("disparity");
-
-  frame.discontinuities =
-      depth_discontinuities(frame.disparity, settings_.disparity.discontinuity_jump);
-  frame.edges = edge_map(left_grey, frame.discontinuities, settings_.edges);
-  clock.lap("edges");
+  cv::cvtColor(left, left_grey, cv::COLOR_RGB2GRAY);
+  if (settings_.dense_disparity) {
+    cv::cvtColor(right, right_grey, cv::COLOR_RGB2GRAY);
+    rectifier_.update(left_camera, right_camera);
+    cv::Mat left_rectified, right_rectified;
+    rectifier_.rectify(left_grey, right_grey, left_rectified, right_rectified);
+    clock.lap("rectify");
+    frame.disparity = matcher_.compute(left_rectified, right_rectified);
+    clock.lap("disparity");
+    frame.discontinuities = rectifier_.to_original_left(
+        depth_discontinuities(frame.disparity, settings_.disparity.discontinuity_jump));
+  }
 
   cv::Mat1f hue;
-  frame.labels = classify_pixels(frame.left_rectified, settings_.colours, &hue);
+  frame.labels = classify_pixels(left, settings_.colours, &hue);
+  const cv::Mat1s right_labels = classify_pixels(right, settings_.colours);
   clock.lap("colour");
 
-  const RectifiedGeometry geometry{rectifier_.focal(), rectifier_.baseline(),
-                                   rectifier_.principal_point()};
-  std::vector<FoundObject> found =
-      find_objects(frame.labels, hue, valid, frame.disparity, frame.edges, settings_.colours.size(),
-                   geometry, settings_.objects, settings_.edges);
+  frame.edges = edge_map(left_grey, frame.discontinuities, settings_.edges);
+  cv::bitwise_or(frame.edges, label_boundaries(frame.labels), frame.edges);
+  clock.lap("edges");
+
+  std::vector<FoundObject> found = find_objects(frame.labels, hue, frame.edges,
+                                                settings_.colours.size(), settings_.objects,
+                                                settings_.edges);
+  const cv::Mat1f no_hue(right.size(), 0.0f);
+  const std::vector<FoundObject> right_found = find_objects(
+      right_labels, no_hue, cv::Mat1b(), settings_.colours.size(), settings_.objects, settings_.edges);
+  triangulate_objects(found, right_found, left_camera, right_camera, settings_.matching);
   for (FoundObject& f : found) {
     SeenObject seen;
-    seen.image = rectifier_.rectified_to_original(f.centroid);
-    seen.world =
-        f.disparity > 0 ? rectifier_.rectified_to_world(f.position_rectified) : cv::Vec3d(0, 0, 0);
+    seen.image = f.centroid;
+    seen.world = f.world;
     seen.found = std::move(f);
     frame.objects.push_back(std::move(seen));
   }
@@ -70,7 +87,7 @@ StereoFrame VisionPipeline::process(const cv::Mat3b& left, const cv::Mat3b& righ
 }
 
 cv::Mat3b masks_picture(const StereoFrame& frame) {
-  cv::Mat3b picture = frame.left_rectified / 3;
+  cv::Mat3b picture = frame.left / 3;
   const cv::Vec3b shades[] = {{230, 40, 40}, {230, 220, 40}, {40, 200, 60},
                               {40, 70, 230}, {200, 60, 200}, {60, 200, 200}};
   for (int y = 0; y < picture.rows; ++y)

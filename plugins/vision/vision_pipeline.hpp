@@ -12,6 +12,7 @@
 #include "disparity.hpp"
 #include "edge_segmentation.hpp"
 #include "object_finder.hpp"
+#include "stereo_match.hpp"
 #include "stereo_rectifier.hpp"
 
 namespace vision {
@@ -20,6 +21,8 @@ struct PipelineSettings {
   DisparitySettings disparity;
   EdgeSettings edges;
   ObjectSettings objects;
+  MatchSettings matching;
+  bool dense_disparity = true;  // false: no SGBM, no depth discontinuities (objects still get depth)
   std::vector<ColourClass> colours = default_colour_classes();
 };
 
@@ -29,12 +32,17 @@ struct SeenObject {
   cv::Vec3d world;    // centre, world frame, m
 };
 
+// Pixels where the colour label changes to a neighbour's (right or below), one of them a class:
+// the colour regions' own boundaries, so that an object whose luminance matches its background
+// still has a closed outline.
+cv::Mat1b label_boundaries(const cv::Mat1s& labels);
+
 struct StereoFrame {
   std::vector<SeenObject> objects;
-  cv::Mat3b left_rectified;
-  cv::Mat1f disparity;
-  cv::Mat1b discontinuities, edges;
-  cv::Mat1s labels;
+  cv::Mat3b left;         // the original left image
+  cv::Mat1f disparity;    // rectified left frame (empty without dense disparity)
+  cv::Mat1b discontinuities, edges;  // original left frame
+  cv::Mat1s labels;       // original left frame
   std::map<std::string, double> stage_ms;  // stage name -> milliseconds
 };
 
@@ -52,7 +60,7 @@ class VisionPipeline {
   StereoRectifier rectifier_;
 };
 
-// The debug pictures: colour-class masks in their class colours over the rectified image, with the
+// The debug pictures: colour-class masks in their class colours over the left image, with the
 // outlines of the accepted objects in white.
 cv::Mat3b masks_picture(const StereoFrame& frame);
 

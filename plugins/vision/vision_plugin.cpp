@@ -154,9 +154,10 @@ class VisionPlugin : public cubsim::Plugin {
     publish_attention(frame, attended, left_camera, right_camera);
     if (templates_) track_template(left);
 
-    disparity_port_.publish(image_message(
-        vision::disparity_picture(frame.disparity, settings_.pipeline.disparity.max_disparity),
-        last_left_));
+    if (!frame.disparity.empty())
+      disparity_port_.publish(image_message(
+          vision::disparity_picture(frame.disparity, settings_.pipeline.disparity.max_disparity),
+          last_left_));
     edges_port_.publish(image_message(frame.edges, last_left_));
     masks_port_.publish(image_message(vision::masks_picture(frame), last_left_));
   }

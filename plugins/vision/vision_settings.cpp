@@ -40,8 +40,10 @@ VisionSettings read_settings(const cubsim::Host& host) {
   p.edges.closing_window = host.param<int>("closing_window", p.edges.closing_window);
   p.objects.min_area = host.param<double>("min_area", p.objects.min_area);
   p.objects.max_area = host.param<double>("max_area", p.objects.max_area);
-  p.objects.centre_depth_fraction =
-      host.param<double>("centre_depth_fraction", p.objects.centre_depth_fraction);
+  p.dense_disparity = host.param<bool>("dense_disparity", p.dense_disparity);
+  p.matching.max_ray_gap = host.param<double>("max_ray_gap", p.matching.max_ray_gap);
+  if (p.matching.max_ray_gap <= 0)
+    throw std::runtime_error("parameter 'max_ray_gap' must be > 0 (m; 0.01 is the default)");
 
   s.gaze_enabled = host.param<bool>("gaze", s.gaze_enabled);
   s.gaze.eye_gain = host.param<double>("eye_gain", s.gaze.eye_gain);
