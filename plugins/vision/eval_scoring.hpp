@@ -37,7 +37,7 @@ struct EvalTally {
 
 struct ScoreSettings {
   double gate_px = 15;          // a seen object farther than this from every truth is spurious
-  double round_threshold = 0.88;  // roundness at or above: a sphere
+  double round_threshold = 0.93;  // roundness at or above: a sphere
 };
 
 void score_frame(const std::vector<TruthInView>& truth, const std::vector<SeenEntry>& seen,
