@@ -6,6 +6,8 @@ add_executable(vision_tests
   colour_classes_test.cpp
   template_tracker_test.cpp
   gaze_controller_test.cpp
+  stereo_match_test.cpp
+  colour_boundary_test.cpp
   vision_eval_run_test.cpp)
 target_link_libraries(vision_tests PRIVATE vision_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(vision_tests PRIVATE
