@@ -26,3 +26,7 @@ target_link_libraries(vision PRIVATE vision_core cubsim_sdk)
 # Compares the vision plugin's output with the simulator's truth (worlds/vision_eval.world.xml).
 cubsim_add_plugin(vision_eval vision_eval_plugin.cpp scene_layout.cpp eval_scoring.cpp)
 target_link_libraries(vision_eval PRIVATE vision_core cubsim_sdk)
+
+# The colour-tracking experiment: a moving green disc on a screen (worlds/colour_tracking.world.xml).
+cubsim_add_plugin(colour_tracking_eval colour_tracking_eval_plugin.cpp moving_target.cpp eval_scoring.cpp)
+target_link_libraries(colour_tracking_eval PRIVATE vision_core cubsim_sdk)
