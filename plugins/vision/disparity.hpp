@@ -15,6 +15,9 @@ struct DisparitySettings {
   int speckle_window = 60;
   int speckle_range = 2;
   double discontinuity_jump = 2.0;  // disparity levels
+  // Aggregate the matching cost along 3 directions instead of 5 (OpenCV's SGBM_3WAY): about half
+  // the time, the same Birchfield-Tomasi cost.
+  bool three_way = true;
 };
 
 class DisparityMatcher {

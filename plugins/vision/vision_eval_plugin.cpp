@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -101,22 +102,27 @@ class VisionEval : public cubsim::Plugin {
     score_.round_threshold = param<double>("round_threshold", score_.round_threshold);
     colour_names_ = param<std::vector<std::string>>("colours", {"red", "yellow", "green", "blue"});
     const auto area = param<std::vector<double>>("area", {0.17, 0.74, -0.49, 0.49});
-    if (scenes_ < 1 || max_objects_ < 1 || settle_ <= 0 || gaze_every_ < 0 || area.size() != 4 ||
+    fixed_frames_ = param<int>("fixed_frames", 20);
+    if (scenes_ < 0 || fixed_frames_ < 1 || max_objects_ < 1 || settle_ <= 0 || gaze_every_ < 0 || area.size() != 4 ||
         area[0] >= area[1] || area[2] >= area[3])
       throw std::runtime_error(
-          "vision_eval: needs scenes >= 1, max_objects >= 1, settle > 0, gaze_every >= 0 and "
+          "vision_eval: needs scenes >= 0 (0: the world's own scene as it stands), "
+          "fixed_frames >= 1, max_objects >= 1, settle > 0, gaze_every >= 0 and "
           "area = x_low x_high y_low y_high (m) with low < high");
     area_.x_low = area[0], area_.x_high = area[1], area_.y_low = area[2], area_.y_high = area[3];
     read_table(param<std::string>("table", "table"));
     read_root();
+    read_truth_colours();
     read_pool(required_param<std::vector<std::string>>("objects"));
+    if (scenes_ == 0) {  // the world's own layout: every object in view where it stands
+      for (size_t i = 0; i < pool_.size(); ++i) in_scene_.push_back(i);
+      phase_ = Phase::Fixed;
+    }
     left_ = input<Image>("/" + robot_ + "/cam/left");
     right_ = input<Image>("/" + robot_ + "/cam/right");
     objects_ = input<Vector>("/vision/objects");
     masks_ = input<Image>("/vision/debug/masks");
     attend_ = output<cubsim::Text>("/vision/attend");
-    torso_dbg_ = input<Vector>("/" + robot_ + "/torso/state");
-    head_dbg_ = input<Vector>("/" + robot_ + "/head/state");
     progress_ = isatty(STDERR_FILENO) != 0;
   }
 
@@ -124,15 +130,6 @@ class VisionEval : public cubsim::Plugin {
     const auto left = left_.latest();
     const auto right = right_.latest();
     auto seen = objects_.take_new();
-    if (std::getenv("VISION_EVAL_DEBUG") && left && torso_dbg_.latest() && head_dbg_.latest() && static_cast<int>(t * 30) % 10 == 0) {
-      const auto& a = torso_dbg_.latest()->payload.values; const auto& h = head_dbg_.latest()->payload.values;
-      for (const char* link : {"icub/r_hand", "icub/l_hand", "icub/r_forearm", "icub/l_forearm"}) {
-        const int32_t b = host().find_body(link);
-        if (b >= 0) { const auto q = host().body_pose(b); std::fprintf(stderr, "%s %.3f %.3f %.3f\n", link, q[0], q[1], q[2]); }
-      }
-      std::fprintf(stderr, "t %.2f eye %.3f %.3f %.3f torso %.1f %.1f %.1f head %.1f %.1f %.1f %.1f %.1f %.1f\n", t, left->payload.pose[0], left->payload.pose[1], left->payload.pose[2], a[0], a[1], a[2], h[0], h[1], h[2], h[3], h[4], h[5]);
-    }
-    if (!left || !right || t < start_) return;
     switch (phase_) {
       case Phase::Place:
         place_scene(left->payload, right->payload, t);
@@ -145,6 +142,9 @@ class VisionEval : public cubsim::Plugin {
         break;
       case Phase::Home:
         if (t >= phase_start_ + home_time_) next_scene();
+        break;
+      case Phase::Fixed:
+        if (seen) score_fixed(seen->payload, left->payload);
         break;
       case Phase::Done:
         break;
@@ -176,12 +176,13 @@ class VisionEval : public cubsim::Plugin {
     report_range("can_roundness", tally_.can_roundness);
     host().report_json("gaze_settle_times_s", json_list(gaze_settle_));
     host().report_json("gaze_final_errors_px", json_list(gaze_final_error_));
+    if (scenes_ == 0) report_fixed();
     write_csv();
     draw_picture();
   }
 
  private:
-  enum class Phase { Place, Settle, Gaze, Home, Done };
+  enum class Phase { Place, Settle, Gaze, Home, Fixed, Done };
 
   void read_table(const std::string& name) {
     const int32_t table = host().find_body(name);
@@ -200,15 +201,30 @@ class VisionEval : public cubsim::Plugin {
     world_to_root_ = vision::from_pose(root_pose).inverse();
   }
 
+  // The classes that name each object's true colour: the built-in ones, or those of `colours`
+  // with their colour_<name> ranges (as the vision plugin reads them).
+  void read_truth_colours() {
+    truth_classes_ = vision::default_colour_classes();
+    if (!host().has_param("colour_ranges")) return;
+    const auto names = required_param<std::vector<std::string>>("colour_ranges");
+    truth_classes_.clear();
+    for (const std::string& name : names)
+      truth_classes_.push_back(vision::parse_colour_class(
+          name, required_param<std::vector<double>>(("colour_" + name).c_str())));
+  }
+
   void read_pool(const std::vector<std::string>& names) {
-    const auto classes = vision::default_colour_classes();
+    const auto& classes = truth_classes_;
     for (const std::string& name : names) {
       PoolEntry e;
       e.name = name;
       e.body = host().find_body(name);
       if (e.body < 0) throw std::runtime_error("vision_eval: no object '" + name + "' in the world");
       const cubsim_body& b = host().scene().bodies[e.body];
-      e.geometry = geometry_of(b, name);
+      if (scenes_ > 0)
+        e.geometry = geometry_of(b, name);
+      else if (b.geom_count == 1)
+        e.geometry.shape = b.geoms[0].shape;  // compound objects count as neither ball nor cube
       std::copy_n(b.pose, 7, e.parking.begin());
       // The true colour class: the object's own RGB through the built-in HSV classes.
       const cv::Mat3b swatch(1, 1,
@@ -236,9 +252,6 @@ class VisionEval : public cubsim::Plugin {
       in_scene_.push_back(p.object);
     }
     placed_total_ += static_cast<long long>(layout.size());
-    if (std::getenv("VISION_EVAL_DEBUG"))
-      for (const vision::Placement& p : layout)
-        std::fprintf(stderr, "eye %.3f %.3f %.3f  obj %s %.3f %.3f %.3f\n", left.pose[0], left.pose[1], left.pose[2], pool_[p.object].name.c_str(), p.pose[0], p.pose[1], p.pose[2]);
     phase_ = Phase::Settle;
     phase_start_ = t;
   }
@@ -279,6 +292,61 @@ class VisionEval : public cubsim::Plugin {
       next_scene();
       phase_start_ = t;
     }
+  }
+
+  // One frame of the world's own scene: which objects are seen with their colour, and whether
+  // of each colour's ball and cube the ball is the rounder.
+  void score_fixed(const Vector& seen, const Image& left) {
+    const auto truth = truth_in_view(left);
+    const auto entries = vision::parse_objects(seen.values, static_cast<int>(left.width),
+                                               static_cast<int>(left.height));
+    vision::score_frame(truth, entries, colour_names_, score_, tally_);
+    std::map<std::string, std::pair<double, double>> ball_cube;  // colour -> roundness of each
+    for (const auto& t : truth) {
+      const vision::SeenEntry* nearest = nullptr;
+      double best = score_.gate_px;
+      for (const auto& s : entries)
+        if (cv::norm(s.left_pixel - t.left_pixel) <= best)
+          best = cv::norm(s.left_pixel - t.left_pixel), nearest = &s;
+      FixedRecord& r = fixed_[t.name];
+      ++r.frames;
+      if (!nearest) continue;
+      ++r.seen;
+      r.roundness.push_back(nearest->roundness);
+      const bool right_colour = nearest->colour >= 0 &&
+                                static_cast<size_t>(nearest->colour) < colour_names_.size() &&
+                                colour_names_[static_cast<size_t>(nearest->colour)] == t.colour;
+      r.right_colour += right_colour;
+      if (t.shape == CUBSIM_SHAPE_SPHERE) ball_cube[t.colour].first = nearest->roundness;
+      if (t.shape == CUBSIM_SHAPE_BOX) ball_cube[t.colour].second = nearest->roundness;
+    }
+    bool rule = true;
+    for (const auto& [colour, pair] : ball_cube)
+      if (pair.first > 0 && pair.second > 0 && !(pair.first > pair.second)) rule = false;
+    rule_frames_ += rule;
+    last_left_ = left;
+    if (tally_.scenes >= fixed_frames_) {
+      phase_ = Phase::Done;
+      host().request_stop(false, "vision_eval: the scene measured");
+    }
+  }
+
+  void report_fixed() {
+    std::ostringstream out;
+    out << "{";
+    bool first = true;
+    for (const auto& [name, r] : fixed_) {
+      out << (first ? "" : ",") << "\"" << name << "\":{\"seen\":"
+          << (r.frames ? static_cast<double>(r.seen) / r.frames : 0.0) << ",\"right_colour\":"
+          << (r.seen ? static_cast<double>(r.right_colour) / r.seen : 0.0)
+          << ",\"roundness\":" << (r.roundness.empty() ? 0.0 : vision::quantile(r.roundness, 0.5))
+          << "}";
+      first = false;
+    }
+    out << "}";
+    host().report_json("objects", out.str());
+    host().report("ball_rounder_than_cube",
+                  tally_.scenes ? static_cast<double>(rule_frames_) / tally_.scenes : 0.0);
   }
 
   void start_gaze(const Image& left, double t) {
@@ -371,6 +439,14 @@ class VisionEval : public cubsim::Plugin {
     cv::imwrite((std::filesystem::path(host().output_dir()) / file_name).string(), bgr);
   }
 
+  struct FixedRecord {
+    long long frames = 0, seen = 0, right_colour = 0;
+    std::vector<double> roundness;
+  };
+  std::vector<vision::ColourClass> truth_classes_;
+  std::map<std::string, FixedRecord> fixed_;
+  long long rule_frames_ = 0;
+  int fixed_frames_ = 20;
   std::string robot_;
   int scenes_ = 300, max_objects_ = 5, gaze_every_ = 10;
   double start_ = 2.5, settle_ = 0.12, gaze_time_ = 2, home_time_ = 1.5, centred_px_ = 4;
@@ -382,7 +458,7 @@ class VisionEval : public cubsim::Plugin {
   std::vector<size_t> in_scene_;
   size_t gaze_target_ = 0;
   cubsim::Input<Image> left_, right_, masks_;
-  cubsim::Input<Vector> objects_, torso_dbg_, head_dbg_;
+  cubsim::Input<Vector> objects_;
   cubsim::Output<cubsim::Text> attend_;
   Phase phase_ = Phase::Place;
   double phase_start_ = 0, settled_at_ = -1;

@@ -1,23 +1,31 @@
 #include "vision_pipeline.hpp"
 
-#include <chrono>
+#include <ctime>
 #include <opencv2/imgproc.hpp>
 
 namespace vision {
 
 namespace {
+// The calling thread's CPU time, ms: on a machine shared with other jobs, wall time would count
+// their work too.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
 class StageClock {
  public:
   explicit StageClock(std::map<std::string, double>& out) : out_(out) {}
   void lap(const std::string& stage) {
-    const auto now = std::chrono::steady_clock::now();
-    out_[stage] = std::chrono::duration<double, std::milli>(now - last_).count();
+    const double now = thread_cpu_ms();
+    out_[stage] = now - last_;
     last_ = now;
   }
 
  private:
   std::map<std::string, double>& out_;
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  double last_ = thread_cpu_ms();
 };
 }  // namespace
 

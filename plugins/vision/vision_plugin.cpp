@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cubsim/plugin.hpp>
 #include <memory>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -57,6 +58,9 @@ class VisionPlugin : public cubsim::Plugin {
 
   void configure() override {
     settings_ = vision::read_settings(host());
+    // One thread: the figures are per core, and the simulator runs its plugins one after another
+    // on one thread anyway; OpenCV's own workers would only compete with other runs.
+    cv::setNumThreads(1);
     pipeline_ = std::make_unique<vision::VisionPipeline>(settings_.pipeline);
     gaze_ = std::make_unique<vision::GazeController>(settings_.gaze);
     const int32_t root = host().find_body(settings_.root_body);
@@ -103,6 +107,7 @@ class VisionPlugin : public cubsim::Plugin {
 
   void stop() override {
     host().report("frames", static_cast<double>(frames_));
+    host().report("frames_reused", static_cast<double>(frames_reused_));
     std::ostringstream stages;
     stages << "{";
     double total = 0;
@@ -141,19 +146,49 @@ class VisionPlugin : public cubsim::Plugin {
     tracker_.attend(index, hint);
   }
 
+  // FNV-1a over both images' pixels and poses: equal means the same stereo pair again.
+  static uint64_t fingerprint(const Image& left, const Image& right) {
+    uint64_t h = 1469598103934665603ull;
+    const auto mix = [&h](const void* data, size_t bytes) {
+      const auto* p = static_cast<const uint8_t*>(data);
+      for (size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+    };
+    for (const Image* image : {&left, &right}) {
+      mix(image->pixels.data(), image->pixels.size());
+      mix(image->pose.data(), sizeof(double) * image->pose.size());
+    }
+    return h;
+  }
+
   void process_frame() {
     const cv::Mat3b left = pixels_of(last_left_), right = pixels_of(last_right_);
     const vision::PinholeCamera left_camera = camera_of(last_left_),
                                 right_camera = camera_of(last_right_);
-    vision::StereoFrame frame = pipeline_->process(left, right, left_camera, right_camera);
+    if (settings_.reuse_unchanged) {
+      const uint64_t print = fingerprint(last_left_, last_right_);
+      if (last_frame_ && print == last_fingerprint_) {
+        ++frames_reused_;
+        publish_frame(*last_frame_, left, left_camera, right_camera, false);
+        return;
+      }
+      last_fingerprint_ = print;
+    }
+    auto frame = std::make_shared<vision::StereoFrame>(
+        pipeline_->process(left, right, left_camera, right_camera));
     ++frames_;
-    for (const auto& [stage, ms] : frame.stage_ms) stage_totals_[stage] += ms;
+    for (const auto& [stage, ms] : frame->stage_ms) stage_totals_[stage] += ms;
+    publish_frame(*frame, left, left_camera, right_camera, true);
+    last_frame_ = std::move(frame);
+  }
 
+  void publish_frame(const vision::StereoFrame& frame, const cv::Mat3b& left,
+                     const vision::PinholeCamera& left_camera,
+                     const vision::PinholeCamera& right_camera, bool fresh) {
     publish_objects(frame, left_camera.size);
     const std::optional<size_t> attended = tracker_.update(frame.objects);
     publish_attention(frame, attended, left_camera, right_camera);
     if (templates_) track_template(left);
-
+    if (!fresh) return;  // the debug pictures would be the last ones again
     if (!frame.disparity.empty())
       disparity_port_.publish(image_message(
           vision::disparity_picture(frame.disparity, settings_.pipeline.disparity.max_disparity),
@@ -269,7 +304,9 @@ class VisionPlugin : public cubsim::Plugin {
   bool have_left_ = false, have_right_ = false;
   std::optional<vision::TargetAngles> target_;
   cv::Point2d target_pixels_;
-  long long frames_ = 0;
+  long long frames_ = 0, frames_reused_ = 0;
+  uint64_t last_fingerprint_ = 0;
+  std::shared_ptr<const vision::StereoFrame> last_frame_;
   std::map<std::string, double> stage_totals_;
 };
 

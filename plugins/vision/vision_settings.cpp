@@ -54,6 +54,7 @@ VisionSettings read_settings(const cubsim::Host& host) {
   s.max_objects = host.param<int>("max_objects", s.max_objects);
   s.baseline = host.param<double>("baseline", s.baseline);
 
+  s.reuse_unchanged = host.param<bool>("reuse_unchanged", s.reuse_unchanged);
   s.templates.file = host.param<std::string>("template_file", "");
   s.templates.scales = host.param<std::vector<double>>("template_scales", s.templates.scales);
   s.templates.angles = host.param<std::vector<double>>("template_angles", s.templates.angles);

@@ -27,6 +27,9 @@ struct VisionSettings {
   int max_objects = 10;       // objects feature 1 at this count
   double baseline = 0.068;    // m, for depth from vergence
   TemplateSettings templates;
+  // A stereo pair identical to the last one (a still head looking at a still scene) is not
+  // processed again: the last frame's objects are published anew.
+  bool reuse_unchanged = true;
 };
 
 VisionSettings read_settings(const cubsim::Host& host);

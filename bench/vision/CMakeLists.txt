@@ -1,0 +1,2 @@
+add_executable(bench_vision vision_bench.cpp)
+target_link_libraries(bench_vision PRIVATE vision_core)
