@@ -47,8 +47,9 @@ std::vector<FoundObject> find_objects(const cv::Mat1s& labels, const cv::Mat1f& 
     for (auto& outline : outlines) {
       const double area = cv::contourArea(outline);
       if (area < settings.min_area || area > settings.max_area) continue;
-      if (touches_border(outline, labels.size(), settings.border_margin)) continue;
       FoundObject object;
+      object.cut = touches_border(outline, labels.size(), settings.border_margin);
+      if (object.cut && !edges.empty()) continue;
       if (!edges.empty()) {
         object.closure = check_closed(outline, edges, edge_settings);
         if (!object.closure.closed) continue;

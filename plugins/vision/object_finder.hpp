@@ -27,10 +27,12 @@ struct FoundObject {
   double depth = 0;       // m, along the left camera's optical axis
   cv::Vec3d world{0, 0, 0};  // centre, world frame, m (valid when disparity > 0)
   ClosureCheck closure;
+  bool cut = false;  // against the image border (kept only when asked: the other eye's blobs)
   std::vector<cv::Point> outline;
 };
 
-// edges empty: no closure test (the other eye's blobs, only matched against).
+// edges empty: no closure test, and blobs cut by the border kept with `cut` set (the other eye's
+// blobs, only matched against).
 std::vector<FoundObject> find_objects(const cv::Mat1s& labels, const cv::Mat1f& hue,
                                       const cv::Mat1b& edges, size_t colour_count,
                                       const ObjectSettings& settings,

@@ -48,7 +48,7 @@ void triangulate_objects(std::vector<FoundObject>& left, const std::vector<Found
     const cv::Vec3d ray = world_ray(left_camera, left[i].centroid);
     for (size_t j = 0; j < right.size(); ++j) {
       const FoundObject &l = left[i], &r = right[j];
-      if (r.colour != l.colour) continue;
+      if (r.colour != l.colour || r.cut) continue;
       const double ratio = std::max(l.area, r.area) / std::max(1e-9, std::min(l.area, r.area));
       if (ratio > settings.max_area_ratio) continue;
       const RayMeeting m =
@@ -70,6 +70,47 @@ void triangulate_objects(std::vector<FoundObject>& left, const std::vector<Found
     l.world = p.point;
     l.depth = world_to_left.apply(p.point)[2];
     l.disparity = left_camera.fx * baseline / l.depth;  // as after rectification: f B / Z
+  }
+  for (size_t i = 0; i < left.size(); ++i)
+    if (!left_taken[i]) triangulate_from_cut(left[i], right, left_camera, right_camera, settings);
+}
+
+namespace {
+// The outline's point farthest along image x (side +1) or against it (-1).
+cv::Point2d extreme(const std::vector<cv::Point>& outline, int side) {
+  const auto it = std::max_element(outline.begin(), outline.end(), [side](const auto& a, const auto& b) {
+    return side * a.x < side * b.x;
+  });
+  return {static_cast<double>(it->x), static_cast<double>(it->y)};
+}
+}  // namespace
+
+void triangulate_from_cut(FoundObject& left, const std::vector<FoundObject>& right,
+                          const PinholeCamera& left_camera, const PinholeCamera& right_camera,
+                          const MatchSettings& settings) {
+  const cv::Vec3d left_eye = left_camera.camera_to_world.translation,
+                  right_eye = right_camera.camera_to_world.translation;
+  const RigidTransform world_to_left = left_camera.camera_to_world.inverse();
+  double best_gap = settings.max_cut_gap;
+  for (const FoundObject& r : right) {
+    if (r.colour != left.colour || !r.cut || r.outline.empty()) continue;
+    // Cut at the right eye's left border: its right-most point is whole, and so on.
+    const cv::Point2d centre = r.centroid;
+    const int side = centre.x < right_camera.cx ? +1 : -1;
+    const RayMeeting m = closest_approach(
+        left_eye, world_ray(left_camera, extreme(left.outline, side)), right_eye,
+        world_ray(right_camera, extreme(r.outline, side)));
+    if (m.gap > best_gap || m.along_a < settings.min_depth || m.along_a > settings.max_depth ||
+        m.along_b < settings.min_depth)
+      continue;
+    best_gap = m.gap;
+    // That silhouette point's depth, given to the centre's own ray.
+    const double depth = world_to_left.apply(m.midpoint)[2];
+    const cv::Vec3d in_camera((left.centroid.x - left_camera.cx) / left_camera.fx,
+                              (left.centroid.y - left_camera.cy) / left_camera.fy, 1.0);
+    left.world = left_camera.camera_to_world.apply(in_camera * depth);
+    left.depth = depth;
+    left.disparity = left_camera.fx * cv::norm(left_eye - right_eye) / depth;
   }
 }
 

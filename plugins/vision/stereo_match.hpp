@@ -16,12 +16,20 @@ struct MatchSettings {
   double max_ray_gap = 0.01;    // m: rays farther apart than this at their closest do not match
   double max_area_ratio = 2.0;  // the two silhouettes' areas differ at most by this factor
   double min_depth = 0.05, max_depth = 5.0;  // m
+  double max_cut_gap = 0.02;  // m, for a silhouette cut by the other eye's border (rows agree less)
 };
 
-// Fills disparity, depth and world of every left object that has a match.
+// Fills disparity, depth and world of every left object that has a match: whole blobs by their
+// centroids; an object the right eye sees cut by its border by the silhouette's uncut side.
 void triangulate_objects(std::vector<FoundObject>& left, const std::vector<FoundObject>& right,
                          const PinholeCamera& left_camera, const PinholeCamera& right_camera,
                          const MatchSettings& settings);
+
+// The fallback for one left object: the right eye's blobs of its colour cut by the border; the
+// silhouettes' extreme points on the uncut side triangulated, their depth given to the centre.
+void triangulate_from_cut(FoundObject& left, const std::vector<FoundObject>& right,
+                          const PinholeCamera& left_camera, const PinholeCamera& right_camera,
+                          const MatchSettings& settings);
 
 struct RayMeeting {
   cv::Vec3d midpoint;

@@ -130,6 +130,7 @@ class VisionEval : public cubsim::Plugin {
     const auto left = left_.latest();
     const auto right = right_.latest();
     auto seen = objects_.take_new();
+    if (!left || !right || t < start_) return;
     switch (phase_) {
       case Phase::Place:
         place_scene(left->payload, right->payload, t);
@@ -313,6 +314,7 @@ class VisionEval : public cubsim::Plugin {
       if (!nearest) continue;
       ++r.seen;
       r.roundness.push_back(nearest->roundness);
+      r.position_error.push_back(cv::norm(nearest->root - t.root));
       const bool right_colour = nearest->colour >= 0 &&
                                 static_cast<size_t>(nearest->colour) < colour_names_.size() &&
                                 colour_names_[static_cast<size_t>(nearest->colour)] == t.colour;
@@ -340,6 +342,8 @@ class VisionEval : public cubsim::Plugin {
           << (r.frames ? static_cast<double>(r.seen) / r.frames : 0.0) << ",\"right_colour\":"
           << (r.seen ? static_cast<double>(r.right_colour) / r.seen : 0.0)
           << ",\"roundness\":" << (r.roundness.empty() ? 0.0 : vision::quantile(r.roundness, 0.5))
+          << ",\"position_error_m\":"
+          << (r.position_error.empty() ? 0.0 : vision::quantile(r.position_error, 0.5))
           << "}";
       first = false;
     }
@@ -441,7 +445,7 @@ class VisionEval : public cubsim::Plugin {
 
   struct FixedRecord {
     long long frames = 0, seen = 0, right_colour = 0;
-    std::vector<double> roundness;
+    std::vector<double> roundness, position_error;
   };
   std::vector<vision::ColourClass> truth_classes_;
   std::map<std::string, FixedRecord> fixed_;

@@ -146,18 +146,23 @@ class VisionPlugin : public cubsim::Plugin {
     tracker_.attend(index, hint);
   }
 
-  // FNV-1a over both images' pixels and poses: equal means the same stereo pair again.
+  // FNV-1a over both images' pixels: equal means the same pictures again.
   static uint64_t fingerprint(const Image& left, const Image& right) {
     uint64_t h = 1469598103934665603ull;
-    const auto mix = [&h](const void* data, size_t bytes) {
-      const auto* p = static_cast<const uint8_t*>(data);
-      for (size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
-    };
-    for (const Image* image : {&left, &right}) {
-      mix(image->pixels.data(), image->pixels.size());
-      mix(image->pose.data(), sizeof(double) * image->pose.size());
-    }
+    for (const Image* image : {&left, &right})
+      for (const uint8_t byte : image->pixels) h = (h ^ byte) * 1099511628211ull;
     return h;
+  }
+
+  // The cameras where they were for the last processed pair, to within a micrometre and a
+  // microradian (the physics jitters a still head by far less).
+  bool cameras_still(const Image& left, const Image& right) const {
+    constexpr double kTolerance = 1e-6;
+    for (size_t i = 0; i < 7; ++i)
+      if (std::abs(left.pose[i] - last_poses_[i]) > kTolerance ||
+          std::abs(right.pose[i] - last_poses_[7 + i]) > kTolerance)
+        return false;
+    return true;
   }
 
   void process_frame() {
@@ -166,12 +171,14 @@ class VisionPlugin : public cubsim::Plugin {
                                 right_camera = camera_of(last_right_);
     if (settings_.reuse_unchanged) {
       const uint64_t print = fingerprint(last_left_, last_right_);
-      if (last_frame_ && print == last_fingerprint_) {
+      if (last_frame_ && print == last_fingerprint_ && cameras_still(last_left_, last_right_)) {
         ++frames_reused_;
         publish_frame(*last_frame_, left, left_camera, right_camera, false);
         return;
       }
       last_fingerprint_ = print;
+      std::copy_n(last_left_.pose.begin(), 7, last_poses_.begin());
+      std::copy_n(last_right_.pose.begin(), 7, last_poses_.begin() + 7);
     }
     auto frame = std::make_shared<vision::StereoFrame>(
         pipeline_->process(left, right, left_camera, right_camera));
@@ -306,6 +313,7 @@ class VisionPlugin : public cubsim::Plugin {
   cv::Point2d target_pixels_;
   long long frames_ = 0, frames_reused_ = 0;
   uint64_t last_fingerprint_ = 0;
+  std::array<double, 14> last_poses_{};
   std::shared_ptr<const vision::StereoFrame> last_frame_;
   std::map<std::string, double> stage_totals_;
 };

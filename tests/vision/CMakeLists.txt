@@ -13,6 +13,8 @@ target_link_libraries(vision_tests PRIVATE vision_core GTest::gtest_main nlohman
 target_compile_definitions(vision_tests PRIVATE
   CUBSIM_EXE="env -u DISPLAY $<TARGET_FILE:cubsim>"
   CUBSIM_WORLDS_DIR="${CMAKE_SOURCE_DIR}/worlds"
+  CUBSIM_TEST_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds"
   SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
-add_dependencies(vision_tests cubsim physics_ode icub_control camera_osmesa vision vision_eval)
+add_dependencies(vision_tests cubsim physics_ode icub_control camera_osmesa vision vision_eval
+  colour_tracking_eval)
 gtest_discover_tests(vision_tests TEST_PREFIX "vision." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 150 LABELS vision)

@@ -54,3 +54,32 @@ TEST(VisionEvalRun, BrokenInputIsRefusedWithItsName) {
 }
 
 }  // namespace
+
+namespace {
+
+// The enactive scene (worlds/enactive.world.xml's robot pose, objects and colour classes): every
+// one of its eight objects seen with its colour class, and of each colour the ball rounder than
+// the cube, as the task sequencer's rule has it.
+TEST(VisionEvalRun, SeesTheEnactiveScene) {
+  const auto dir = scratch("enactive_scene");
+  const auto report = dir / "report.json";
+  const auto outcome = run_cubsim("run " + std::string(CUBSIM_TEST_WORLDS_DIR) +
+                                  "/enactive_scene.world.xml --report " + report.string() +
+                                  " --output " + dir.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  const auto eval = read_json(report)["metrics"]["vision_eval"];
+  ASSERT_EQ(eval["scenes"].get<double>(), 20) << eval.dump(1);
+  EXPECT_EQ(eval["ball_rounder_than_cube"].get<double>(), 1.0) << eval.dump(1);
+  const auto& objects = eval["objects"];
+  ASSERT_EQ(objects.size(), 8u) << eval.dump(1);
+  for (const auto& [name, o] : objects.items()) {
+    EXPECT_EQ(o["seen"].get<double>(), 1.0) << name;
+    EXPECT_EQ(o["right_colour"].get<double>(), 1.0) << name;
+  }
+  // Single-shape objects are located within 2 cm (the balls partly outside the right eye).
+  for (const char* name :
+       {"blue_ball", "red_ball", "green_ball", "blue_cube", "red_cube", "green_cube"})
+    EXPECT_LE(objects[name]["position_error_m"].get<double>(), 0.02) << name;
+}
+
+}  // namespace
