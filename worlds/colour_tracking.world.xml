@@ -24,6 +24,8 @@
       <param name="robot" value="icub"/>
       <param name="attend" value="none"/>
       <param name="gaze_home" value="0 0 0 0 0 3"/>
+      <!-- A moving target wants a stiffer eye loop than the still objects of vision_eval. -->
+      <param name="eye_gain" value="10"/>
     </plugin>
     <plugin name="colour_tracking_eval" instance="colour_tracking" rate="30">
       <param name="screen_pose" value="0.9 0.03 0.95 0 0 0"/>

@@ -2,6 +2,7 @@
 // object's features and the gaze, and turns the head and eyes towards the attended object.
 // It works on the images only (their pixels, intrinsics and camera poses).
 #include <cmath>
+#include <ctime>
 #include <cubsim/plugin.hpp>
 #include <memory>
 #include <opencv2/core/utility.hpp>
@@ -52,6 +53,12 @@ Image image_message(const cv::Mat& picture, const Image& like) {
   return out;
 }
 
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
 class VisionPlugin : public cubsim::Plugin {
  public:
   using Plugin::Plugin;
@@ -95,7 +102,14 @@ class VisionPlugin : public cubsim::Plugin {
     if (settings_.gaze_enabled) head_command_ = output<cubsim::JointCommand>(r + "/head/command");
   }
 
-  void step(double, double) override {
+  void step(double t, double) override {
+    const double cpu_before = thread_cpu_seconds();
+    step_frame();
+    cpu_seconds_ += thread_cpu_seconds() - cpu_before;
+    sim_seconds_ = t;
+  }
+
+  void step_frame() {
     if (auto asked = attend_port_.take_new()) attend(asked->payload.text);
     auto left = left_.take_new();
     auto right = right_.take_new();
@@ -108,6 +122,8 @@ class VisionPlugin : public cubsim::Plugin {
   void stop() override {
     host().report("frames", static_cast<double>(frames_));
     host().report("frames_reused", static_cast<double>(frames_reused_));
+    // Everything the plugin did (publishing and gaze included) per simulated second.
+    host().report("cpu_s_per_sim_s", sim_seconds_ > 0 ? cpu_seconds_ / sim_seconds_ : 0.0);
     std::ostringstream stages;
     stages << "{";
     double total = 0;
@@ -312,6 +328,7 @@ class VisionPlugin : public cubsim::Plugin {
   std::optional<vision::TargetAngles> target_;
   cv::Point2d target_pixels_;
   long long frames_ = 0, frames_reused_ = 0;
+  double cpu_seconds_ = 0, sim_seconds_ = 0;
   uint64_t last_fingerprint_ = 0;
   std::array<double, 14> last_poses_{};
   std::shared_ptr<const vision::StereoFrame> last_frame_;

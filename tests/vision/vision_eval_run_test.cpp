@@ -39,6 +39,8 @@ TEST(VisionEvalRun, MeetsEveryIssueGoal) {
   EXPECT_EQ(eval["gaze_trials"].get<double>(), 3) << eval.dump(1);
   EXPECT_EQ(eval["gaze_settled_fraction"].get<double>(), 1.0) << eval.dump(1);
   EXPECT_LE(eval["gaze_settle_s"].get<double>(), 1.0) << eval.dump(1);
+  // 30 stereo frames a second on one core: at most 33 ms of CPU per frame.
+  EXPECT_LE(metrics["vision"]["frame_ms"].get<double>(), 33.0) << metrics["vision"].dump(1);
 }
 
 TEST(VisionEvalRun, BrokenInputIsRefusedWithItsName) {
@@ -80,6 +82,40 @@ TEST(VisionEvalRun, SeesTheEnactiveScene) {
   for (const char* name :
        {"blue_ball", "red_ball", "green_ball", "blue_cube", "red_cube", "green_cube"})
     EXPECT_LE(objects[name]["position_error_m"].get<double>(), 0.02) << name;
+}
+
+}  // namespace
+
+namespace {
+
+// worlds/colour_tracking.world.xml, shortened: the head keeps the moving green disc near the
+// centre of both eyes; with the gaze off it drifts far out.
+TEST(ColourTrackingRun, HeadKeepsTheMovingDiscCentred) {
+  const auto dir = scratch("colour_tracking");
+  const auto report = dir / "report.json";
+  const std::string world = std::string(CUBSIM_WORLDS_DIR) + "/colour_tracking.world.xml";
+  const auto outcome = run_cubsim("run " + world + " --duration 5 --report " + report.string() +
+                                  " --output " + dir.string());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "colour_tracking.png"));
+  const auto tracking = read_json(report)["metrics"]["colour_tracking"];
+  ASSERT_GT(tracking["samples"].get<double>(), 60) << tracking.dump(1);
+  EXPECT_LE(tracking["tracking_error_median_px"].get<double>(), 10) << tracking.dump(1);
+  EXPECT_LE(tracking["tracking_error_max_px"].get<double>(), 20) << tracking.dump(1);
+
+  const auto still = run_cubsim("run " + world + " --duration 5 --set vision.gaze=false --report " +
+                                report.string() + " --output " + dir.string());
+  ASSERT_EQ(still.exit_code, 0) << still.output;
+  EXPECT_GE(read_json(report)["metrics"]["colour_tracking"]["tracking_error_max_px"].get<double>(),
+            40);
+}
+
+TEST(ColourTrackingRun, BrokenScreenIsRefusedWithItsName) {
+  const std::string world = std::string(CUBSIM_WORLDS_DIR) + "/colour_tracking.world.xml";
+  const auto outcome =
+      run_cubsim("run " + world + " --duration 0.1 --set \"colour_tracking.screen_pose=1 2\"");
+  EXPECT_NE(outcome.exit_code, 0);
+  EXPECT_NE(outcome.output.find("screen_pose"), std::string::npos) << outcome.output;
 }
 
 }  // namespace
