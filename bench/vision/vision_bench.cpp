@@ -47,7 +47,8 @@ cv::Mat3b draw(const vision::PinholeCamera& c, const std::vector<Ball>& balls) {
   cv::Mat3b image(c.size, cv::Vec3b(134, 89, 45));
   cv::RNG noise(7);
   for (int y = 0; y < image.rows; ++y)  // a faint texture, as the table's shading gives
-    for (int x = 0; x < image.cols; ++x) image(y, x)[0] += static_cast<uint8_t>(noise.uniform(0, 4));
+    for (int x = 0; x < image.cols; ++x)
+      image(y, x)[0] += static_cast<uint8_t>(noise.uniform(0, 4));
   for (const Ball& b : balls) {
     const cv::Point centre = project(c, b.centre);
     const cv::Vec3d p = c.camera_to_world.inverse().apply(b.centre);
@@ -63,8 +64,8 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
-void measure(const char* name, bool dense, int max_disparity, bool three_way, int frames, const cv::Mat3b& left,
-             const cv::Mat3b& right, const vision::PinholeCamera& lc,
+void measure(const char* name, bool dense, int max_disparity, bool three_way, int frames,
+             const cv::Mat3b& left, const cv::Mat3b& right, const vision::PinholeCamera& lc,
              const vision::PinholeCamera& rc) {
   vision::PipelineSettings settings;
   settings.dense_disparity = dense;

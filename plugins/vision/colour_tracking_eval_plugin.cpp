@@ -74,7 +74,8 @@ class ColourTrackingEval : public cubsim::Plugin {
     if (!left || !right || t < start_) return;
     // The disc where the images were taken (their stamp), not where it is now.
     const cv::Vec3d disc = disc_world(left->stamp);
-    const double error = std::max(off_centre_px(left->payload, disc), off_centre_px(right->payload, disc));
+    const double error =
+        std::max(off_centre_px(left->payload, disc), off_centre_px(right->payload, disc));
     times_.push_back(t);
     errors_.push_back(error);
   }
@@ -107,7 +108,8 @@ class ColourTrackingEval : public cubsim::Plugin {
   void publish_frame(double t) {
     const cv::Mat3b frame = target_->frame(t);
     Image image;
-    image.width = static_cast<uint32_t>(frame.cols), image.height = static_cast<uint32_t>(frame.rows);
+    image.width = static_cast<uint32_t>(frame.cols),
+    image.height = static_cast<uint32_t>(frame.rows);
     image.channels = 3;
     image.pixels.assign(frame.datastart, frame.dataend);
     video_.publish(image);
@@ -127,14 +129,17 @@ class ColourTrackingEval : public cubsim::Plugin {
     const double t0 = times_.front(), t1 = std::max(times_.back(), t0 + 1e-6);
     std::vector<cv::Point> line;
     for (size_t i = 0; i < errors_.size(); ++i)
-      line.emplace_back(margin + static_cast<int>((w - 2 * margin) * (times_[i] - t0) / (t1 - t0)),
-                        h - margin - static_cast<int>((h - 2 * margin) * std::min(errors_[i], top) / top));
+      line.emplace_back(
+          margin + static_cast<int>((w - 2 * margin) * (times_[i] - t0) / (t1 - t0)),
+          h - margin - static_cast<int>((h - 2 * margin) * std::min(errors_[i], top) / top));
     cv::rectangle(plot, {margin, margin}, {w - margin, h - margin}, cv::Scalar(0, 0, 0));
     cv::polylines(plot, line, false, cv::Scalar(30, 140, 30), 1, cv::LINE_AA);
-    cv::putText(plot, "tracking error (px, max " + std::to_string(static_cast<int>(top)) + ") over " +
-                          std::to_string(static_cast<int>(t1 - t0)) + " s",
+    cv::putText(plot,
+                "tracking error (px, max " + std::to_string(static_cast<int>(top)) + ") over " +
+                    std::to_string(static_cast<int>(t1 - t0)) + " s",
                 {margin, margin - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0));
-    cv::imwrite((std::filesystem::path(host().output_dir()) / "colour_tracking.png").string(), plot);
+    cv::imwrite((std::filesystem::path(host().output_dir()) / "colour_tracking.png").string(),
+                plot);
   }
 
   vision::RigidTransform screen_;

@@ -7,11 +7,10 @@ namespace vision {
 DisparityMatcher::DisparityMatcher(const DisparitySettings& settings) : settings_(settings) {
   settings_.max_disparity = std::max(16, (settings_.max_disparity + 15) / 16 * 16);
   const int b = settings_.block_size;
-  sgbm_ = cv::StereoSGBM::create(0, settings_.max_disparity, b, 8 * b * b, 32 * b * b, 1, 0,
-                                 settings_.uniqueness, settings_.speckle_window,
-                                 settings_.speckle_range,
-                                 settings_.three_way ? cv::StereoSGBM::MODE_SGBM_3WAY
-                                                     : cv::StereoSGBM::MODE_SGBM);
+  sgbm_ = cv::StereoSGBM::create(
+      0, settings_.max_disparity, b, 8 * b * b, 32 * b * b, 1, 0, settings_.uniqueness,
+      settings_.speckle_window, settings_.speckle_range,
+      settings_.three_way ? cv::StereoSGBM::MODE_SGBM_3WAY : cv::StereoSGBM::MODE_SGBM);
 }
 
 cv::Mat1f DisparityMatcher::compute(const cv::Mat1b& left_grey, const cv::Mat1b& right_grey) const {

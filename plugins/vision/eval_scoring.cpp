@@ -1,7 +1,8 @@
 #include "eval_scoring.hpp"
 
-#include <algorithm>
 #include <cubsim/cubsim.h>
+
+#include <algorithm>
 #include <limits>
 
 namespace vision {

@@ -36,7 +36,7 @@ struct EvalTally {
 };
 
 struct ScoreSettings {
-  double gate_px = 15;          // a seen object farther than this from every truth is spurious
+  double gate_px = 15;            // a seen object farther than this from every truth is spurious
   double round_threshold = 0.93;  // roundness at or above: a sphere
 };
 

@@ -7,12 +7,13 @@
 namespace vision {
 
 struct MovingTargetSettings {
-  cv::Size size{160, 120};                   // picture, pixels
-  cv::Vec3b background{70, 70, 80};          // RGB
-  cv::Vec3b colour{30, 200, 60};             // RGB, the disc
-  double radius = 0.08;                      // of the picture's height
-  double amplitude_x = 0.3, amplitude_y = 0.25;  // of the picture's width / height, about the centre
-  double period_x = 6.0, period_y = 4.0;     // s
+  cv::Size size{160, 120};           // picture, pixels
+  cv::Vec3b background{70, 70, 80};  // RGB
+  cv::Vec3b colour{30, 200, 60};     // RGB, the disc
+  double radius = 0.08;              // of the picture's height
+  double amplitude_x = 0.3,
+         amplitude_y = 0.25;              // of the picture's width / height, about the centre
+  double period_x = 6.0, period_y = 4.0;  // s
 };
 
 class MovingTarget {

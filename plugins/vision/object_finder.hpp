@@ -22,9 +22,9 @@ struct FoundObject {
   double mean_hue = 0;
   double area = 0;  // pixels, outline polygon
   double roundness = 0;
-  cv::Point2d centroid;   // pixels of the image it was found in
-  double disparity = -1;  // pixels, of the rectified pair; < 0: no match in the other eye
-  double depth = 0;       // m, along the left camera's optical axis
+  cv::Point2d centroid;      // pixels of the image it was found in
+  double disparity = -1;     // pixels, of the rectified pair; < 0: no match in the other eye
+  double depth = 0;          // m, along the left camera's optical axis
   cv::Vec3d world{0, 0, 0};  // centre, world frame, m (valid when disparity > 0)
   ClosureCheck closure;
   bool cut = false;  // against the image border (kept only when asked: the other eye's blobs)

@@ -33,8 +33,7 @@ struct Placed {
 };
 
 std::optional<Placed> try_place(const PoolObject& object, const LayoutArea& area,
-                                const std::vector<EyeView>& eyes,
-                                const std::vector<Placed>& placed,
+                                const std::vector<EyeView>& eyes, const std::vector<Placed>& placed,
                                 const std::function<double()>& uniform) {
   // A random pixel of the first eye, its ray down to the height of the object's centre: the
   // positions in view, drawn evenly over the image rather than over the whole table.
@@ -86,9 +85,9 @@ std::vector<Placement> random_layout(const std::vector<PoolObject>& pool, size_t
       placed.push_back(*p);
       // Boxes turn about the vertical at random; balls and upright cans look the same anyway.
       const double yaw = (object.shape == 1) ? uniform() * std::numbers::pi / 2 : 0.0;
-      out.push_back({order[k],
-                     {p->centre[0], p->centre[1], p->centre[2], std::cos(yaw / 2), 0, 0,
-                      std::sin(yaw / 2)}});
+      out.push_back(
+          {order[k],
+           {p->centre[0], p->centre[1], p->centre[2], std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)}});
       break;
     }
   }

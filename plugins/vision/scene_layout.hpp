@@ -30,18 +30,18 @@ ImageDisc project_disc(const EyeView& eye, const cv::Vec3d& world, double radius
 
 struct LayoutArea {
   double x_low = 0.17, x_high = 0.74, y_low = -0.49, y_high = 0.49;  // world, m: on the table
-  double table_top = 0.55;                                          // world z, m
-  double margin_px = 8;   // every object's disc this far inside both images
-  double gap_px = 4;      // between any two discs in either eye
-  double gap_m = 0.01;    // between footprints on the table
-  int tries = 200;        // per object
+  double table_top = 0.55;                                           // world z, m
+  double margin_px = 8;  // every object's disc this far inside both images
+  double gap_px = 4;     // between any two discs in either eye
+  double gap_m = 0.01;   // between footprints on the table
+  int tries = 200;       // per object
 };
 
 struct PoolObject {
-  int shape = 0;                 // CUBSIM_SHAPE_*
-  double half_height = 0;        // resting on the table: centre this far above its top, m
-  double bounding_radius = 0;    // m
-  double footprint_radius = 0;   // m
+  int shape = 0;                // CUBSIM_SHAPE_*
+  double half_height = 0;       // resting on the table: centre this far above its top, m
+  double bounding_radius = 0;   // m
+  double footprint_radius = 0;  // m
 };
 
 struct Placement {

@@ -78,9 +78,9 @@ void triangulate_objects(std::vector<FoundObject>& left, const std::vector<Found
 namespace {
 // The outline's point farthest along image x (side +1) or against it (-1).
 cv::Point2d extreme(const std::vector<cv::Point>& outline, int side) {
-  const auto it = std::max_element(outline.begin(), outline.end(), [side](const auto& a, const auto& b) {
-    return side * a.x < side * b.x;
-  });
+  const auto it =
+      std::max_element(outline.begin(), outline.end(),
+                       [side](const auto& a, const auto& b) { return side * a.x < side * b.x; });
   return {static_cast<double>(it->x), static_cast<double>(it->y)};
 }
 }  // namespace
@@ -97,9 +97,9 @@ void triangulate_from_cut(FoundObject& left, const std::vector<FoundObject>& rig
     // Cut at the right eye's left border: its right-most point is whole, and so on.
     const cv::Point2d centre = r.centroid;
     const int side = centre.x < right_camera.cx ? +1 : -1;
-    const RayMeeting m = closest_approach(
-        left_eye, world_ray(left_camera, extreme(left.outline, side)), right_eye,
-        world_ray(right_camera, extreme(r.outline, side)));
+    const RayMeeting m =
+        closest_approach(left_eye, world_ray(left_camera, extreme(left.outline, side)), right_eye,
+                         world_ray(right_camera, extreme(r.outline, side)));
     if (m.gap > best_gap || m.along_a < settings.min_depth || m.along_a > settings.max_depth ||
         m.along_b < settings.min_depth)
       continue;

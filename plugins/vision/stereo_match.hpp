@@ -33,7 +33,7 @@ void triangulate_from_cut(FoundObject& left, const std::vector<FoundObject>& rig
 
 struct RayMeeting {
   cv::Vec3d midpoint;
-  double gap = 0;                  // distance between the rays at their closest, m
+  double gap = 0;                   // distance between the rays at their closest, m
   double along_a = 0, along_b = 0;  // distances along each ray to there
 };
 

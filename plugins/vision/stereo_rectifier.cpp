@@ -26,8 +26,8 @@ void StereoRectifier::update(const PinholeCamera& left, const PinholeCamera& rig
   cv::initUndistortRectifyMap(k_right, no_distortion, r2, p2, right.size, CV_16SC2, right_map_x_,
                               right_map_y_);
   // And back: for every original left pixel, where it lies in the rectified left image.
-  cv::initUndistortRectifyMap(p1.colRange(0, 3), no_distortion, r1.t(), k_left, left.size,
-                              CV_16SC2, back_map_x_, back_map_y_);
+  cv::initUndistortRectifyMap(p1.colRange(0, 3), no_distortion, r1.t(), k_left, left.size, CV_16SC2,
+                              back_map_x_, back_map_y_);
   rectify_left_ = cv::Matx33d(r1);
   focal_ = p1.at<double>(0, 0);
   cx_ = p1.at<double>(0, 2);

@@ -70,7 +70,8 @@ vision::PoolObject geometry_of(const cubsim_body& body, const std::string& name)
   if (g.shape == CUBSIM_SHAPE_BOX) {
     p.half_height = g.dims[2] / 2;
     p.footprint_radius = std::hypot(g.dims[0], g.dims[1]) / 2;
-    p.bounding_radius = std::sqrt(g.dims[0] * g.dims[0] + g.dims[1] * g.dims[1] + g.dims[2] * g.dims[2]) / 2;
+    p.bounding_radius =
+        std::sqrt(g.dims[0] * g.dims[0] + g.dims[1] * g.dims[1] + g.dims[2] * g.dims[2]) / 2;
   } else if (g.shape == CUBSIM_SHAPE_SPHERE) {
     p.half_height = p.footprint_radius = p.bounding_radius = g.dims[0];
   } else if (g.shape == CUBSIM_SHAPE_CYLINDER) {
@@ -103,8 +104,8 @@ class VisionEval : public cubsim::Plugin {
     colour_names_ = param<std::vector<std::string>>("colours", {"red", "yellow", "green", "blue"});
     const auto area = param<std::vector<double>>("area", {0.17, 0.74, -0.49, 0.49});
     fixed_frames_ = param<int>("fixed_frames", 20);
-    if (scenes_ < 0 || fixed_frames_ < 1 || max_objects_ < 1 || settle_ <= 0 || gaze_every_ < 0 || area.size() != 4 ||
-        area[0] >= area[1] || area[2] >= area[3])
+    if (scenes_ < 0 || fixed_frames_ < 1 || max_objects_ < 1 || settle_ <= 0 || gaze_every_ < 0 ||
+        area.size() != 4 || area[0] >= area[1] || area[2] >= area[3])
       throw std::runtime_error(
           "vision_eval: needs scenes >= 0 (0: the world's own scene as it stands), "
           "fixed_frames >= 1, max_objects >= 1, settle > 0, gaze_every >= 0 and "
@@ -187,7 +188,8 @@ class VisionEval : public cubsim::Plugin {
 
   void read_table(const std::string& name) {
     const int32_t table = host().find_body(name);
-    if (table < 0) throw std::runtime_error("vision_eval: no table '" + name + "' (parameter table)");
+    if (table < 0)
+      throw std::runtime_error("vision_eval: no table '" + name + "' (parameter table)");
     const cubsim_body& b = host().scene().bodies[table];
     if (b.geom_count < 1 || b.geoms[0].shape != CUBSIM_SHAPE_BOX)
       throw std::runtime_error("vision_eval: the table '" + name + "' must be a box");
@@ -220,7 +222,8 @@ class VisionEval : public cubsim::Plugin {
       PoolEntry e;
       e.name = name;
       e.body = host().find_body(name);
-      if (e.body < 0) throw std::runtime_error("vision_eval: no object '" + name + "' in the world");
+      if (e.body < 0)
+        throw std::runtime_error("vision_eval: no object '" + name + "' in the world");
       const cubsim_body& b = host().scene().bodies[e.body];
       if (scenes_ > 0)
         e.geometry = geometry_of(b, name);
@@ -245,9 +248,9 @@ class VisionEval : public cubsim::Plugin {
     std::vector<vision::PoolObject> geometry;
     for (const PoolEntry& e : pool_) geometry.push_back(e.geometry);
     const int wanted = 1 + static_cast<int>(host().random_uniform() * max_objects_);
-    const auto layout =
-        vision::random_layout(geometry, static_cast<size_t>(std::min(wanted, max_objects_)), area_,
-                              {eye_of(left), eye_of(right)}, [this] { return host().random_uniform(); });
+    const auto layout = vision::random_layout(
+        geometry, static_cast<size_t>(std::min(wanted, max_objects_)), area_,
+        {eye_of(left), eye_of(right)}, [this] { return host().random_uniform(); });
     for (const vision::Placement& p : layout) {
       host().place_body(pool_[p.object].body, p.pose);
       in_scene_.push_back(p.object);
@@ -338,13 +341,12 @@ class VisionEval : public cubsim::Plugin {
     out << "{";
     bool first = true;
     for (const auto& [name, r] : fixed_) {
-      out << (first ? "" : ",") << "\"" << name << "\":{\"seen\":"
-          << (r.frames ? static_cast<double>(r.seen) / r.frames : 0.0) << ",\"right_colour\":"
-          << (r.seen ? static_cast<double>(r.right_colour) / r.seen : 0.0)
+      out << (first ? "" : ",") << "\"" << name
+          << "\":{\"seen\":" << (r.frames ? static_cast<double>(r.seen) / r.frames : 0.0)
+          << ",\"right_colour\":" << (r.seen ? static_cast<double>(r.right_colour) / r.seen : 0.0)
           << ",\"roundness\":" << (r.roundness.empty() ? 0.0 : vision::quantile(r.roundness, 0.5))
           << ",\"position_error_m\":"
-          << (r.position_error.empty() ? 0.0 : vision::quantile(r.position_error, 0.5))
-          << "}";
+          << (r.position_error.empty() ? 0.0 : vision::quantile(r.position_error, 0.5)) << "}";
       first = false;
     }
     out << "}";
@@ -408,9 +410,11 @@ class VisionEval : public cubsim::Plugin {
     std::ostringstream out;
     out << "{\"count\":" << values.size();
     if (!values.empty())
-      out << ",\"min\":" << vision::quantile(values, 0) << ",\"p05\":" << vision::quantile(values, 0.05)
+      out << ",\"min\":" << vision::quantile(values, 0)
+          << ",\"p05\":" << vision::quantile(values, 0.05)
           << ",\"median\":" << vision::quantile(values, 0.5)
-          << ",\"p95\":" << vision::quantile(values, 0.95) << ",\"max\":" << vision::quantile(values, 1);
+          << ",\"p95\":" << vision::quantile(values, 0.95)
+          << ",\"max\":" << vision::quantile(values, 1);
     out << "}";
     host().report_json(key, out.str());
   }

@@ -76,12 +76,12 @@ StereoFrame VisionPipeline::process(const cv::Mat3b& left, const cv::Mat3b& righ
   cv::bitwise_or(frame.edges, label_boundaries(frame.labels), frame.edges);
   clock.lap("edges");
 
-  std::vector<FoundObject> found = find_objects(frame.labels, hue, frame.edges,
-                                                settings_.colours.size(), settings_.objects,
-                                                settings_.edges);
+  std::vector<FoundObject> found = find_objects(
+      frame.labels, hue, frame.edges, settings_.colours.size(), settings_.objects, settings_.edges);
   const cv::Mat1f no_hue(right.size(), 0.0f);
-  const std::vector<FoundObject> right_found = find_objects(
-      right_labels, no_hue, cv::Mat1b(), settings_.colours.size(), settings_.objects, settings_.edges);
+  const std::vector<FoundObject> right_found =
+      find_objects(right_labels, no_hue, cv::Mat1b(), settings_.colours.size(), settings_.objects,
+                   settings_.edges);
   triangulate_objects(found, right_found, left_camera, right_camera, settings_.matching);
   for (FoundObject& f : found) {
     SeenObject seen;

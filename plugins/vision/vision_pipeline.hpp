@@ -22,7 +22,8 @@ struct PipelineSettings {
   EdgeSettings edges;
   ObjectSettings objects;
   MatchSettings matching;
-  bool dense_disparity = true;  // false: no SGBM, no depth discontinuities (objects still get depth)
+  bool dense_disparity =
+      true;  // false: no SGBM, no depth discontinuities (objects still get depth)
   std::vector<ColourClass> colours = default_colour_classes();
 };
 
@@ -39,10 +40,10 @@ cv::Mat1b label_boundaries(const cv::Mat1s& labels);
 
 struct StereoFrame {
   std::vector<SeenObject> objects;
-  cv::Mat3b left;         // the original left image
-  cv::Mat1f disparity;    // rectified left frame (empty without dense disparity)
-  cv::Mat1b discontinuities, edges;  // original left frame
-  cv::Mat1s labels;       // original left frame
+  cv::Mat3b left;                          // the original left image
+  cv::Mat1f disparity;                     // rectified left frame (empty without dense disparity)
+  cv::Mat1b discontinuities, edges;        // original left frame
+  cv::Mat1s labels;                        // original left frame
   std::map<std::string, double> stage_ms;  // stage name -> milliseconds
 };
 

@@ -14,7 +14,8 @@ vision::PinholeCamera eye(double y, double yaw) {
   c.fx = c.fy = 257.34, c.cx = 160, c.cy = 120, c.size = {320, 240};
   // Optical frame (x right, y down, z forward) looking along world +x, turned by yaw about z.
   const cv::Matx33d look(0, 0, 1, -1, 0, 0, 0, -1, 0);
-  const cv::Matx33d turn(std::cos(yaw), -std::sin(yaw), 0, std::sin(yaw), std::cos(yaw), 0, 0, 0, 1);
+  const cv::Matx33d turn(std::cos(yaw), -std::sin(yaw), 0, std::sin(yaw), std::cos(yaw), 0, 0, 0,
+                         1);
   c.camera_to_world.rotation = turn * look;
   c.camera_to_world.translation = {0, y, 0};
   return c;

@@ -26,8 +26,8 @@ nlohmann::json run_eval(const std::string& name, const std::string& overrides) {
 
 // The issue's goals on 24 random scenes, three of them with a gaze trial.
 TEST(VisionEvalRun, MeetsEveryIssueGoal) {
-  const auto metrics = run_eval(
-      "vision_eval_goals", "--set vision_eval.scenes=24 --set vision_eval.gaze_every=8");
+  const auto metrics =
+      run_eval("vision_eval_goals", "--set vision_eval.scenes=24 --set vision_eval.gaze_every=8");
   const auto& eval = metrics["vision_eval"];
   ASSERT_EQ(eval["scenes"].get<double>(), 24) << eval.dump(1);
   EXPECT_GE(eval["objects_placed"].get<double>(), 24) << eval.dump(1);
@@ -44,13 +44,15 @@ TEST(VisionEvalRun, MeetsEveryIssueGoal) {
 }
 
 TEST(VisionEvalRun, BrokenInputIsRefusedWithItsName) {
-  const auto unknown = run_cubsim("run " + kWorld + " --duration 0.1 --set vision_eval.objects=no_such_thing");
+  const auto unknown =
+      run_cubsim("run " + kWorld + " --duration 0.1 --set vision_eval.objects=no_such_thing");
   EXPECT_NE(unknown.exit_code, 0);
   EXPECT_NE(unknown.output.find("no object 'no_such_thing'"), std::string::npos) << unknown.output;
   const auto gap = run_cubsim("run " + kWorld + " --duration 0.1 --set vision.max_ray_gap=-1");
   EXPECT_NE(gap.exit_code, 0);
   EXPECT_NE(gap.output.find("max_ray_gap"), std::string::npos) << gap.output;
-  const auto area = run_cubsim("run " + kWorld + " --duration 0.1 --set \"vision_eval.area=1 0 0 1\"");
+  const auto area =
+      run_cubsim("run " + kWorld + " --duration 0.1 --set \"vision_eval.area=1 0 0 1\"");
   EXPECT_NE(area.exit_code, 0);
   EXPECT_NE(area.output.find("area"), std::string::npos) << area.output;
 }
