@@ -29,7 +29,7 @@ struct VisionSettings {
   TemplateSettings templates;
   // A stereo pair identical to the last one (a still head looking at a still scene) is not
   // processed again: the last frame's objects are published anew.
-  bool reuse_unchanged = true;
+  bool reuse_unchanged = false;
 };
 
 VisionSettings read_settings(const cubsim::Host& host);
