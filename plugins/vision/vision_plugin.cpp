@@ -2,8 +2,10 @@
 // object's features and the gaze, and turns the head and eyes towards the attended object.
 // It works on the images only (their pixels, intrinsics and camera poses).
 #include <cmath>
+#include <ctime>
 #include <cubsim/plugin.hpp>
 #include <memory>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -51,12 +53,21 @@ Image image_message(const cv::Mat& picture, const Image& like) {
   return out;
 }
 
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
 class VisionPlugin : public cubsim::Plugin {
  public:
   using Plugin::Plugin;
 
   void configure() override {
     settings_ = vision::read_settings(host());
+    // One thread: the figures are per core, and the simulator runs its plugins one after another
+    // on one thread anyway; OpenCV's own workers would only compete with other runs.
+    cv::setNumThreads(1);
     pipeline_ = std::make_unique<vision::VisionPipeline>(settings_.pipeline);
     gaze_ = std::make_unique<vision::GazeController>(settings_.gaze);
     const int32_t root = host().find_body(settings_.root_body);
@@ -91,7 +102,14 @@ class VisionPlugin : public cubsim::Plugin {
     if (settings_.gaze_enabled) head_command_ = output<cubsim::JointCommand>(r + "/head/command");
   }
 
-  void step(double, double) override {
+  void step(double t, double) override {
+    const double cpu_before = thread_cpu_seconds();
+    step_frame();
+    cpu_seconds_ += thread_cpu_seconds() - cpu_before;
+    sim_seconds_ = t;
+  }
+
+  void step_frame() {
     if (auto asked = attend_port_.take_new()) attend(asked->payload.text);
     auto left = left_.take_new();
     auto right = right_.take_new();
@@ -103,6 +121,9 @@ class VisionPlugin : public cubsim::Plugin {
 
   void stop() override {
     host().report("frames", static_cast<double>(frames_));
+    host().report("frames_reused", static_cast<double>(frames_reused_));
+    // Everything the plugin did (publishing and gaze included) per simulated second.
+    host().report("cpu_s_per_sim_s", sim_seconds_ > 0 ? cpu_seconds_ / sim_seconds_ : 0.0);
     std::ostringstream stages;
     stages << "{";
     double total = 0;
@@ -141,22 +162,60 @@ class VisionPlugin : public cubsim::Plugin {
     tracker_.attend(index, hint);
   }
 
+  // FNV-1a over both images' pixels: equal means the same pictures again.
+  static uint64_t fingerprint(const Image& left, const Image& right) {
+    uint64_t h = 1469598103934665603ull;
+    for (const Image* image : {&left, &right})
+      for (const uint8_t byte : image->pixels) h = (h ^ byte) * 1099511628211ull;
+    return h;
+  }
+
+  // The cameras where they were for the last processed pair, to within a micrometre and a
+  // microradian (the physics jitters a still head by far less).
+  bool cameras_still(const Image& left, const Image& right) const {
+    constexpr double kTolerance = 1e-6;
+    for (size_t i = 0; i < 7; ++i)
+      if (std::abs(left.pose[i] - last_poses_[i]) > kTolerance ||
+          std::abs(right.pose[i] - last_poses_[7 + i]) > kTolerance)
+        return false;
+    return true;
+  }
+
   void process_frame() {
     const cv::Mat3b left = pixels_of(last_left_), right = pixels_of(last_right_);
     const vision::PinholeCamera left_camera = camera_of(last_left_),
                                 right_camera = camera_of(last_right_);
-    vision::StereoFrame frame = pipeline_->process(left, right, left_camera, right_camera);
+    if (settings_.reuse_unchanged) {
+      const uint64_t print = fingerprint(last_left_, last_right_);
+      if (last_frame_ && print == last_fingerprint_ && cameras_still(last_left_, last_right_)) {
+        ++frames_reused_;
+        publish_frame(*last_frame_, left, left_camera, right_camera, false);
+        return;
+      }
+      last_fingerprint_ = print;
+      std::copy_n(last_left_.pose.begin(), 7, last_poses_.begin());
+      std::copy_n(last_right_.pose.begin(), 7, last_poses_.begin() + 7);
+    }
+    auto frame = std::make_shared<vision::StereoFrame>(
+        pipeline_->process(left, right, left_camera, right_camera));
     ++frames_;
-    for (const auto& [stage, ms] : frame.stage_ms) stage_totals_[stage] += ms;
+    for (const auto& [stage, ms] : frame->stage_ms) stage_totals_[stage] += ms;
+    publish_frame(*frame, left, left_camera, right_camera, true);
+    last_frame_ = std::move(frame);
+  }
 
+  void publish_frame(const vision::StereoFrame& frame, const cv::Mat3b& left,
+                     const vision::PinholeCamera& left_camera,
+                     const vision::PinholeCamera& right_camera, bool fresh) {
     publish_objects(frame, left_camera.size);
     const std::optional<size_t> attended = tracker_.update(frame.objects);
     publish_attention(frame, attended, left_camera, right_camera);
     if (templates_) track_template(left);
-
-    disparity_port_.publish(image_message(
-        vision::disparity_picture(frame.disparity, settings_.pipeline.disparity.max_disparity),
-        last_left_));
+    if (!fresh) return;  // the debug pictures would be the last ones again
+    if (!frame.disparity.empty())
+      disparity_port_.publish(image_message(
+          vision::disparity_picture(frame.disparity, settings_.pipeline.disparity.max_disparity),
+          last_left_));
     edges_port_.publish(image_message(frame.edges, last_left_));
     masks_port_.publish(image_message(vision::masks_picture(frame), last_left_));
   }
@@ -268,7 +327,11 @@ class VisionPlugin : public cubsim::Plugin {
   bool have_left_ = false, have_right_ = false;
   std::optional<vision::TargetAngles> target_;
   cv::Point2d target_pixels_;
-  long long frames_ = 0;
+  long long frames_ = 0, frames_reused_ = 0;
+  double cpu_seconds_ = 0, sim_seconds_ = 0;
+  uint64_t last_fingerprint_ = 0;
+  std::array<double, 14> last_poses_{};
+  std::shared_ptr<const vision::StereoFrame> last_frame_;
   std::map<std::string, double> stage_totals_;
 };
 
