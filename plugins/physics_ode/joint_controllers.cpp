@@ -11,6 +11,18 @@ namespace {
 constexpr double kUnlimitedEffort = 1e6;
 constexpr double kIntegralZone = 0.05;  // rad or m
 constexpr double kIntegralSpeed = 0.5;  // rad/s or m/s
+// The integral starts once the target has held still this long (s): longer than the period of
+// a controller streaming a trajectory (icub_control: 10 ms), whose lag must not wind it up.
+constexpr double kHoldBeforeIntegrating = 0.05;
+// Position targets stay this far inside the joint's limits (rad or m). Held exactly at a stop,
+// the stop's row and the motor's fight in QuickStep and the joint jitters by up to a degree
+// (measured on the iCub's fingers at home, all at their lower stop); 0.2 deg off it, it is still.
+constexpr double kStopMargin = 0.0035;
+
+double inside_limits(const JointRecord& joint, double target) {
+  if (!joint.has_limits || joint.upper - joint.lower <= 2 * kStopMargin) return target;
+  return std::clamp(target, joint.lower + kStopMargin, joint.upper - kStopMargin);
+}
 
 double clamp_magnitude(double value, double limit) {
   return limit > 0 ? std::clamp(value, -limit, limit) : value;
@@ -18,8 +30,13 @@ double clamp_magnitude(double value, double limit) {
 
 }  // namespace
 
-JointControllers::JointControllers(JointSet& joints, const PidGains& gains, bool hold_initial)
-    : joints_(joints), gains_(gains), goals_(joints.size()) {
+JointControllers::JointControllers(JointSet& joints, const PidGains& gains, bool hold_initial,
+                                   Host& host)
+    : joints_(joints),
+      host_(host),
+      warned_frozen_(joints.size(), false),
+      gains_(gains),
+      goals_(joints.size()) {
   if (!hold_initial) return;
   for (size_t i = 0; i < goals_.size(); ++i) {
     goals_[i].mode = CUBSIM_JOINT_MODE_POSITION;
@@ -35,11 +52,27 @@ void JointControllers::command(size_t joint, int32_t mode, double value, double 
   if (!std::isfinite(value))
     throw std::invalid_argument("physics_ode: joint '" + joints_[joint].urdf_name +
                                 "' was sent a value that is not finite");
+  if (joints_.is_frozen(joint)) warn_if_moving_frozen(joint, mode, value);
   JointGoal& goal = goals_[joint];
   if (goal.mode != mode) goal = JointGoal{};  // a new mode starts without PID history
+  if (goal.value != value) goal.held_time = 0;
   goal.mode = mode;
   goal.value = value;
   goal.ref_speed = std::isfinite(ref_speed) ? ref_speed : 0.0;
+}
+
+// A frozen joint holding its position is what the freeze assumes; asking it to move is a setup
+// mistake worth one warning, not a stopped run.
+void JointControllers::warn_if_moving_frozen(size_t joint, int32_t mode, double value) {
+  constexpr double kTolerance = 0.01;  // rad or m
+  const bool holds = (mode == CUBSIM_JOINT_MODE_POSITION &&
+                      std::abs(value - joints_.position(joint)) <= kTolerance) ||
+                     (mode != CUBSIM_JOINT_MODE_POSITION && value == 0);
+  if (holds || warned_frozen_[joint]) return;
+  warned_frozen_[joint] = true;
+  host_.warn("physics_ode: joint '" + joints_[joint].name +
+             "' is frozen (parameter 'freeze') and stays at its initial position; a command asked "
+             "it to move. Remove it from 'freeze' to move it");
 }
 
 double JointControllers::max_effort(size_t joint) const {
@@ -49,10 +82,15 @@ double JointControllers::max_effort(size_t joint) const {
 
 double JointControllers::position_speed(size_t joint, double dt) {
   JointGoal& goal = goals_[joint];
-  const double error = goal.value - joints_.position(joint);
-  // Anti-windup: integrate only near the target, and let the integral alone ask for at most
+  const double error = inside_limits(joints_[joint], goal.value) - joints_.position(joint);
+  // Anti-windup: integrate only near a target that holds still (a streamed trajectory's lag
+  // would wind it up and overshoot at the end), and let the integral alone ask for at most
   // kIntegralSpeed; far from it the proportional term does the work.
-  if (std::abs(error) < kIntegralZone) goal.integral += error * dt;
+  goal.held_time += dt;
+  if (std::abs(error) >= kIntegralZone)
+    goal.integral = 0;  // what it learnt about the load there does not hold at the next target
+  else if (goal.held_time >= kHoldBeforeIntegrating)
+    goal.integral += error * dt;
   if (gains_.ki > 0)
     goal.integral =
         std::clamp(goal.integral, -kIntegralSpeed / gains_.ki, kIntegralSpeed / gains_.ki);
@@ -97,10 +135,11 @@ void JointControllers::save(StateWriter& out) const {
     out.put(g.integral);
     out.put(g.previous_error);
     out.put(static_cast<uint8_t>(g.has_previous));
+    out.put(g.held_time);
   }
 }
 
-void JointControllers::load(StateReader& in) {
+void JointControllers::load(StateReader& in, uint32_t version) {
   const auto count = in.get<uint64_t>();
   if (count != goals_.size())
     throw std::runtime_error("physics_ode: the state holds " + std::to_string(count) +
@@ -113,6 +152,7 @@ void JointControllers::load(StateReader& in) {
     g.integral = in.get<double>();
     g.previous_error = in.get<double>();
     g.has_previous = in.get<uint8_t>() != 0;
+    g.held_time = version >= 2 ? in.get<double>() : kHoldBeforeIntegrating;
   }
 }
 

@@ -17,11 +17,12 @@ struct JointGoal {
   double integral = 0;   // of the position error, rad s
   double previous_error = 0;
   bool has_previous = false;
+  double held_time = 0;  // s since the target last changed
 };
 
 class JointControllers {
  public:
-  JointControllers(JointSet& joints, const PidGains& gains, bool hold_initial);
+  JointControllers(JointSet& joints, const PidGains& gains, bool hold_initial, Host& host);
 
   // Throws for an unknown mode or a non-finite value, naming the joint.
   void command(size_t joint, int32_t mode, double value, double ref_speed);
@@ -31,13 +32,17 @@ class JointControllers {
   const JointGoal& goal(size_t joint) const { return goals_[joint]; }
 
   void save(StateWriter& out) const;
-  void load(StateReader& in);
+  void load(StateReader& in, uint32_t version);  // version of the blob: 1 had no held_time
 
  private:
   double position_speed(size_t joint, double dt);
   double max_effort(size_t joint) const;
 
+  void warn_if_moving_frozen(size_t joint, int32_t mode, double value);
+
   JointSet& joints_;
+  Host& host_;
+  std::vector<bool> warned_frozen_;
   PidGains gains_;
   std::vector<JointGoal> goals_;
 };

@@ -10,6 +10,7 @@
 
 #include "body_set.hpp"
 #include "contact_stage.hpp"
+#include "freeze_plan.hpp"
 #include "joint_controllers.hpp"
 #include "joint_set.hpp"
 #include "model_ports.hpp"
@@ -19,7 +20,7 @@
 namespace cubsim::ode {
 namespace {
 
-constexpr uint32_t kStateVersion = 1;
+constexpr uint32_t kStateVersion = 2;  // 2: joint goals know whether their target held
 constexpr const char* kPluginName = "physics_ode";
 
 template <typename F>
@@ -46,11 +47,12 @@ class PhysicsOde final : public PhysicsPlugin {
     for (double g : scene.gravity)
       if (!std::isfinite(g)) throw std::invalid_argument("physics_ode: gravity is not finite");
     world_ = std::make_unique<OdeWorld>(settings_, scene.gravity);
-    bodies_ = std::make_unique<BodySet>(scene, *world_, host());
-    joints_ = std::make_unique<JointSet>(scene, *bodies_, *world_, host());
-    contacts_ = std::make_unique<ContactStage>(settings_, scene.gravity, bodies_->size());
+    const FreezePlan frozen = plan_freeze(scene, settings_.freeze);
+    bodies_ = std::make_unique<BodySet>(scene, frozen.static_body, settings_, *world_, host());
+    joints_ = std::make_unique<JointSet>(scene, frozen.frozen_joint, *bodies_, *world_, host());
+    contacts_ = std::make_unique<ContactStage>(settings_, scene.gravity, scene);
     controllers_ = std::make_unique<JointControllers>(*joints_, settings_.position_gains,
-                                                      settings_.hold_initial);
+                                                      settings_.hold_initial, host());
     model_ports_ = std::make_unique<ModelPorts>(*this, scene, *joints_);
     if (scene.ground_plane) bodies_->add_ground_plane(world_->space());
     poses_message_.names.clear();
@@ -95,9 +97,9 @@ class PhysicsOde final : public PhysicsPlugin {
 
   void load_state(const std::vector<uint8_t>& state) override {
     if (!world_) throw std::logic_error("physics_ode: load_state() before build()");
-    StateReader in(state, kPluginName, kStateVersion, kStateVersion);
+    StateReader in(state, kPluginName, 1, kStateVersion);
     bodies_->load(in);
-    controllers_->load(in);
+    controllers_->load(in, in.version());
     world_->set_random_seed(static_cast<unsigned long>(in.get<uint64_t>()));
     if (!in.at_end()) throw std::runtime_error("physics_ode: the state has trailing bytes");
   }

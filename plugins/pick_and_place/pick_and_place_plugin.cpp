@@ -13,9 +13,11 @@
 #include <cubsim/plugin.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 
+#include "contact_log.hpp"
 #include "keyframes.hpp"
 #include "torque_plot.hpp"
 
@@ -63,6 +65,9 @@ class PickAndPlace : public cubsim::Plugin {
   void configure() override {
     robot_ = param<std::string>("robot", "icub");
     object_ = param<std::string>("object", "cube");
+    const std::string table = param<std::string>("table", "table");
+    contact_log_.emplace(robot_,
+                         std::map<std::string, std::string>{{"cube", object_}, {"table", table}});
     const std::string side = param<std::string>("arm", "left");
     if (side != "left" && side != "right")
       throw std::runtime_error("pick_and_place: arm must be 'left' or 'right', not '" + side + "'");
@@ -94,6 +99,7 @@ class PickAndPlace : public cubsim::Plugin {
     right_arm_ = output<cubsim::JointCommand>("/" + robot_ + "/right_arm/command");
     joints_ = input<cubsim::JointState>("/" + robot_ + "/state");
     poses_ = input<cubsim::Poses>("/physics/poses");
+    contacts_ = input<cubsim::Contacts>("/physics/contacts");
     series_.assign(recorded_joints().size(), {});
   }
 
@@ -101,6 +107,7 @@ class PickAndPlace : public cubsim::Plugin {
     const double start = schedule_->keys().front().time;
     if (t + 1e-9 >= start && t < schedule_->end_time() + dt) command(t, dt);
     if (t + 1e-9 >= start) record(t - start);
+    if (auto contacts = contacts_.latest()) contact_log_->add(contacts->payload, t, dt);
     if (t >= schedule_->end_time() + settle_ && !finished_) {
       finished_ = true;
       host().request_stop(false, "pick_and_place: routine done");
@@ -170,6 +177,31 @@ class PickAndPlace : public cubsim::Plugin {
       if (object_z_.empty()) start_xyz_ = {x, y, z};
       object_z_.push_back(z);
       final_xyz_ = {x, y, z};
+      note_key_posture(p, time);
+    }
+  }
+
+  // At each keyframe time: where the palms and the cube are (the geometry's ground truth).
+  void note_key_posture(const cubsim::Poses& p, double time) {
+    const auto& keys = schedule_->keys();
+    const double start = keys.front().time;
+    while (next_key_ < keys.size() && time + start + 1e-9 >= keys[next_key_].time) {
+      std::ostringstream out;
+      out.precision(4);
+      out << (key_postures_.empty() ? "" : ",") << "{\"time_s\":" << keys[next_key_].time - start
+          << ",\"phase\":\"" << keys[next_key_].phase << "\"";
+      for (const std::string& body : {robot_ + "/l_hand", robot_ + "/r_hand", object_})
+        for (size_t i = 0; i < p.names.size(); ++i)
+          if (p.names[i] == body)
+            out << ",\"" << body << "\":[" << p.poses[7 * i] << "," << p.poses[7 * i + 1] << ","
+                << p.poses[7 * i + 2] << "]";
+      if (object_slot_ >= 0) {  // how far the cube's up axis leans from the vertical
+        const double* q = &p.poses[7 * static_cast<size_t>(object_slot_) + 3];
+        const double lean = 2 * std::asin(std::min(1.0, std::hypot(q[1], q[2])));
+        out << ",\"" << object_ << "_tilt_deg\":" << lean * 180 / M_PI;
+      }
+      key_postures_ += out.str() + "}";
+      ++next_key_;
     }
   }
 
@@ -221,6 +253,8 @@ class PickAndPlace : public cubsim::Plugin {
     host().report("object_displacement_m", moved);
     host().report_json("object_lifted", rise > lift_threshold_ && put_down ? "true" : "false");
     host().report("duration_s", time_.back());
+    host().report_json("robot_contacts", contact_log_->json());
+    host().report_json("key_postures", "[" + key_postures_ + "]");
   }
 
   std::string robot_, object_, prefix_;
@@ -230,12 +264,16 @@ class PickAndPlace : public cubsim::Plugin {
   cubsim::Output<cubsim::JointCommand> torso_, left_arm_, right_arm_;
   cubsim::Input<cubsim::JointState> joints_;
   cubsim::Input<cubsim::Poses> poses_;
+  cubsim::Input<cubsim::Contacts> contacts_;
+  std::optional<ContactLog> contact_log_;
   std::vector<int> slots_;
   std::vector<double> time_;
   std::vector<std::vector<double>> series_;
   std::vector<double> object_z_;
   std::array<double, 3> start_xyz_{}, final_xyz_{};
   int object_slot_ = -1;
+  size_t next_key_ = 0;
+  std::string key_postures_;
   bool finished_ = false;
 };
 

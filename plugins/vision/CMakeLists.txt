@@ -10,6 +10,7 @@ add_library(vision_core STATIC
   edge_segmentation.cpp
   roundness.cpp
   object_finder.cpp
+  stereo_match.cpp
   template_tracker.cpp
   gaze_controller.cpp
   colour_tracker.cpp
@@ -23,5 +24,9 @@ cubsim_add_plugin(vision vision_plugin.cpp vision_settings.cpp)
 target_link_libraries(vision PRIVATE vision_core cubsim_sdk)
 
 # Compares the vision plugin's output with the simulator's truth (worlds/vision_eval.world.xml).
-cubsim_add_plugin(vision_eval vision_eval_plugin.cpp)
+cubsim_add_plugin(vision_eval vision_eval_plugin.cpp scene_layout.cpp eval_scoring.cpp)
 target_link_libraries(vision_eval PRIVATE vision_core cubsim_sdk)
+
+# The colour-tracking experiment: a moving green disc on a screen (worlds/colour_tracking.world.xml).
+cubsim_add_plugin(colour_tracking_eval colour_tracking_eval_plugin.cpp moving_target.cpp eval_scoring.cpp)
+target_link_libraries(colour_tracking_eval PRIVATE vision_core cubsim_sdk)
