@@ -17,6 +17,7 @@ add_library(cubsim_speech_core STATIC
   src/speech_trainer.cpp
   src/terminal_progress.cpp
   src/training_plot.cpp
+  src/trajectory_templates.cpp
   src/utterance_features.cpp
   src/utterance_segmenter.cpp
   src/vocabulary.cpp)

@@ -26,7 +26,7 @@ cubsim::speech::Recognition hear(const cubsim::speech::SpeechModel& model,
 }
 
 TEST(ShippedCommandsModel, KnowsTheTwentyEightCommands) {
-  const auto model = cubsim::nn::load_model<cubsim::speech::SpeechModel>(kModel);
+  const auto model = cubsim::speech::load_speech_model(kModel);
   EXPECT_EQ(model.labels(), cubsim::speech::vocabulary("commands").labels);
 }
 
@@ -35,7 +35,7 @@ TEST(ShippedCommandsModel, KnowsTheTwentyEightCommands) {
 // voice works: the m7 variant is mostly heard as "drop green cube into basket"
 // (docs/speech.md gives the accuracy over all held-out voices).
 TEST(ShippedCommandsModel, HearsDropBlueCubeIntoBasketInHeldOutVoices) {
-  const auto model = cubsim::nn::load_model<cubsim::speech::SpeechModel>(kModel);
+  const auto model = cubsim::speech::load_speech_model(kModel);
   cubsim::speech::EspeakSynthesiser synthesiser;
   for (const char* voice :
        {"en-gb-x-gbcwmd+m3-s150-p45", "en-gb-x-gbcwmd+m1-s160-p50", "en-gb+m3-s160-p50"}) {

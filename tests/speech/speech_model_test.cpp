@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cubsim/nn/model_file.hpp>
 #include <numbers>
+#include <speech/speech_evaluation.hpp>
 #include <speech/speech_trainer.hpp>
 
 namespace {
@@ -36,7 +37,7 @@ TEST(SpeechModel, LearnsGlidesAndAnswersTheSameAfterReloading) {
   std::vector<LabelledPatterns> training;
   for (double shift : {0.9, 1.0, 1.1})
     for (const auto& label : kLabels)
-      training.push_back({label, *extractor.temporal_patterns(word(label, shift))});
+      training.push_back({label, *extractor.temporal_patterns(word(label, shift)), ""});
   cubsim::speech::TrainingSettings settings;
   settings.epochs = 400;
   settings.som_cycles = 20;
@@ -61,6 +62,97 @@ TEST(SpeechModel, LearnsGlidesAndAnswersTheSameAfterReloading) {
   // Silence and steady noise are no word at all.
   EXPECT_TRUE(
       loaded.recognise(extractor.temporal_patterns(std::vector<float>(8000, 0.0f))).rejected);
+}
+
+std::vector<LabelledPatterns> two_speaker_groups(cubsim::speech::FeatureExtractor& extractor) {
+  std::vector<LabelledPatterns> training;
+  for (double shift : {0.85, 0.9, 1.1, 1.15})
+    for (const auto& label : kLabels)
+      training.push_back(
+          {label, *extractor.temporal_patterns(word(label, shift)), shift < 1 ? "low" : "high"});
+  return training;
+}
+
+// One PB per word and voice group: 3 words x 2 groups give 6 prototypes, and /speech/pb's
+// word PBs stay one per word; templates and prototypes survive saving.
+TEST(SpeechModel, KeepsOnePrototypePerWordAndGroupAndItsTemplatesWhenReloaded) {
+  cubsim::speech::FeatureExtractor extractor({});
+  cubsim::speech::TrainingSettings settings;
+  settings.epochs = 200;
+  settings.som_cycles = 10;
+  settings.template_margin = 1.5;
+  cubsim::nn::Rng rng(3);
+  const auto trained = cubsim::speech::train_speech_model(two_speaker_groups(extractor), kLabels,
+                                                          extractor.config(), settings, rng);
+  ASSERT_EQ(trained.model.prototypes().size(), 6u);
+  ASSERT_EQ(trained.model.word_pbs().size(), 3u);
+  ASSERT_FALSE(trained.model.templates().empty());
+  const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_groups.speech-model";
+  cubsim::nn::save_model(path, trained.model);
+  const auto loaded = cubsim::speech::load_speech_model(path);
+  EXPECT_EQ(loaded.prototypes().size(), 6u);
+  for (const auto& label : kLabels) {
+    const auto patterns = extractor.temporal_patterns(word(label, 1.0));
+    const auto original = trained.model.recognise(patterns);
+    const auto reloaded = loaded.recognise(patterns);
+    EXPECT_EQ(reloaded.label, original.label);
+    EXPECT_DOUBLE_EQ(reloaded.template_distance, original.template_distance);
+    EXPECT_EQ(reloaded.rejected, original.rejected);
+  }
+}
+
+// The template test: a word's own sound lies within its reach, a sweep up and down again,
+// which is none of the three words, lies far outside the reach of whichever word is chosen.
+TEST(TrajectoryTemplates, RejectsATrajectoryUnlikeTheChosenWord) {
+  cubsim::speech::FeatureExtractor extractor({});
+  cubsim::speech::TrainingSettings settings;
+  settings.epochs = 100;
+  settings.som_cycles = 10;
+  settings.template_margin = 1.0;
+  cubsim::nn::Rng rng(4);
+  const auto trained = cubsim::speech::train_speech_model(two_speaker_groups(extractor), kLabels,
+                                                          extractor.config(), settings, rng);
+  const auto own = trained.model.recognise(extractor.temporal_patterns(word("rise", 1.0)));
+  EXPECT_LE(own.template_distance, 1.0) << own.label;
+  std::vector<float> up_and_down(8000, 0.0f);
+  double phase = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double hz = 300 + 2200 * (1 - std::abs(i - 2000) / 2000.0);
+    phase += 2 * std::numbers::pi * hz / 8000;
+    up_and_down[static_cast<size_t>(2000 + i)] = static_cast<float>(0.4 * std::sin(phase));
+  }
+  const auto other = trained.model.recognise(extractor.temporal_patterns(up_and_down));
+  EXPECT_GT(other.template_distance, 1.0) << other.label;
+  EXPECT_TRUE(other.rejected);
+}
+
+TEST(SpeechModel, RefusesBadSettingsAndForeignFilesNamingWhatIsWrong) {
+  cubsim::speech::FeatureConfig config;
+  config.pre_emphasis = 1.5;
+  try {
+    cubsim::speech::FeatureExtractor extractor(config);
+    ADD_FAILURE() << "a pre-emphasis of 1.5 was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pre-emphasis"), std::string::npos) << e.what();
+  }
+  try {
+    cubsim::speech::prototype_group("en-gb+m1-s160-p50", "colour");
+    ADD_FAILURE() << "prototype groups 'colour' were taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("accent"), std::string::npos) << e.what();
+  }
+  // A speech model file of a version newer than this build reads.
+  cubsim::StateWriter future(cubsim::speech::SpeechModel::kKind,
+                             cubsim::speech::SpeechModel::kVersion + 1);
+  const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_future.speech-model";
+  cubsim::nn::write_model_file(path, future.bytes());
+  try {
+    cubsim::speech::load_speech_model(path);
+    ADD_FAILURE() << "a future model version was loaded";
+  } catch (const cubsim::nn::ModelFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("version"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The speech experiment as a plugin: when the run starts, trains on the corpus's training
 // voices, evaluates on the held-out voices, writes the PB and error plot and the model into
-// the output folder, reports the figures under metrics.<instance> and ends the run.
+// the output folder, reports the figures under metrics.<instance> and ends the run. With
+// `model`, evaluates that trained model on the held-out voices instead of training one.
 //
 //   cubsim run worlds/speech_eval.world.xml --set speech_eval.corpus=DIR
 //       --set speech_eval.vocabulary=words|phrases|commands --report r.json
@@ -37,7 +38,13 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.features.utterance_normalised =
         param("utterance_normalised", s.features.utterance_normalised);
     s.features.bands = param("bands", s.features.bands);
+    s.features.pre_emphasis = param("pre_emphasis", s.features.pre_emphasis);
+    s.prototype_groups = param("prototypes", s.prototype_groups);
+    s.training.template_margin = param("template_margin", s.training.template_margin);
+    s.training.template_quantile = param("template_quantile", s.training.template_quantile);
+    cubsim::speech::prototype_group("en-gb+m1-s160-p50", s.prototype_groups);  // fails early
     s.snr_db = param("snr_db", s.snr_db);
+    s.trained_model = param<std::string>("model", "");
     seed_ = host().random_u64();
   }
 
@@ -47,8 +54,9 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     const std::string out = host().output_dir() + "/speech_" + vocabulary_;
     const auto report =
         cubsim::speech::evaluate_speech(corpus_, vocabulary, settings_, rng, out + ".speech-model");
-    cubsim::speech::write_training_plot(out + ".png", report.record, report.labels,
-                                        "speech, " + vocabulary_ + ": PB vectors and error");
+    if (settings_.trained_model.empty())  // a given model comes without its training record
+      cubsim::speech::write_training_plot(out + ".png", report.record, report.labels,
+                                          "speech, " + vocabulary_ + ": PB vectors and error");
     std::ostringstream summary;
     for (const auto& [key, value] : report.metrics) {
       host().report(key, value);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cubsim/nn/model_file.hpp>
 #include <cubsim/nn/random.hpp>
 #include <limits>
@@ -51,13 +52,15 @@ CorpusSplit split_corpus(const std::filesystem::path& corpus, const Vocabulary& 
 }
 
 std::vector<LabelledPatterns> training_patterns(const std::vector<Utterance>& utterances,
-                                                FeatureExtractor& extractor) {
+                                                FeatureExtractor& extractor,
+                                                const std::string& prototype_groups) {
   std::vector<LabelledPatterns> out;
   for (const Utterance& u : utterances) {
     auto patterns = extractor.temporal_patterns(u.samples);
     if (!patterns)
       throw std::runtime_error(u.entry.path.string() + ": no speech found in the utterance");
-    out.push_back({u.entry.label, std::move(*patterns)});
+    out.push_back(
+        {u.entry.label, std::move(*patterns), prototype_group(u.entry.voice, prototype_groups)});
   }
   return out;
 }
@@ -78,6 +81,9 @@ std::vector<float> with_white_noise(const std::vector<float>& samples, int sampl
 struct Scores {
   long correct = 0, nearest_correct = 0, nearest_pb_correct = 0, rejected = 0, count = 0;
   double recognition_seconds = 0, audio_seconds = 0;
+  // Per utterance, to trade the template test's reach off afterwards.
+  std::vector<double> template_distance;
+  std::vector<bool> right_unless_templates, rejected_unless_templates;
 };
 
 Scores score(const SpeechModel& model, FeatureExtractor& extractor,
@@ -97,8 +103,24 @@ Scores score(const SpeechModel& model, FeatureExtractor& extractor,
     s.nearest_correct += r.label == u.entry.label;
     s.nearest_pb_correct += r.nearest_pb_label == u.entry.label;
     s.correct += !r.rejected && r.label == u.entry.label;
+    s.template_distance.push_back(r.template_distance);
+    s.rejected_unless_templates.push_back(r.rejected_by_error);
+    s.right_unless_templates.push_back(!r.rejected_by_error && r.label == u.entry.label);
   }
   return s;
+}
+
+// Accuracy on known words and rejection of unknown ones had the templates' reach been
+// `factor` times what it is (only the template test's share of the rejections changes).
+std::pair<double, double> template_trade_off(const Scores& known, const Scores& unknown,
+                                             double factor) {
+  long right = 0, rejected = 0;
+  for (size_t i = 0; i < known.template_distance.size(); ++i)
+    right += known.right_unless_templates[i] && known.template_distance[i] <= factor;
+  for (size_t i = 0; i < unknown.template_distance.size(); ++i)
+    rejected += unknown.rejected_unless_templates[i] || unknown.template_distance[i] > factor;
+  return {known.count ? double(right) / double(known.count) : 0.0,
+          unknown.count ? double(rejected) / double(unknown.count) : 0.0};
 }
 
 double fraction(long part, long whole) {
@@ -164,6 +186,20 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
           fraction(mean_correct, static_cast<long>(heard.size()))};
 }
 
+// The template test for a model trained without it, from the training voices' trajectories.
+TrajectoryTemplates fit_templates(const SpeechModel& model, FeatureExtractor& extractor,
+                                  const std::vector<Utterance>& training,
+                                  const std::vector<std::string>& labels,
+                                  const TrainingSettings& s) {
+  std::vector<std::vector<nn::Sequence>> by_word(labels.size());
+  for (const Utterance& u : training) {
+    const auto word = std::find(labels.begin(), labels.end(), u.entry.label) - labels.begin();
+    if (const auto patterns = extractor.temporal_patterns(u.samples))
+      by_word[static_cast<size_t>(word)].push_back(model.som_trajectory(*patterns));
+  }
+  return TrajectoryTemplates::fit(by_word, s.template_quantile, s.template_margin);
+}
+
 // The smallest distance between two words' learned PBs: how far apart /speech/pb puts them.
 double smallest_pb_separation(const SpeechModel& model) {
   double smallest = std::numeric_limits<double>::infinity();
@@ -176,6 +212,17 @@ double smallest_pb_separation(const SpeechModel& model) {
 
 }  // namespace
 
+std::string prototype_group(const std::string& voice, const std::string& prototype_groups) {
+  if (prototype_groups == "word") return "";
+  if (prototype_groups == "voice") return voice;
+  const CorpusVoice v = parse_voice(voice);
+  if (prototype_groups == "accent") return v.accent;
+  if (prototype_groups == "variant") return v.variant;
+  if (prototype_groups == "gender") return v.variant.substr(0, 1);
+  throw std::invalid_argument("prototype groups '" + prototype_groups +
+                              "': use word, accent, variant, gender or voice");
+}
+
 bool VoiceSplit::held_out(const std::string& voice) const {
   const CorpusVoice v = parse_voice(voice);
   return contains(test_accents, v.accent) || contains(test_variants, v.variant);
@@ -186,12 +233,14 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
                                  const std::filesystem::path& model_out) {
   const CorpusSplit split = split_corpus(corpus, vocabulary, settings);
   std::optional<SpeechModel> given;
-  if (!settings.trained_model.empty()) given = nn::load_model<SpeechModel>(settings.trained_model);
+  if (!settings.trained_model.empty()) given = load_speech_model(settings.trained_model);
+  prototype_group("en-gb+m1-s160-p50", settings.prototype_groups);  // a bad setting fails first
   FeatureExtractor extractor(given ? given->features() : settings.features);
-  auto trained =
-      given ? TrainedSpeech{*given, {}}
-            : train_speech_model(training_patterns(split.training, extractor), vocabulary.labels,
-                                 settings.features, settings.training, rng);
+  auto trained = given
+                     ? TrainedSpeech{*given, {}}
+                     : train_speech_model(
+                           training_patterns(split.training, extractor, settings.prototype_groups),
+                           vocabulary.labels, settings.features, settings.training, rng);
   if (trained.model.labels() != vocabulary.labels)
     throw std::runtime_error(settings.trained_model.string() + ": not a model of the '" +
                              vocabulary.name + "' vocabulary");
@@ -202,6 +251,9 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     r.rejection_error *= settings.rejection_scale;
     for (double& t : r.word_rejection_error) t *= settings.rejection_scale;
   }
+  if (given && settings.training.template_margin > 0)
+    trained.model.templates() = fit_templates(trained.model, extractor, split.training,
+                                              vocabulary.labels, settings.training);
   if (!model_out.empty()) nn::save_model(model_out, trained.model);
   const int rate = settings.features.sample_rate;
   const Scores known = score(trained.model, extractor, split.test_known, rate, 0, nullptr);
@@ -239,6 +291,16 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["rnnpb_training_seconds"] = trained.record.rnnpb_seconds;
   m["rejection_error"] = trained.model.recognition().rejection_error;
   m["smallest_pb_separation"] = smallest_pb_separation(trained.model);
+  m["pb_prototypes"] = static_cast<double>(trained.model.prototypes().size());
+  if (!trained.model.templates().empty())
+    for (const double factor : {0.8, 1.0, 1.25, 1.5, 2.0}) {
+      const auto [accuracy, rejected] = template_trade_off(known, unknown, factor);
+      char key[64];
+      std::snprintf(key, sizeof key, "template_reach_x%.2f_accuracy", factor);
+      m[key] = accuracy;
+      std::snprintf(key, sizeof key, "template_reach_x%.2f_rejected_unknown", factor);
+      m[key] = rejected;
+    }
   return report;
 }
 

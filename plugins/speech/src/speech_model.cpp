@@ -1,6 +1,7 @@
 #include "speech/speech_model.hpp"
 
 #include <algorithm>
+#include <cubsim/nn/model_file.hpp>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -11,15 +12,21 @@ namespace cubsim::speech {
 
 SpeechModel::SpeechModel(FeatureConfig features, nn::SelfOrganisingMap som, nn::Rnnpb rnnpb,
                          std::vector<std::string> labels, std::vector<Eigen::VectorXd> word_pbs,
-                         RecognitionSettings recognition)
+                         RecognitionSettings recognition, std::vector<PbPrototype> prototypes)
     : features_(features),
       som_(std::move(som)),
       rnnpb_(std::move(rnnpb)),
       labels_(std::move(labels)),
       word_pbs_(std::move(word_pbs)),
-      recognition_(recognition) {
+      recognition_(recognition),
+      prototypes_(std::move(prototypes)) {
   if (labels_.size() != word_pbs_.size() || labels_.size() < 2)
     throw std::invalid_argument("a speech model needs at least two words, each with its PB");
+  if (prototypes_.empty())
+    for (size_t w = 0; w < labels_.size(); ++w) prototypes_.push_back({w, word_pbs_[w]});
+  for (const PbPrototype& p : prototypes_)
+    if (p.word >= labels_.size() || p.pb.size() != word_pbs_[0].size())
+      throw std::invalid_argument("a speech model's PB prototype names no word or has a bad size");
   const auto& thresholds = recognition_.word_rejection_error;
   if (!(recognition_.rejection_error > 0) ||
       (!thresholds.empty() && thresholds.size() != labels_.size()) ||
@@ -65,24 +72,30 @@ Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) con
     return recognition_.word_rejection_error.empty() ? recognition_.rejection_error
                                                      : recognition_.word_rejection_error[w];
   };
-  double best = std::numeric_limits<double>::infinity(), second = best;
-  size_t best_word = 0;
-  for (size_t w = 0; w < word_pbs_.size(); ++w) {
-    const double score = prediction_error(trajectory, word_pbs_[w]) / threshold(w);
-    if (score < best)
-      second = best, best = score, best_word = w;
-    else if (score < second)
-      second = score;
+  // `second` is the best score of another word than the best one's, for the confidence.
+  std::vector<double> word_best(labels_.size(), std::numeric_limits<double>::infinity());
+  const PbPrototype* chosen = &prototypes_.front();
+  double best = std::numeric_limits<double>::infinity();
+  for (const PbPrototype& p : prototypes_) {
+    const double score = prediction_error(trajectory, p.pb) / threshold(p.word);
+    word_best[p.word] = std::min(word_best[p.word], score);
+    if (score < best) best = score, chosen = &p;
   }
+  const size_t best_word = chosen->word;
+  double second = std::numeric_limits<double>::infinity();
+  for (size_t w = 0; w < labels_.size(); ++w)
+    if (w != best_word) second = std::min(second, word_best[w]);
   result.label = labels_[best_word];
-  result.pb = infer_pb(rnnpb_, trajectory, word_pbs_[best_word], recognition_.iterations,
+  result.pb = infer_pb(rnnpb_, trajectory, chosen->pb, recognition_.iterations,
                        recognition_.pb_rate, recognition_.feedback);
   double nearest = std::numeric_limits<double>::infinity();
-  for (size_t w = 0; w < word_pbs_.size(); ++w)
-    if (const double d = (word_pbs_[w] - result.pb).norm(); d < nearest)
-      nearest = d, result.nearest_pb_label = labels_[w];
+  for (const PbPrototype& p : prototypes_)
+    if (const double d = (p.pb - result.pb).norm(); d < nearest)
+      nearest = d, result.nearest_pb_label = labels_[p.word];
   result.prediction_error = best * threshold(best_word);
-  result.rejected = best > 1.0;
+  result.template_distance = templates_.relative_distance(trajectory, best_word);
+  result.rejected_by_error = best > 1.0;
+  result.rejected = result.rejected_by_error || result.template_distance > 1.0;
   result.confidence = result.rejected ? 0.0 : 1.0 - best / (second + 1e-12);
   return result;
 }
@@ -111,6 +124,13 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(recognition_.feedback);
   out.put(static_cast<int32_t>(recognition_.trajectory_units));
   out.put(recognition_.word_rejection_error);
+  out.put(features_.pre_emphasis);
+  out.put(static_cast<uint64_t>(prototypes_.size()));
+  for (const PbPrototype& p : prototypes_) {
+    out.put(static_cast<uint64_t>(p.word));
+    out.put(std::vector<double>(p.pb.data(), p.pb.data() + p.pb.size()));
+  }
+  templates_.save(out);
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -143,8 +163,40 @@ SpeechModel SpeechModel::load(StateReader& in) {
     throw std::runtime_error("a speech model needs one rejection threshold per word or none");
   if (!(recognition.feedback >= 0 && recognition.feedback <= 1) || recognition.trajectory_units < 1)
     throw std::runtime_error("implausible recognition settings in a speech model");
-  return {features,          std::move(som), std::move(rnnpb),
-          std::move(labels), std::move(pbs), recognition};
+  std::vector<PbPrototype> prototypes;
+  TrajectoryTemplates templates;
+  if (in.version() >= 3) {
+    features.pre_emphasis = in.get<double>();
+    const auto count = in.get<uint64_t>();
+    if (count > 1000000) throw std::runtime_error("implausible number of PB prototypes");
+    for (uint64_t k = 0; k < count; ++k) {
+      PbPrototype p;
+      p.word = static_cast<size_t>(in.get<uint64_t>());
+      const std::vector<double> pb = in.get_vector<double>();
+      p.pb = Eigen::Map<const Eigen::VectorXd>(pb.data(), static_cast<Eigen::Index>(pb.size()));
+      prototypes.push_back(std::move(p));
+    }
+    templates = TrajectoryTemplates::load(in);
+  }
+  if (!(features.pre_emphasis >= 0 && features.pre_emphasis < 1))
+    throw std::runtime_error("implausible pre-emphasis in a speech model");
+  SpeechModel model(features, std::move(som), std::move(rnnpb), std::move(labels), std::move(pbs),
+                    recognition, std::move(prototypes));
+  model.templates() = std::move(templates);
+  return model;
+}
+
+SpeechModel load_speech_model(const std::filesystem::path& path) {
+  const std::vector<uint8_t> payload = nn::read_model_file(path);
+  try {
+    StateReader in(payload, SpeechModel::kKind, SpeechModel::kOldestVersion, SpeechModel::kVersion);
+    SpeechModel model = SpeechModel::load(in);
+    if (!in.at_end()) throw std::runtime_error("unexpected bytes after the model");
+    return model;
+  } catch (const std::exception& e) {
+    throw nn::ModelFileError(path.string() + ": cannot load a speech model: " + e.what() +
+                             "; retrain it with speech_train or point to the right file");
+  }
 }
 
 }  // namespace cubsim::speech

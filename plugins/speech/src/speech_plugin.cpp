@@ -17,8 +17,7 @@ class SpeechPlugin : public cubsim::Plugin {
   using cubsim::Plugin::Plugin;
 
   void configure() override {
-    model_.emplace(
-        cubsim::nn::load_model<cubsim::speech::SpeechModel>(required_param<std::string>("model")));
+    model_.emplace(cubsim::speech::load_speech_model(required_param<std::string>("model")));
     extractor_.emplace(model_->features());
     const double loudness = param<double>("loudness", 0.01);
     const int closing_quiet_blocks = param<int>("closing_quiet_blocks", 2);

@@ -43,8 +43,10 @@ nn::SelfOrganisingMap train_som(const std::vector<LabelledPatterns>& utterances,
   return som;
 }
 
+// The training trajectories by prototype: one per word, or one per word and voice group.
 struct WordSequences {
-  std::vector<std::vector<nn::Sequence>> by_word;
+  std::vector<std::vector<nn::Sequence>> by_word;  // [prototype][utterance]
+  std::vector<size_t> word;                        // the word of each prototype
   size_t total = 0;
 };
 
@@ -95,17 +97,19 @@ WordSequences group_trajectories(const SpeechModel& untrained,
                                  const std::vector<std::string>& labels) {
   std::map<std::string, size_t> index;
   for (size_t w = 0; w < labels.size(); ++w) index[labels[w]] = w;
+  std::map<std::pair<size_t, std::string>, size_t> prototype;
   WordSequences data;
-  data.by_word.resize(labels.size());
   for (const auto& u : utterances) {
     const auto found = index.find(u.label);
     if (found == index.end())
       throw std::invalid_argument("training utterance of '" + u.label + "', not in the vocabulary");
-    data.by_word[found->second].push_back(untrained.som_trajectory(u.patterns));
+    const auto [at, added] = prototype.try_emplace({found->second, u.group}, data.by_word.size());
+    if (added) data.by_word.emplace_back(), data.word.push_back(found->second);
+    data.by_word[at->second].push_back(untrained.som_trajectory(u.patterns));
     ++data.total;
   }
   for (size_t w = 0; w < labels.size(); ++w)
-    if (data.by_word[w].empty())
+    if (std::find(data.word.begin(), data.word.end(), w) == data.word.end())
       throw std::invalid_argument("no training utterance of '" + labels[w] + "'");
   return data;
 }
@@ -120,12 +124,13 @@ double quantile(std::vector<double> values, double q) {
 void set_rejection_thresholds(SpeechModel& model, const WordSequences& data,
                               const TrainingSettings& s) {
   std::vector<double> all, per_word;
-  for (size_t w = 0; w < data.by_word.size(); ++w) {
-    std::vector<double> errors;
-    for (const nn::Sequence& sequence : data.by_word[w])
-      errors.push_back(model.prediction_error(sequence, model.word_pbs()[w]));
-    all.insert(all.end(), errors.begin(), errors.end());
-    per_word.push_back(quantile(errors, s.rejection_quantile) * s.rejection_margin + 1e-9);
+  std::vector<std::vector<double>> errors(model.labels().size());
+  for (size_t p = 0; p < data.by_word.size(); ++p)
+    for (const nn::Sequence& sequence : data.by_word[p])
+      errors[data.word[p]].push_back(model.prediction_error(sequence, model.prototypes()[p].pb));
+  for (const auto& word_errors : errors) {
+    all.insert(all.end(), word_errors.begin(), word_errors.end());
+    per_word.push_back(quantile(word_errors, s.rejection_quantile) * s.rejection_margin + 1e-9);
   }
   model.recognition().rejection_error = quantile(all, s.rejection_quantile) * s.rejection_margin;
   if (s.per_word_rejection) model.recognition().word_rejection_error = per_word;
@@ -172,7 +177,8 @@ TrainedSpeech train_speech_model(const std::vector<LabelledPatterns>& utterances
   recognition.trajectory_units = s.trajectory_units;
   SpeechModel model(features, std::move(som), net, labels, start_pbs, recognition);
   const WordSequences data = group_trajectories(model, utterances, labels);
-  std::vector<Eigen::VectorXd> pb_internal(labels.size(),
+  record.prototype_words = data.word;
+  std::vector<Eigen::VectorXd> pb_internal(data.by_word.size(),
                                            Eigen::VectorXd::Zero(s.parametric_biases));
   TerminalProgress progress("RNNPB", s.epochs);
   auto word_pbs = [&] {
@@ -194,8 +200,25 @@ TrainedSpeech train_speech_model(const std::vector<LabelledPatterns>& utterances
   record.pb_snapshots.push_back(word_pbs());
   record.rnnpb_seconds = seconds_since(start);
 
-  SpeechModel trained(features, model.som(), net, labels, word_pbs(), recognition);
+  const std::vector<Eigen::VectorXd> prototype_pbs = word_pbs();
+  std::vector<PbPrototype> prototypes;
+  std::vector<Eigen::VectorXd> mean_pbs(labels.size(), Eigen::VectorXd::Zero(s.parametric_biases));
+  std::vector<double> counts(labels.size(), 0.0);
+  for (size_t p = 0; p < prototype_pbs.size(); ++p) {
+    prototypes.push_back({data.word[p], prototype_pbs[p]});
+    mean_pbs[data.word[p]] += prototype_pbs[p];
+    counts[data.word[p]] += 1;
+  }
+  for (size_t w = 0; w < labels.size(); ++w) mean_pbs[w] /= counts[w];
+  SpeechModel trained(features, model.som(), net, labels, mean_pbs, recognition, prototypes);
   set_rejection_thresholds(trained, data, s);
+  if (s.template_margin > 0) {
+    std::vector<std::vector<nn::Sequence>> by_word(labels.size());
+    for (size_t p = 0; p < data.by_word.size(); ++p)
+      by_word[data.word[p]].insert(by_word[data.word[p]].end(), data.by_word[p].begin(),
+                                   data.by_word[p].end());
+    trained.templates() = TrajectoryTemplates::fit(by_word, s.template_quantile, s.template_margin);
+  }
   return {std::move(trained), std::move(record)};
 }
 

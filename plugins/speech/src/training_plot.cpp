@@ -35,13 +35,18 @@ void draw_pb_paths(cv::Mat& image, const TrainingRecord& record,
     return cv::Point(kMargin + static_cast<int>(pb(0) * kPanel),
                      kMargin + kPanel - static_cast<int>(pb(1) * kPanel));
   };
-  for (size_t w = 0; w < labels.size(); ++w) {
+  // Each prototype's path in its word's colour; each word named once, at its first prototype.
+  std::vector<bool> named(labels.size(), false);
+  for (size_t p = 0; p < record.pb_snapshots.back().size(); ++p) {
+    const size_t w = record.prototype_words.empty() ? p : record.prototype_words[p];
     const cv::Scalar colour = word_colour(w, labels.size());
     for (size_t s = 1; s < record.pb_snapshots.size(); ++s)
-      cv::line(image, point(record.pb_snapshots[s - 1][w]), point(record.pb_snapshots[s][w]),
+      cv::line(image, point(record.pb_snapshots[s - 1][p]), point(record.pb_snapshots[s][p]),
                colour, 1, cv::LINE_AA);
-    const cv::Point end = point(record.pb_snapshots.back()[w]);
+    const cv::Point end = point(record.pb_snapshots.back()[p]);
     cv::circle(image, end, 4, colour, cv::FILLED, cv::LINE_AA);
+    if (named[w]) continue;
+    named[w] = true;
     cv::putText(image, labels[w], end + cv::Point(5, -5), cv::FONT_HERSHEY_SIMPLEX, 0.38, colour, 1,
                 cv::LINE_AA);
   }

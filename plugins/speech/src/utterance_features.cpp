@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace cubsim::speech {
 namespace {
@@ -58,7 +60,11 @@ std::optional<SpeechSpan> find_speech(const std::vector<float>& samples, int sam
 FeatureExtractor::FeatureExtractor(const FeatureConfig& config)
     : config_(config),
       analyser_(config.block_size),
-      bands_(config.bands, config.block_size, config.sample_rate) {}
+      bands_(config.bands, config.block_size, config.sample_rate) {
+  if (!(config.pre_emphasis >= 0 && config.pre_emphasis < 1))
+    throw std::invalid_argument("pre-emphasis must be in [0, 1), not " +
+                                std::to_string(config.pre_emphasis));
+}
 
 std::optional<Eigen::MatrixXd> FeatureExtractor::temporal_patterns(
     const std::vector<float>& samples) {
@@ -76,6 +82,10 @@ std::optional<Eigen::MatrixXd> FeatureExtractor::temporal_patterns(
       const bool inside = at >= 0 && at < static_cast<long long>(samples.size());
       padded[static_cast<size_t>(i)] = inside ? samples[static_cast<size_t>(at)] : 0.0f;
     }
+    if (config_.pre_emphasis > 0)
+      for (int i = block - 1; i > 0; --i)
+        padded[static_cast<size_t>(i)] -=
+            static_cast<float>(config_.pre_emphasis) * padded[static_cast<size_t>(i - 1)];
     patterns.row(p) = bands_.features(analyser_.magnitudes(padded.data())).transpose();
   }
   if (config_.utterance_normalised) normalise_over_utterance(patterns);

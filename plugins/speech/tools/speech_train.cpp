@@ -3,8 +3,10 @@
 // figures as JSON. The same experiment as worlds/speech_eval.world.xml, without the host.
 //
 //   speech_train --corpus DIR --vocabulary words --model words.speech-model [--plot p.png]
+//   speech_train --upgrade OLD.speech-model --model NEW.speech-model   (older file versions)
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cubsim/nn/model_file.hpp>
 
 #include "speech/speech_evaluation.hpp"
 #include "speech/training_plot.hpp"
@@ -46,13 +48,31 @@ int main(int argc, char** argv) {
                  "multiply the rejection thresholds by this before testing");
   app.add_option("--som-cycles", settings.training.som_cycles, "SOM cycles");
   app.add_option("--bands", settings.features.bands, "spectral bands fed to the SOM");
+  app.add_option("--pre-emphasis", settings.features.pre_emphasis,
+                 "y[n] = x[n] - a x[n-1] before the FFT, 0 = none");
+  app.add_option("--template-margin", settings.training.template_margin,
+                 "reach of the trajectory-template rejection test over its quantile, 0 = none");
+  app.add_option("--template-quantile", settings.training.template_quantile,
+                 "quantile of a word's training distances its reach starts from");
+  app.add_option("--prototypes", settings.prototype_groups,
+                 "training utterances sharing a PB: word, accent, variant, gender or voice");
   app.add_option("--rejection-margin", settings.training.rejection_margin, "threshold factor");
   app.add_option("--test-accents", settings.split.test_accents, "held-out accents")->delimiter(',');
   app.add_option("--test-variants", settings.split.test_variants, "held-out variants")
       ->delimiter(',');
   app.add_option("--seed", seed, "random seed");
+  std::filesystem::path upgrade;
+  app.add_option("--upgrade", upgrade,
+                 "rewrite this model file of an older version as --model, unchanged otherwise");
+  app.get_option("--corpus")->required(false);
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!upgrade.empty()) {
+      if (model.empty()) throw std::invalid_argument("--upgrade needs --model, the file to write");
+      cubsim::nn::save_model(model, cubsim::speech::load_speech_model(upgrade));
+      return 0;
+    }
+    if (corpus.empty()) throw std::invalid_argument("--corpus is required");
     cubsim::nn::Rng rng(seed);
     const auto vocabulary = cubsim::speech::vocabulary(vocabulary_name);
     const auto report = cubsim::speech::evaluate_speech(corpus, vocabulary, settings, rng, model);

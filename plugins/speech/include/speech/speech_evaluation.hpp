@@ -27,6 +27,9 @@ struct EvaluationSettings {
   VoiceSplit split;
   TrainingSettings training;
   FeatureConfig features;
+  // Which training utterances of a word share a PB prototype: "word" (all, as in the thesis),
+  // or those of one "accent", "variant" (m1..f4), "gender" (m or f) or "voice".
+  std::string prototype_groups = "word";
   double snr_db = 10;
   int noise_clips = 20;
   // Evaluate this model instead of training one (its own features are used).
@@ -34,6 +37,10 @@ struct EvaluationSettings {
   double recognition_feedback = -1;  // >= 0: recognise with this feedback instead of the model's
   double rejection_scale = 1.0;      // multiplies the model's rejection thresholds
 };
+
+// The prototype group of a voice under `prototype_groups`; throws naming the setting when it is
+// none of the above.
+std::string prototype_group(const std::string& voice, const std::string& prototype_groups);
 
 struct EvaluationReport {
   std::map<std::string, double> metrics;  // the figures reported under metrics.<instance>

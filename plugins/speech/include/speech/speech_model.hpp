@@ -3,30 +3,37 @@
 // trajectories, and one learned PB vector per word of the vocabulary.
 //
 // Recognition keeps every weight fixed: the PB of the new trajectory is inferred (published
-// as /speech/pb), and the word whose learned PB predicts the trajectory best is the answer. An
-// utterance is rejected (unknown word or noise) when there is no speech in it, or when even the
-// chosen word's PB predicts the trajectory worse than `rejection_error`, a threshold set from
-// utterances of known voices.
+// as /speech/pb), and the word whose learned PB predicts the trajectory best is the answer. A
+// word may have several learned PBs (prototypes, one per group of training voices); the
+// best-predicting prototype names the word. An utterance is rejected (unknown word or noise)
+// when there is no speech in it, or when even the chosen prototype predicts the trajectory
+// worse than `rejection_error`, a threshold set from utterances of known voices.
 #ifndef CUBSIM_SPEECH_SPEECH_MODEL_HPP
 #define CUBSIM_SPEECH_SPEECH_MODEL_HPP
 
 #include <cubsim/nn/rnnpb.hpp>
 #include <cubsim/nn/som.hpp>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "speech/trajectory_templates.hpp"
 #include "speech/utterance_features.hpp"
 
 namespace cubsim::speech {
 
 struct Recognition {
   bool rejected = true;
+  bool rejected_by_error = true;  // no speech, or the prediction error above its threshold
   std::string label;  // the best-predicting word, also when rejected (empty without speech)
   std::string nearest_pb_label;  // the word whose PB is nearest the inferred PB
   double confidence = 0;         // 1 - best / second-best prediction error, 0 when rejected
   Eigen::VectorXd pb;            // the inferred PB (empty without speech)
   double prediction_error = 0;   // mean squared error under the chosen word's PB
+  // The trajectory's distance to the chosen word's mean over that word's reach
+  // (TrajectoryTemplates); 0 when the model has no templates.
+  double template_distance = 0;
 };
 
 struct RecognitionSettings {
@@ -44,14 +51,23 @@ struct RecognitionSettings {
   std::vector<double> word_rejection_error;
 };
 
+// One learned PB vector and the word it stands for.
+struct PbPrototype {
+  size_t word = 0;
+  Eigen::VectorXd pb;
+};
+
 class SpeechModel {
  public:
   static constexpr const char* kKind = "speech.model";
-  static constexpr uint32_t kVersion = 2;
+  // Version 3 added the prototypes, the pre-emphasis and the templates; version 2 files still load.
+  static constexpr uint32_t kVersion = 3;
+  static constexpr uint32_t kOldestVersion = 2;
 
+  // `prototypes` empty: each word's PB is its only prototype.
   SpeechModel(FeatureConfig features, nn::SelfOrganisingMap som, nn::Rnnpb rnnpb,
               std::vector<std::string> labels, std::vector<Eigen::VectorXd> word_pbs,
-              RecognitionSettings recognition);
+              RecognitionSettings recognition, std::vector<PbPrototype> prototypes = {});
 
   // The trajectory of the most active SOM units, coordinates scaled into [0.1, 0.9].
   nn::Sequence som_trajectory(const Eigen::MatrixXd& patterns) const;
@@ -64,7 +80,12 @@ class SpeechModel {
   const nn::SelfOrganisingMap& som() const { return som_; }
   const nn::Rnnpb& rnnpb() const { return rnnpb_; }
   const std::vector<std::string>& labels() const { return labels_; }
+  // One PB per word (the mean of its prototypes): what /speech/pb is read against.
   const std::vector<Eigen::VectorXd>& word_pbs() const { return word_pbs_; }
+  const std::vector<PbPrototype>& prototypes() const { return prototypes_; }
+  // The second rejection test; empty (passes everything) unless set.
+  TrajectoryTemplates& templates() { return templates_; }
+  const TrajectoryTemplates& templates() const { return templates_; }
   RecognitionSettings& recognition() { return recognition_; }
   const RecognitionSettings& recognition() const { return recognition_; }
 
@@ -78,7 +99,13 @@ class SpeechModel {
   std::vector<std::string> labels_;
   std::vector<Eigen::VectorXd> word_pbs_;
   RecognitionSettings recognition_;
+  std::vector<PbPrototype> prototypes_;
+  TrajectoryTemplates templates_;
 };
+
+// Loads a model file of any version from kOldestVersion to kVersion; throws nn::ModelFileError
+// naming the file and what to do otherwise.
+SpeechModel load_speech_model(const std::filesystem::path& path);
 
 }  // namespace cubsim::speech
 

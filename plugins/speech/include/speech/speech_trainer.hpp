@@ -32,18 +32,26 @@ struct TrainingSettings {
   bool per_word_rejection = false;      // RecognitionSettings::word_rejection_error
   int snapshot_every = 20;              // epochs between two records of the PB vectors
   double rejection_quantile = 0.95, rejection_margin = 1.5;
+  // The second rejection test (speech/trajectory_templates.hpp): a word's reach is this
+  // quantile of its training utterances' distances to its mean trajectory times the margin;
+  // margin 0 leaves the test out.
+  double template_quantile = 0.95, template_margin = 0.0;
 };
 
 struct LabelledPatterns {
   std::string label;
   Eigen::MatrixXd patterns;  // FeatureExtractor::temporal_patterns
+  // Utterances of one word and one group share one PB prototype; all groups empty: one PB per
+  // word, as in the thesis.
+  std::string group;
 };
 
 struct TrainingRecord {
   double som_feature_performance = 0;
   std::vector<double> epoch_error;  // mean squared prediction error per value, every epoch
   std::vector<int> snapshot_epochs;
-  std::vector<std::vector<Eigen::VectorXd>> pb_snapshots;  // [snapshot][word]
+  std::vector<std::vector<Eigen::VectorXd>> pb_snapshots;  // [snapshot][prototype]
+  std::vector<size_t> prototype_words;                     // the word of each prototype
   double som_seconds = 0, rnnpb_seconds = 0;
 };
 

@@ -22,6 +22,9 @@ struct FeatureConfig {
   // Subtract the utterance's mean band spectrum from every pattern: what stays the same over a
   // whole utterance is the speaker's vocal tract and the channel, not the word.
   bool utterance_normalised = true;
+  // y[n] = x[n] - pre_emphasis * x[n-1] before the FFT: lifts the weak upper formants against
+  // the voiced low end, which varies most between speakers. 0 = none (the thesis's spectrum).
+  double pre_emphasis = 0.0;
 };
 
 struct SpeechSpan {
