@@ -2,8 +2,8 @@
      plugin recognises them with a trained model (from speech_train or speech_eval), publishing
      /speech/pb and /speech/word.
        cubsim run worlds/speech_listen.world.xml --duration 4
-           --set speech.model=words.speech-model
-           --set microphone.utterances="1.0:corpus/words/ball__en-029+f1-s150-p50.wav"
+           --set speech.model=models/words.speech-model
+           --set "microphone.say=1.0|en-029+f1|banana"
      or, with no audio file, the shipped commands model and a spoken command:
        cubsim run worlds/speech_listen.world.xml --duration 5
            --set speech.model=models/commands.speech-model
@@ -15,7 +15,7 @@
       <param name="utterances" value=""/>
     </plugin>
     <plugin name="speech" rate="50">
-      <param name="model" value="words.speech-model"/>
+      <param name="model" value="models/words.speech-model"/>
     </plugin>
   </plugins>
 </world>

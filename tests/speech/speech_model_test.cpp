@@ -76,7 +76,9 @@ std::vector<LabelledPatterns> two_speaker_groups(cubsim::speech::FeatureExtracto
 // One PB per word and voice group: 3 words x 2 groups give 6 prototypes, and /speech/pb's
 // word PBs stay one per word; templates and prototypes survive saving.
 TEST(SpeechModel, KeepsOnePrototypePerWordAndGroupAndItsTemplatesWhenReloaded) {
-  cubsim::speech::FeatureExtractor extractor({});
+  cubsim::speech::FeatureConfig features;
+  features.analysis_window = 512;
+  cubsim::speech::FeatureExtractor extractor(features);
   cubsim::speech::TrainingSettings settings;
   settings.epochs = 200;
   settings.som_cycles = 10;
@@ -91,6 +93,7 @@ TEST(SpeechModel, KeepsOnePrototypePerWordAndGroupAndItsTemplatesWhenReloaded) {
   cubsim::nn::save_model(path, trained.model);
   const auto loaded = cubsim::speech::load_speech_model(path);
   EXPECT_EQ(loaded.prototypes().size(), 6u);
+  EXPECT_EQ(loaded.features().analysis_window, 512);
   for (const auto& label : kLabels) {
     const auto patterns = extractor.temporal_patterns(word(label, 1.0));
     const auto original = trained.model.recognise(patterns);
@@ -134,6 +137,14 @@ TEST(SpeechModel, RefusesBadSettingsAndForeignFilesNamingWhatIsWrong) {
     ADD_FAILURE() << "a pre-emphasis of 1.5 was taken";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("pre-emphasis"), std::string::npos) << e.what();
+  }
+  config = {};
+  config.analysis_window = 2048;
+  try {
+    cubsim::speech::FeatureExtractor extractor(config);
+    ADD_FAILURE() << "an analysis window longer than the block was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("analysis window"), std::string::npos) << e.what();
   }
   try {
     cubsim::speech::prototype_group("en-gb+m1-s160-p50", "colour");

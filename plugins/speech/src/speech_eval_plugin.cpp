@@ -39,6 +39,7 @@ class SpeechEvalPlugin : public cubsim::Plugin {
         param("utterance_normalised", s.features.utterance_normalised);
     s.features.bands = param("bands", s.features.bands);
     s.features.pre_emphasis = param("pre_emphasis", s.features.pre_emphasis);
+    s.features.analysis_window = param("analysis_window", s.features.analysis_window);
     s.prototype_groups = param("prototypes", s.prototype_groups);
     s.training.template_margin = param("template_margin", s.training.template_margin);
     s.training.template_quantile = param("template_quantile", s.training.template_quantile);

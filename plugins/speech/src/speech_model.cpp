@@ -131,6 +131,7 @@ void SpeechModel::save(StateWriter& out) const {
     out.put(std::vector<double>(p.pb.data(), p.pb.data() + p.pb.size()));
   }
   templates_.save(out);
+  out.put(static_cast<int32_t>(features_.analysis_window));
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -178,6 +179,9 @@ SpeechModel SpeechModel::load(StateReader& in) {
     }
     templates = TrajectoryTemplates::load(in);
   }
+  if (in.version() >= 4) features.analysis_window = in.get<int32_t>();
+  if (features.analysis_window < 32 || features.analysis_window > features.block_size)
+    throw std::runtime_error("implausible analysis window in a speech model");
   if (!(features.pre_emphasis >= 0 && features.pre_emphasis < 1))
     throw std::runtime_error("implausible pre-emphasis in a speech model");
   SpeechModel model(features, std::move(som), std::move(rnnpb), std::move(labels), std::move(pbs),

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -35,6 +36,18 @@ void normalise_over_utterance(Eigen::MatrixXd& patterns) {
   }
 }
 
+// Keeps the `window` samples around the block's centre, tapered by a Hann window.
+void apply_analysis_window(std::vector<float>& block, int window) {
+  const auto size = static_cast<int>(block.size());
+  const int begin = (size - window) / 2;
+  for (int i = 0; i < size; ++i) {
+    const int k = i - begin;
+    const double taper =
+        k < 0 || k >= window ? 0.0 : 0.5 - 0.5 * std::cos(2 * std::numbers::pi * k / (window - 1));
+    block[static_cast<size_t>(i)] *= static_cast<float>(taper);
+  }
+}
+
 }  // namespace
 
 std::optional<SpeechSpan> find_speech(const std::vector<float>& samples, int sample_rate) {
@@ -61,6 +74,10 @@ FeatureExtractor::FeatureExtractor(const FeatureConfig& config)
     : config_(config),
       analyser_(config.block_size),
       bands_(config.bands, config.block_size, config.sample_rate) {
+  if (config.analysis_window < 32 || config.analysis_window > config.block_size)
+    throw std::invalid_argument("the analysis window must be 32 to " +
+                                std::to_string(config.block_size) + " samples, not " +
+                                std::to_string(config.analysis_window));
   if (!(config.pre_emphasis >= 0 && config.pre_emphasis < 1))
     throw std::invalid_argument("pre-emphasis must be in [0, 1), not " +
                                 std::to_string(config.pre_emphasis));
@@ -82,6 +99,7 @@ std::optional<Eigen::MatrixXd> FeatureExtractor::temporal_patterns(
       const bool inside = at >= 0 && at < static_cast<long long>(samples.size());
       padded[static_cast<size_t>(i)] = inside ? samples[static_cast<size_t>(at)] : 0.0f;
     }
+    if (config_.analysis_window < block) apply_analysis_window(padded, config_.analysis_window);
     if (config_.pre_emphasis > 0)
       for (int i = block - 1; i > 0; --i)
         padded[static_cast<size_t>(i)] -=

@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
                  "multiply the rejection thresholds by this before testing");
   app.add_option("--som-cycles", settings.training.som_cycles, "SOM cycles");
   app.add_option("--bands", settings.features.bands, "spectral bands fed to the SOM");
+  app.add_option("--analysis-window", settings.features.analysis_window,
+                 "samples of each 1,024-sample block the FFT sees (Hann), 1024 = all");
   app.add_option("--pre-emphasis", settings.features.pre_emphasis,
                  "y[n] = x[n] - a x[n-1] before the FFT, 0 = none");
   app.add_option("--template-margin", settings.training.template_margin,

@@ -60,8 +60,9 @@ struct PbPrototype {
 class SpeechModel {
  public:
   static constexpr const char* kKind = "speech.model";
-  // Version 3 added the prototypes, the pre-emphasis and the templates; version 2 files still load.
-  static constexpr uint32_t kVersion = 3;
+  // Version 3 added the prototypes, the pre-emphasis and the templates, version 4 the analysis
+  // window; older files (from version 2) still load.
+  static constexpr uint32_t kVersion = 4;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.

@@ -25,6 +25,11 @@ struct FeatureConfig {
   // y[n] = x[n] - pre_emphasis * x[n-1] before the FFT: lifts the weak upper formants against
   // the voiced low end, which varies most between speakers. 0 = none (the thesis's spectrum).
   double pre_emphasis = 0.0;
+  // Samples of the 1,024-sample block that the FFT sees around the pattern's centre (Hann
+  // window); the block size = the whole block, as in the thesis. A short word of 0.4 s spans
+  // only 3 blocks, so its 20 patterns of whole blocks overlap and barely differ; shorter
+  // windows let them follow the word's sounds.
+  int analysis_window = 1024;
 };
 
 struct SpeechSpan {
