@@ -6,6 +6,7 @@
 // other espeak-ng versions; docs/speech.md has the full held-out figures.
 #include <gtest/gtest.h>
 
+#include <cubsim/nn/model_file.hpp>
 #include <microphone/resampler.hpp>
 #include <speech/espeak_synthesiser.hpp>
 #include <speech/speech_model.hpp>
@@ -85,6 +86,16 @@ TEST_P(ShippedSpeechModel, HearsHeldOutVoicesAtItsMeasuredAccuracy) {
   RecordProperty("unknown_rejected", std::to_string(s.unknown_rejected));
   EXPECT_GE(s.accuracy, v.accuracy_floor) << v.name;
   EXPECT_GE(s.unknown_rejected, v.unknown_rejected_floor) << v.name;
+}
+
+// Goal selection and the enactive tests read the models with nnkit's loader, which takes the
+// current file version only: the shipped files must be of it (speech_train --upgrade).
+TEST(ShippedSpeechModels, AreOfTheCurrentFileVersion) {
+  for (const char* name : {"words", "phrases", "commands", "enactive_commands"}) {
+    const auto path =
+        std::filesystem::path(CUBSIM_SOURCE_DIR) / "models" / (std::string(name) + ".speech-model");
+    EXPECT_NO_THROW(cubsim::nn::load_model<SpeechModel>(path)) << path;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Vocabularies, ShippedSpeechModel,

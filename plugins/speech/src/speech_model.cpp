@@ -61,42 +61,47 @@ double SpeechModel::prediction_error(const nn::Sequence& trajectory,
   return mixed_feedback_error(rnnpb_, trajectory, pb, recognition_.feedback);
 }
 
+SpeechModel::PrototypeScores SpeechModel::score_prototypes(const nn::Sequence& trajectory) const {
+  // Scores are errors relative to the rejection threshold, the word's own when there is one.
+  std::vector<double> word_best(labels_.size(), std::numeric_limits<double>::infinity());
+  PrototypeScores scores{&prototypes_.front(), std::numeric_limits<double>::infinity(),
+                         std::numeric_limits<double>::infinity()};
+  for (const PbPrototype& p : prototypes_) {
+    const double score = prediction_error(trajectory, p.pb) / rejection_threshold(p.word);
+    word_best[p.word] = std::min(word_best[p.word], score);
+    if (score < scores.best) scores.best = score, scores.chosen = &p;
+  }
+  for (size_t w = 0; w < labels_.size(); ++w)
+    if (w != scores.chosen->word) scores.second = std::min(scores.second, word_best[w]);
+  return scores;
+}
+
+double SpeechModel::rejection_threshold(size_t word) const {
+  return recognition_.word_rejection_error.empty() ? recognition_.rejection_error
+                                                   : recognition_.word_rejection_error[word];
+}
+
 Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) const {
   const nn::Sequence trajectory = som_trajectory(patterns);
+  // The word is the one whose learned PB (or prototype) predicts the trajectory best.
+  // Gradient descent on the PB from (0.5, 0.5) often stops in a local minimum between words;
+  // started from the best prototype it settles in that word's basin, which gives /speech/pb
+  // its meaning.
+  const PrototypeScores scores = score_prototypes(trajectory);
+  const size_t word = scores.chosen->word;
   Recognition result;
-  // The word is the one whose learned PB predicts the trajectory best. Gradient descent on
-  // the PB from (0.5, 0.5) often stops in a local minimum between words; started from the
-  // best word's PB it settles in that word's basin, which gives /speech/pb its meaning.
-  // Scores are errors relative to the rejection threshold, the word's own when there is one.
-  const auto threshold = [&](size_t w) {
-    return recognition_.word_rejection_error.empty() ? recognition_.rejection_error
-                                                     : recognition_.word_rejection_error[w];
-  };
-  // `second` is the best score of another word than the best one's, for the confidence.
-  std::vector<double> word_best(labels_.size(), std::numeric_limits<double>::infinity());
-  const PbPrototype* chosen = &prototypes_.front();
-  double best = std::numeric_limits<double>::infinity();
-  for (const PbPrototype& p : prototypes_) {
-    const double score = prediction_error(trajectory, p.pb) / threshold(p.word);
-    word_best[p.word] = std::min(word_best[p.word], score);
-    if (score < best) best = score, chosen = &p;
-  }
-  const size_t best_word = chosen->word;
-  double second = std::numeric_limits<double>::infinity();
-  for (size_t w = 0; w < labels_.size(); ++w)
-    if (w != best_word) second = std::min(second, word_best[w]);
-  result.label = labels_[best_word];
-  result.pb = infer_pb(rnnpb_, trajectory, chosen->pb, recognition_.iterations,
+  result.label = labels_[word];
+  result.pb = infer_pb(rnnpb_, trajectory, scores.chosen->pb, recognition_.iterations,
                        recognition_.pb_rate, recognition_.feedback);
   double nearest = std::numeric_limits<double>::infinity();
   for (const PbPrototype& p : prototypes_)
     if (const double d = (p.pb - result.pb).norm(); d < nearest)
       nearest = d, result.nearest_pb_label = labels_[p.word];
-  result.prediction_error = best * threshold(best_word);
-  result.template_distance = templates_.relative_distance(trajectory, best_word);
-  result.rejected_by_error = best > 1.0;
+  result.prediction_error = scores.best * rejection_threshold(word);
+  result.template_distance = templates_.relative_distance(trajectory, word);
+  result.rejected_by_error = scores.best > 1.0;
   result.rejected = result.rejected_by_error || result.template_distance > 1.0;
-  result.confidence = result.rejected ? 0.0 : 1.0 - best / (second + 1e-12);
+  result.confidence = result.rejected ? 0.0 : 1.0 - scores.best / (scores.second + 1e-12);
   return result;
 }
 

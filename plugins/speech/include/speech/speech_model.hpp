@@ -94,6 +94,15 @@ class SpeechModel {
   static SpeechModel load(StateReader& in);
 
  private:
+  // The best-predicting prototype, its score (error over threshold) and the best score of any
+  // other word.
+  struct PrototypeScores {
+    const PbPrototype* chosen;
+    double best, second;
+  };
+  PrototypeScores score_prototypes(const nn::Sequence& trajectory) const;
+  double rejection_threshold(size_t word) const;
+
   FeatureConfig features_;
   nn::SelfOrganisingMap som_;
   nn::Rnnpb rnnpb_;

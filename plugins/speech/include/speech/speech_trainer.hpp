@@ -2,9 +2,11 @@
 //  1. the 10x10 SOM, unsupervised, 50 cycles over every training utterance's 20 spectra, with
 //     the neighbourhood shrinking from half the map to half a cell;
 //  2. the RNNPB (2 inputs, 2 PB, 10 context, 10 hidden, 2 outputs) by BPTT over the SOM
-//     trajectories for 2,000 epochs. All utterances of one word share that word's PB vector,
-//     which starts at (0.5, 0.5) and self-organises with the weights;
-//  3. the rejection thresholds, from how well the learned PBs predict the training utterances.
+//     trajectories for 2,000 epochs. All utterances of one word (or, beyond the thesis, of one
+//     word and one voice group) share a PB vector, which starts at (0.5, 0.5) and
+//     self-organises with the weights;
+//  3. the rejection thresholds, from how well the learned PBs predict the training utterances,
+//     and optionally the trajectory templates (speech/trajectory_templates.hpp).
 #ifndef CUBSIM_SPEECH_SPEECH_TRAINER_HPP
 #define CUBSIM_SPEECH_SPEECH_TRAINER_HPP
 
