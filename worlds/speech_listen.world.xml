@@ -3,7 +3,7 @@
      /speech/pb and /speech/word.
        cubsim run worlds/speech_listen.world.xml --duration 4
            --set speech.model=models/words.speech-model
-           --set "microphone.say=1.0|en-029+f1|banana"
+           --set "microphone.say=1.0|en-029+f1|table"
      or, with no audio file, the shipped commands model and a spoken command:
        cubsim run worlds/speech_listen.world.xml --duration 5
            --set speech.model=models/commands.speech-model
