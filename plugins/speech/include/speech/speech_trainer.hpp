@@ -2,9 +2,11 @@
 //  1. the 10x10 SOM, unsupervised, 50 cycles over every training utterance's 20 spectra, with
 //     the neighbourhood shrinking from half the map to half a cell;
 //  2. the RNNPB (2 inputs, 2 PB, 10 context, 10 hidden, 2 outputs) by BPTT over the SOM
-//     trajectories for 2,000 epochs. All utterances of one word share that word's PB vector,
-//     which starts at (0.5, 0.5) and self-organises with the weights;
-//  3. the rejection thresholds, from how well the learned PBs predict the training utterances.
+//     trajectories for 2,000 epochs. All utterances of one word (or, beyond the thesis, of one
+//     word and one voice group) share a PB vector, which starts at (0.5, 0.5) and
+//     self-organises with the weights;
+//  3. the rejection thresholds, from how well the learned PBs predict the training utterances,
+//     and optionally the trajectory templates (speech/trajectory_templates.hpp).
 #ifndef CUBSIM_SPEECH_SPEECH_TRAINER_HPP
 #define CUBSIM_SPEECH_SPEECH_TRAINER_HPP
 
@@ -32,18 +34,26 @@ struct TrainingSettings {
   bool per_word_rejection = false;      // RecognitionSettings::word_rejection_error
   int snapshot_every = 20;              // epochs between two records of the PB vectors
   double rejection_quantile = 0.95, rejection_margin = 1.5;
+  // The second rejection test (speech/trajectory_templates.hpp): a word's reach is this
+  // quantile of its training utterances' distances to its mean trajectory times the margin;
+  // margin 0 leaves the test out.
+  double template_quantile = 0.95, template_margin = 0.0;
 };
 
 struct LabelledPatterns {
   std::string label;
   Eigen::MatrixXd patterns;  // FeatureExtractor::temporal_patterns
+  // Utterances of one word and one group share one PB prototype; all groups empty: one PB per
+  // word, as in the thesis.
+  std::string group;
 };
 
 struct TrainingRecord {
   double som_feature_performance = 0;
   std::vector<double> epoch_error;  // mean squared prediction error per value, every epoch
   std::vector<int> snapshot_epochs;
-  std::vector<std::vector<Eigen::VectorXd>> pb_snapshots;  // [snapshot][word]
+  std::vector<std::vector<Eigen::VectorXd>> pb_snapshots;  // [snapshot][prototype]
+  std::vector<size_t> prototype_words;                     // the word of each prototype
   double som_seconds = 0, rnnpb_seconds = 0;
 };
 
