@@ -6,8 +6,9 @@
      (default 100). Figures under metrics.enactive_eval; episodes.csv and enactive_eval.png in
      the output folder. -->
 <world name="enactive_eval" seed="1" gravity="0 0 -9.81" ground="true" duration="100000">
-  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="50"
-           erp="0.2" cfm="1e-5" mu="0.8" bounce="0.0"/>
+  <!-- The grasping worlds' contact settings: the hand holds the objects it lifts. -->
+  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
+           erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
   <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"
          joints="neck_pitch=-0.663 neck_yaw=-0.314 eyes_tilt=-0.384 r_shoulder_pitch=-0.5236 r_shoulder_roll=0.5236 r_elbow=0.7854 l_shoulder_pitch=-0.5236 l_shoulder_roll=0.5236 l_elbow=0.7854"/>

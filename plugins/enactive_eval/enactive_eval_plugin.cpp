@@ -70,6 +70,11 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     if (region.size() != 4 || region[0] >= region[1] || region[2] >= region[3])
       throw std::runtime_error("enactive_eval: region needs x_min x_max y_min y_max (world, m)");
     region_ = {region[0], region[1], region[2], region[3]};
+    const auto reach = param<std::vector<double>>("reach_region", {0.18, 0.24, -0.19, -0.09});
+    if (reach.size() != 4 || reach[0] >= reach[1] || reach[2] >= reach[3])
+      throw std::runtime_error(
+          "enactive_eval: reach_region needs x_min x_max y_min y_max (world, m)");
+    reach_region_ = Region{reach[0], reach[1], reach[2], reach[3]};
     min_distance_ = param<double>("min_distance", 0.07);
     basket_clearance_ = param<double>("basket_clearance", 0.13);
     hand_prefixes_ = param<std::vector<std::string>>(
@@ -103,7 +108,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     if (auto m = phase_.take_new()) read_phase(m->payload.text);
     switch (stage_) {
       case Stage::Layout:
-        if (random_layout_) lay_out();
+        next_command_ = draw_command();
+        if (random_layout_) lay_out(named_body(next_command_));
         enter(Stage::Settle, t);
         return;
       case Stage::Settle:
@@ -206,24 +212,33 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
             j.value("commands_heard", 0L), j.value("complete", false)};
   }
 
-  void lay_out() {
+  // The named object goes first, into reach_region: the arm's learnt reach on the table is a
+  // strip near its edge, narrower than the region the other objects share.
+  void lay_out(size_t named) {
     std::vector<Spot> clear;
     if (basket_body_ >= 0) {
       const auto basket = host().body_pose(basket_body_);
       clear.push_back({basket[0], basket[1]});
     }
-    const auto spots = random_layout(object_bodies_.size(), region_, min_distance_, clear,
-                                     basket_clearance_, [this] { return host().random_uniform(); });
-    for (size_t i = 0; i < spots.size(); ++i)
-      host().place_body(body_index(object_bodies_[i]),
-                        {spots[i].x, spots[i].y, rest_z_[i], 1, 0, 0, 0});
+    std::vector<size_t> order{named};
+    for (size_t i = 0; i < object_bodies_.size(); ++i)
+      if (i != named) order.push_back(i);
+    const auto spots = random_layout(
+        object_bodies_.size(), region_, min_distance_, clear, basket_clearance_,
+        [this] { return host().random_uniform(); }, reach_region_);
+    for (size_t k = 0; k < spots.size(); ++k)
+      host().place_body(body_index(object_bodies_[order[k]]),
+                        {spots[k].x, spots[k].y, rest_z_[order[k]], 1, 0, 0, 0});
+  }
+
+  Command draw_command() {
+    const auto& all = cubsim::enactive::all_commands();
+    return commands_.empty() ? all[static_cast<size_t>(host().random_u64() % all.size())]
+                             : commands_[static_cast<size_t>(episode_) % commands_.size()];
   }
 
   void say_command(double t) {
-    const auto& all = cubsim::enactive::all_commands();
-    const Command command = commands_.empty()
-                                ? all[static_cast<size_t>(host().random_u64() % all.size())]
-                                : commands_[static_cast<size_t>(episode_) % commands_.size()];
+    const Command command = next_command_;
     const std::string voice = voices_[static_cast<size_t>(host().random_u64() % voices_.size())];
     voice_->say(command.text, voice, static_cast<int64_t>(t * voice_->sample_rate()));
     heard_before_ = seq_.heard;
@@ -382,6 +397,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   int32_t basket_body_ = -1;
   Basket basket_;
   Region region_{};
+  std::optional<Region> reach_region_;
+  Command next_command_{};
   std::optional<Voice> voice_;
   cubsim::Output<cubsim::Audio> audio_;
   cubsim::Input<Text> phase_;

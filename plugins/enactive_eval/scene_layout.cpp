@@ -6,7 +6,8 @@ namespace enactive_eval {
 
 std::vector<Spot> random_layout(size_t count, const Region& region, double min_distance,
                                 const std::vector<Spot>& keep_clear, double clear_distance,
-                                const std::function<double()>& uniform01) {
+                                const std::function<double()>& uniform01,
+                                const std::optional<Region>& first_region) {
   constexpr int kAttempts = 200;
   const auto far_from = [](const Spot& s, const std::vector<Spot>& others, double d) {
     for (const Spot& o : others)
@@ -17,8 +18,9 @@ std::vector<Spot> random_layout(size_t count, const Region& region, double min_d
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     std::vector<Spot> spots;
     for (int tries = 0; spots.size() < count && tries < kAttempts; ++tries) {
-      const Spot s{region.x_min + (region.x_max - region.x_min) * uniform01(),
-                   region.y_min + (region.y_max - region.y_min) * uniform01()};
+      const Region& r = spots.empty() && first_region ? *first_region : region;
+      const Spot s{r.x_min + (r.x_max - r.x_min) * uniform01(),
+                   r.y_min + (r.y_max - r.y_min) * uniform01()};
       if (far_from(s, spots, min_distance) && far_from(s, keep_clear, clear_distance))
         spots.push_back(s);
     }

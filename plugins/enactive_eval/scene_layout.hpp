@@ -4,6 +4,7 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -18,9 +19,12 @@ struct Spot {
 };
 
 // `uniform01` draws from the caller's random stream. `keep_clear` are places nothing may be put
-// near (the basket). Throws std::runtime_error when `count` spots do not fit after many tries.
+// near (the basket). With `first_region`, the first spot is drawn there instead (the object a
+// command names, inside the arm's reach). Throws std::runtime_error when `count` spots do not
+// fit after many tries.
 std::vector<Spot> random_layout(size_t count, const Region& region, double min_distance,
                                 const std::vector<Spot>& keep_clear, double clear_distance,
-                                const std::function<double()>& uniform01);
+                                const std::function<double()>& uniform01,
+                                const std::optional<Region>& first_region = std::nullopt);
 
 }  // namespace enactive_eval

@@ -17,7 +17,7 @@
 
 namespace {
 
-enum class Phase { GoHome, Place, Look, Reach, Settle };
+enum class Phase { GoHome, Place, Look, Reach, Settle, Close, Lift, Open };
 
 class EvalPlugin : public cubsim::Plugin {
  public:
@@ -45,9 +45,22 @@ class EvalPlugin : public cubsim::Plugin {
     model_path_ = param<std::string>("model", "models/reaching_" + arm_.side + ".model");
     test_samples_path_ = param<std::string>("test_samples", "");
     babbling_ = param<std::string>("babbling", "ground_truth");
+    grasp_ = param<bool>("grasp", false);
+    lift_height_ = param<double>("lift_height", 0.08);
+    if (grasp_ && !(lift_height_ > 0.01 && lift_height_ < 0.3))
+      throw std::runtime_error("parameter 'lift_height' must be 0.01 to 0.3 m");
+    const auto point = param<std::vector<double>>("hand_point", {});
+    hand_point_ = reaching::default_hand_point(arm_);
+    if (!point.empty() && point.size() != 3)
+      throw std::runtime_error("parameter 'hand_point' needs 3 values (m, hand link frame)");
+    if (point.size() == 3) hand_point_ = {point[0], point[1], point[2]};
     target_ = output<cubsim::Vector>("/reaching/target");
     status_ = input<cubsim::Vector>("/reaching/status");
     objects_ = input<cubsim::Vector>("/vision/objects");
+    if (grasp_) {
+      grasp_command_ = output<cubsim::Text>("/grasping/command");
+      grasp_status_ = input<cubsim::Vector>("/grasping/status");
+    }
   }
 
   void start() override {
@@ -88,6 +101,15 @@ class EvalPlugin : public cubsim::Plugin {
         break;
       case Phase::Settle:
         if (t - phase_started_ >= settle_time_) measure(t);
+        break;
+      case Phase::Close:
+        if (hand_finished(2) || t - phase_started_ > 4.0) lift(t);
+        break;
+      case Phase::Lift:
+        if (reach_done || t - phase_started_ > reach_timeout_) judge_lift(t);
+        break;
+      case Phase::Open:
+        if (hand_finished(0) || t - phase_started_ > 4.0) next_trial(t);
         break;
     }
   }
@@ -167,10 +189,42 @@ class EvalPlugin : public cubsim::Plugin {
   void measure(double t) {
     const reaching::HostPose root = host().body_pose(root_);
     const Eigen::Vector3d hand =
-        reaching::point_in_root(root, host().body_pose(hand_), reaching::default_hand_point(arm_));
+        reaching::point_in_root(root, host().body_pose(hand_), hand_point_);
     targets_.push_back(truth_);
     sent_targets_.push_back(target_xyz_);
     hands_.push_back(hand);
+    if (grasp_) {
+      grasp_command_.publish({"grasp"});
+      return enter(Phase::Close, t);
+    }
+    next_trial(t);
+  }
+
+  // The grasping plugin's status says the hand finished moving into `state` (0 open, 2 closed)
+  // after this phase began.
+  bool hand_finished(int state) const {
+    const auto s = grasp_status_.latest();
+    return s && s->stamp > phase_started_ + 0.02 && s->payload.values.size() >= 2 &&
+           static_cast<int>(s->payload.values[0]) == state && s->payload.values[1] > 0.5;
+  }
+
+  void lift(double t) {
+    object_z_before_lift_ = host().body_pose(object_)[2];
+    const Eigen::Vector3d up = target_xyz_ + Eigen::Vector3d(0, 0, lift_height_);
+    target_.publish({{up.x(), up.y(), up.z()}, {}});
+    ++sent_;
+    enter(Phase::Lift, t);
+  }
+
+  // Lifted: the object rose with the hand by at least half the lift.
+  void judge_lift(double t) {
+    const double rise = host().body_pose(object_)[2] - object_z_before_lift_;
+    lifted_.push_back(rise > lift_height_ / 2);
+    grasp_command_.publish({"release"});
+    enter(Phase::Open, t);
+  }
+
+  void next_trial(double t) {
     target_.publish({{}, {}});  // home again before the next object
     if (static_cast<int>(hands_.size()) >= trials_) {
       finish();
@@ -189,6 +243,10 @@ class EvalPlugin : public cubsim::Plugin {
     host().report("trials", static_cast<double>(hands_.size()));
     host().report("reach_timeouts", timed_out_);
     host().report("objects_not_seen", not_seen_);
+    if (grasp_ && !lifted_.empty())
+      host().report("lifted_rate",
+                    static_cast<double>(std::count(lifted_.begin(), lifted_.end(), true)) /
+                        static_cast<double>(lifted_.size()));
     if (hands_.empty()) return;
     std::vector<double> errors, target_errors;
     for (size_t i = 0; i < hands_.size(); ++i) {
@@ -209,12 +267,16 @@ class EvalPlugin : public cubsim::Plugin {
 
   void write_csv(const std::vector<double>& errors) {
     std::ofstream out(host().output_dir() + "/reaching_eval.csv");
-    out << "object_x,object_y,object_z,target_x,target_y,target_z,hand_x,hand_y,hand_z,error_m\n";
-    for (size_t i = 0; i < hands_.size(); ++i)
+    out << "object_x,object_y,object_z,target_x,target_y,target_z,hand_x,hand_y,hand_z,error_m"
+        << (grasp_ ? ",lifted\n" : "\n");
+    for (size_t i = 0; i < hands_.size(); ++i) {
       out << targets_[i].x() << "," << targets_[i].y() << "," << targets_[i].z() << ","
           << sent_targets_[i].x() << "," << sent_targets_[i].y() << "," << sent_targets_[i].z()
           << "," << hands_[i].x() << "," << hands_[i].y() << "," << hands_[i].z() << ","
-          << errors[i] << "\n";
+          << errors[i];
+      if (grasp_) out << "," << (i < lifted_.size() && lifted_[i] ? 1 : 0);
+      out << "\n";
+    }
   }
 
   std::string robot_, object_name_, target_source_, model_path_, test_samples_path_, babbling_;
@@ -223,6 +285,12 @@ class EvalPlugin : public cubsim::Plugin {
   std::pair<double, double> region_low_, region_high_;
   double table_top_ = -0.06, look_time_ = 1, settle_time_ = 0.3, reach_timeout_ = 6;
   double half_height_ = 0.02;
+  bool grasp_ = false;
+  double lift_height_ = 0.08, object_z_before_lift_ = 0;
+  Eigen::Vector3d hand_point_;
+  cubsim::Output<cubsim::Text> grasp_command_;
+  cubsim::Input<cubsim::Vector> grasp_status_;
+  std::vector<bool> lifted_;
   cubsim::Output<cubsim::Vector> target_;
   cubsim::Input<cubsim::Vector> status_, objects_;
   int32_t object_ = -1, root_ = -1, hand_ = -1;
