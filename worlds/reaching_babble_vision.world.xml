@@ -27,6 +27,9 @@
       <param name="mode" value="vision"/>
       <param name="postures" value="5000"/>
       <param name="templates" value="models/reaching_hand_templates"/>
+      <!-- The hand templates (and models/reaching_right_vision.model) were cut and babbled
+           around the earlier hand point, 2.3 cm off the palm between the fingers' bases. -->
+      <param name="hand_point" value="0 0.035 -0.05"/>
     </plugin>
   </plugins>
 </world>

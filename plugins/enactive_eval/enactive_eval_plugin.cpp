@@ -75,6 +75,14 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
       throw std::runtime_error(
           "enactive_eval: reach_region needs x_min x_max y_min y_max (world, m)");
     reach_region_ = Region{reach[0], reach[1], reach[2], reach[3]};
+    reach_clearance_ = param<double>("reach_clearance", 0.12);
+    if (reach_clearance_ < 0 || reach_clearance_ > 0.3)
+      throw std::runtime_error("enactive_eval: reach_clearance must be 0 to 0.3 m");
+    const auto spot = param<std::vector<double>>("reach_spot", {});
+    if (!spot.empty() && spot.size() != 2)
+      throw std::runtime_error(
+          "enactive_eval: reach_spot needs x y (world, m), or no value for the world's places");
+    if (spot.size() == 2) reach_spot_ = Spot{spot[0], spot[1]};
     min_distance_ = param<double>("min_distance", 0.07);
     basket_clearance_ = param<double>("basket_clearance", 0.13);
     hand_prefixes_ = param<std::vector<std::string>>(
@@ -100,7 +108,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   void start() override {
     wall_start_ = std::chrono::steady_clock::now();
     for (size_t i = 0; i < object_bodies_.size(); ++i)
-      rest_z_.push_back(host().body_pose(body_index(object_bodies_[i]))[2]);
+      rest_poses_.push_back(host().body_pose(body_index(object_bodies_[i])));
   }
 
   void step(double t, double) override {
@@ -109,7 +117,10 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     switch (stage_) {
       case Stage::Layout:
         next_command_ = draw_command();
-        if (random_layout_) lay_out(named_body(next_command_));
+        if (random_layout_)
+          lay_out(named_body(next_command_));
+        else if (reach_spot_)
+          hand_over(named_body(next_command_));
         enter(Stage::Settle, t);
         return;
       case Stage::Settle:
@@ -225,10 +236,23 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
       if (i != named) order.push_back(i);
     const auto spots = random_layout(
         object_bodies_.size(), region_, min_distance_, clear, basket_clearance_,
-        [this] { return host().random_uniform(); }, reach_region_);
+        [this] { return host().random_uniform(); }, reach_region_, reach_clearance_);
     for (size_t k = 0; k < spots.size(); ++k)
       host().place_body(body_index(object_bodies_[order[k]]),
-                        {spots[k].x, spots[k].y, rest_z_[order[k]], 1, 0, 0, 0});
+                        {spots[k].x, spots[k].y, rest_poses_[order[k]][2], 1, 0, 0, 0});
+  }
+
+  // The fixed layout with a reach spot: the named object and the one lying at the spot change
+  // places, as an experimenter puts what they name in front of the robot's hand.
+  void hand_over(size_t named) {
+    std::vector<cubsim::Pose> poses = rest_poses_;
+    for (size_t i = 0; i < poses.size(); ++i)
+      if (i != named &&
+          std::hypot(poses[i][0] - reach_spot_->x, poses[i][1] - reach_spot_->y) < 0.03)
+        std::swap(poses[i][0], poses[named][0]), std::swap(poses[i][1], poses[named][1]);
+    poses[named][0] = reach_spot_->x, poses[named][1] = reach_spot_->y;
+    for (size_t i = 0; i < poses.size(); ++i)
+      host().place_body(body_index(object_bodies_[i]), poses[i]);
   }
 
   Command draw_command() {
@@ -393,7 +417,9 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   double say_at_ = 2, episode_timeout_ = 60, fixation_px_ = 20, settle_s_ = 0.6;
   double min_distance_ = 0.085, basket_clearance_ = 0.16;
   std::vector<std::string> voices_, object_bodies_, hand_prefixes_;
-  std::vector<double> rest_z_;
+  std::vector<cubsim::Pose> rest_poses_;
+  std::optional<Spot> reach_spot_;
+  double reach_clearance_ = 0.12;
   int32_t basket_body_ = -1;
   Basket basket_;
   Region region_{};

@@ -20,11 +20,13 @@ struct Spot {
 
 // `uniform01` draws from the caller's random stream. `keep_clear` are places nothing may be put
 // near (the basket). With `first_region`, the first spot is drawn there instead (the object a
-// command names, inside the arm's reach). Throws std::runtime_error when `count` spots do not
+// command names, inside the arm's reach), and the others keep `first_clearance` from it (room
+// for the open hand coming down on it). Throws std::runtime_error when `count` spots do not
 // fit after many tries.
 std::vector<Spot> random_layout(size_t count, const Region& region, double min_distance,
                                 const std::vector<Spot>& keep_clear, double clear_distance,
                                 const std::function<double()>& uniform01,
-                                const std::optional<Region>& first_region = std::nullopt);
+                                const std::optional<Region>& first_region = std::nullopt,
+                                double first_clearance = 0);
 
 }  // namespace enactive_eval

@@ -29,6 +29,24 @@ TEST(SceneLayout, SevenObjectsApartInsideTheRegionAndClearOfTheBasket) {
                std::runtime_error);
 }
 
+TEST(SceneLayout, TheFirstObjectGoesIntoTheReachRegionWithRoomAroundIt) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  const Region region{0.20, 0.42, -0.10, 0.12}, reach{0.18, 0.24, -0.19, -0.09};
+  for (int trial = 0; trial < 50; ++trial) {
+    const auto spots = random_layout(
+        7, region, 0.07, {{0.32, -0.21}}, 0.13, [&] { return u(rng); }, reach, 0.12);
+    ASSERT_EQ(spots.size(), 7u);
+    EXPECT_TRUE(spots[0].x >= reach.x_min && spots[0].x <= reach.x_max);
+    EXPECT_TRUE(spots[0].y >= reach.y_min && spots[0].y <= reach.y_max);
+    EXPECT_GE(std::hypot(spots[0].x - 0.32, spots[0].y + 0.21), 0.13);
+    for (size_t i = 1; i < spots.size(); ++i) {
+      EXPECT_TRUE(spots[i].x >= region.x_min && spots[i].x <= region.x_max);
+      EXPECT_GE(std::hypot(spots[i].x - spots[0].x, spots[i].y - spots[0].y), 0.12);
+    }
+  }
+}
+
 TEST(GroundTruth, InsideTheBasketMeansWithinItsWallsAndBelowItsRim) {
   Basket b;
   b.pose = {0.30, -0.27, 0.555, 1, 0, 0, 0};

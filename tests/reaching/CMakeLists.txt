@@ -15,6 +15,13 @@ if(TARGET cubsim AND TARGET reaching AND TARGET reaching_eval AND TARGET icub_co
   set_tests_properties(reaching.eval_world_reaches_objects reaching.bad_parameters_are_refused
                        PROPERTIES LABELS "reaching;integration")
 endif()
+if(TARGET cubsim AND TARGET reaching AND TARGET reaching_eval AND TARGET grasping)
+  add_test(NAME reaching.grasp_world_lifts_the_cube
+           COMMAND ${CMAKE_COMMAND} -DCUBSIM=$<TARGET_FILE:cubsim> -DROOT=${CMAKE_SOURCE_DIR}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/grasp_run
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_grasp.cmake)
+  set_tests_properties(reaching.grasp_world_lifts_the_cube PROPERTIES LABELS "reaching;integration")
+endif()
 if(TARGET cubsim AND TARGET reaching_babble AND TARGET icub_control)
   add_test(NAME reaching.babbling_world_records_and_trains
            COMMAND ${CMAKE_COMMAND} -DCUBSIM=$<TARGET_FILE:cubsim> -DROOT=${CMAKE_SOURCE_DIR}

@@ -49,7 +49,9 @@ class GoalSelectionPlugin : public cubsim::Plugin {
     out.values.push_back(static_cast<double>(commands_heard_));
     out.names.emplace_back("command");
     goal_.publish(out);
-    if (goal != last_goal_) host().info("goal_selection: goal " + goal_name(goal));
+    // Once per command: the sequencer acts on the first answer, and later answers (for the
+    // basket, when it is attended) would only fill the log.
+    if (!last_goal_) host().info("goal_selection: goal " + goal_name(goal));
     last_goal_ = goal;
     ++decisions_;
   }
