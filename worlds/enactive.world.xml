@@ -18,22 +18,22 @@
           color="0.6 0.4 0.2 1" static="true"/>
 
   <!-- Table 20: the seven objects. Cubes 4 cm, balls 3 cm in radius. The blue cube lies within
-       the arm's learnt reach with nothing in the 12 cm in front of it, where the open fingers
-       come down when the hand reaches it. -->
-  <object name="blue_ball" shape="sphere" radius="0.028" xyz="0.40 -0.04 0.578" mass="0.04"
+       the arm's learnt reach with nothing in the 12 cm in front of it (the basket's wall
+       included), where the open fingers come down when the hand reaches it. -->
+  <object name="blue_ball" shape="sphere" radius="0.028" xyz="0.42 -0.04 0.578" mass="0.04"
           color="0.1 0.2 0.9 1" mu="1.0"/>
-  <object name="red_ball" shape="sphere" radius="0.028" xyz="0.28 0.07 0.578" mass="0.04"
+  <object name="red_ball" shape="sphere" radius="0.028" xyz="0.22 0.08 0.578" mass="0.04"
           color="0.9 0.1 0.1 1" mu="1.0"/>
-  <object name="green_ball" shape="sphere" radius="0.028" xyz="0.38 0.08 0.578" mass="0.04"
+  <object name="green_ball" shape="sphere" radius="0.028" xyz="0.38 0.11 0.578" mass="0.04"
           color="0.1 0.8 0.2 1" mu="1.0"/>
-  <object name="blue_cube" shape="box" size="0.04 0.04 0.04" xyz="0.22 -0.09 0.57" mass="0.04"
+  <object name="blue_cube" shape="box" size="0.04 0.04 0.04" xyz="0.21 -0.05 0.57" mass="0.04"
           color="0.1 0.2 0.9 1" mu="1.0"/>
-  <object name="red_cube" shape="box" size="0.04 0.04 0.04" xyz="0.27 0.01 0.57" mass="0.04"
+  <object name="red_cube" shape="box" size="0.04 0.04 0.04" xyz="0.29 0.04 0.57" mass="0.04"
           color="0.9 0.1 0.1 1" mu="1.0"/>
-  <object name="green_cube" shape="box" size="0.04 0.04 0.04" xyz="0.34 0.02 0.57" mass="0.04"
+  <object name="green_cube" shape="box" size="0.04 0.04 0.04" xyz="0.36 0.01 0.57" mass="0.04"
           color="0.1 0.8 0.2 1" mu="1.0"/>
   <!-- The teddy bear (yellow, so that vision can track it): body, head and ears. -->
-  <object name="teddy_bear" xyz="0.46 0.01 0.58" mass="0.05" color="0.95 0.8 0.1 1" mu="1.0">
+  <object name="teddy_bear" xyz="0.47 0.05 0.58" mass="0.05" color="0.95 0.8 0.1 1" mu="1.0">
     <geom shape="sphere" radius="0.028"/>
     <geom shape="sphere" radius="0.02" xyz="0 0 0.042"/>
     <geom shape="sphere" radius="0.008" xyz="0 0.015 0.058"/>
@@ -67,7 +67,7 @@
       <param name="say_at" value="2.0"/>
       <!-- Whatever the command names is put here, within the arm's learnt reach (it changes
            places with the blue cube). -->
-      <param name="reach_spot" value="0.22 -0.09"/>
+      <param name="reach_spot" value="0.21 -0.05"/>
     </plugin>
     <plugin name="vision" rate="20">
       <param name="colours" value="red yellow green blue magenta"/>

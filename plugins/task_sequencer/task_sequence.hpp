@@ -118,6 +118,8 @@ class TaskSequence {
   // True once the current command's sequence is over (Fixate, Holding, Done or Failed).
   bool complete() const;
   const std::optional<Position>& object_position() const { return object_position_; }
+  // The last reach target sent (0 0 0: home).
+  const Position& reach_target() const { return sent_target_; }
 
  private:
   void enter(Phase phase, double time, Actions& out);

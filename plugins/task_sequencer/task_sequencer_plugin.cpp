@@ -144,6 +144,9 @@ class TaskSequencerPlugin : public cubsim::Plugin {
       if (phases[i].name == "reach" || phases[i].name == "fixate" ||
           phases[i].name == "select_goal")
         line += goal_text().empty() ? "" : " (goal " + goal_text() + ")";
+      if (phases[i].name == "reach" || phases[i].name == "lift" ||
+          phases[i].name == "reach_basket")
+        line += " to " + position_text(sequence_->reach_target());
       if (phases[i].name == "failed") line += ": " + sequence_->failure();
       host().info(line);
     }
@@ -169,6 +172,11 @@ class TaskSequencerPlugin : public cubsim::Plugin {
   }
   std::string goal_text() const {
     return sequence_->goal() ? cubsim::enactive::goal_name(*sequence_->goal()) : "";
+  }
+  static std::string position_text(const Position& p) {
+    char text[64];
+    std::snprintf(text, sizeof text, "(%.3f %.3f %.3f) m", p[0], p[1], p[2]);
+    return text;
   }
   static std::string seconds(double t) {
     char text[32];
