@@ -81,6 +81,7 @@
     <plugin name="task_sequencer" rate="100">
       <param name="colours" value="red yellow green blue magenta"/>
       <param name="basket_colour" value="magenta"/>
+      <param name="table_top" value="-0.06"/>
     </plugin>
     <plugin name="reaching" rate="100"/>
     <plugin name="grasping" rate="100"/>

@@ -223,6 +223,9 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
     case Phase::Attend:
       if (fixated(in, command_->object, out)) {
         object_position_ = median(fixated_positions_);
+        if (s_.table_top)
+          (*object_position_)[2] =
+              std::max((*object_position_)[2], *s_.table_top + s_.lowest_centre);
         enter(Phase::SelectGoal, t, out);
       } else if (timed_out) {
         fail("the " + command_->object.text() + " was never fixated", t, out);

@@ -86,9 +86,13 @@ struct SequencerSettings {
   std::vector<std::string> colours{"red", "yellow", "green", "blue", "magenta"};
   std::string basket_colour = "magenta";
   double image_width = 320, image_height = 240;
-  double fixation_px = 10;             // gaze error under which the target counts as centred
-  double fixation_s = 0.4;             // how long it must stay centred
-  Position object_offset{0, 0, 0};     // added to the object's position for reaching it
+  double fixation_px = 10;          // gaze error under which the target counts as centred
+  double fixation_s = 0.4;          // how long it must stay centred
+  Position object_offset{0, 0, 0};  // added to the object's position for reaching it
+  // Objects rest on the table: a reach target below table_top + lowest_centre (stereo depth
+  // errors of 1-2 cm at 0.4 m) is raised to it, so that the hand does not press on the table.
+  std::optional<double> table_top;  // root frame z, m
+  double lowest_centre = 0.02;
   Position lift_offset{0, 0, 0.10};    // from the object's position, once grasped
   Position basket_offset{0, 0, 0.15};  // from the basket's position: above it
   double phase_timeout_s = 15;

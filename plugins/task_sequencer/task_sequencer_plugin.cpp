@@ -50,6 +50,13 @@ class TaskSequencerPlugin : public cubsim::Plugin {
                             name);
     };
     s.object_offset = offset("object_offset", s.object_offset);
+    const auto table_top = param<std::vector<double>>("table_top", {});
+    if (table_top.size() > 1)
+      throw std::runtime_error("task_sequencer: table_top is one number (root frame z, m)");
+    if (!table_top.empty()) s.table_top = table_top[0];
+    s.lowest_centre = param<double>("lowest_centre", s.lowest_centre);
+    if (s.lowest_centre < 0 || s.lowest_centre > 0.2)
+      throw std::runtime_error("task_sequencer: lowest_centre must be 0 to 0.2 m");
     s.lift_offset = offset("lift_offset", s.lift_offset);
     s.basket_offset = offset("basket_offset", s.basket_offset);
     sequence_.emplace(s);
@@ -144,8 +151,7 @@ class TaskSequencerPlugin : public cubsim::Plugin {
       if (phases[i].name == "reach" || phases[i].name == "fixate" ||
           phases[i].name == "select_goal")
         line += goal_text().empty() ? "" : " (goal " + goal_text() + ")";
-      if (phases[i].name == "reach" || phases[i].name == "lift" ||
-          phases[i].name == "reach_basket")
+      if (phases[i].name == "reach" || phases[i].name == "lift" || phases[i].name == "reach_basket")
         line += " to " + position_text(sequence_->reach_target());
       if (phases[i].name == "failed") line += ": " + sequence_->failure();
       host().info(line);

@@ -164,3 +164,24 @@ TEST(TaskSequence, IdleGoalKeepsLookingAndAStalledPhaseFailsAndLetsGo) {
   EXPECT_TRUE(released);
   EXPECT_NE(rig.sequence.failure().find("grasp"), std::string::npos) << rig.sequence.failure();
 }
+
+TEST(TaskSequence, AReachTargetBelowTheTableIsRaisedToTheLowestObjectCentre) {
+  for (const double table_top : {-0.06, -0.09}) {
+    SequencerSettings settings;
+    settings.table_top = table_top;  // the cube is seen at z -0.04
+    Rig rig;
+    rig.sequence = TaskSequence{settings};
+    Perception heard;
+    heard.objects = scene();
+    heard.heard = "grasp blue cube";
+    rig.tick(heard);
+    rig.ticks(60, {}, 0.55);
+    ASSERT_EQ(rig.sequence.phase(), Phase::SelectGoal);
+    Perception decided;
+    decided.goal = GoalDecision{Goal::Grasp, 1};
+    const Actions reach = rig.tick(decided);
+    ASSERT_TRUE(reach.reach_target);
+    EXPECT_NEAR((*reach.reach_target)[2], std::max(-0.04, table_top + 0.02), 1e-9);
+    EXPECT_NEAR((*reach.reach_target)[0], 0.27, 1e-9);
+  }
+}
