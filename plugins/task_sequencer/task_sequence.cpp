@@ -63,7 +63,7 @@ Actions TaskSequence::update(const Perception& in) {
     objects_ = *in.objects;
     const auto basket =
         cubsim::enactive::select_object(objects_, s_.colours, {s_.basket_colour, "basket"});
-    if (command_ && basket && objects_[*basket].depth > 0)
+    if (command_ && basket && objects_[*basket].depth > 0 && on_the_table(objects_[*basket].root))
       basket_seen_.push_back(objects_[*basket].root);
   }
   if (in.gaze) gaze_ = in.gaze;
@@ -188,6 +188,10 @@ void TaskSequence::reach(const Position& target, double time, Actions& out) {
   arm_away_ = distance(target, kHome) > 0;
 }
 
+bool TaskSequence::on_the_table(const Position& basket) const {
+  return !s_.table_top || basket[2] <= *s_.table_top + s_.highest_basket;
+}
+
 bool TaskSequence::reached(const Perception& in) const {
   if (!in.reaching) return false;
   const ReachingStatus& r = *in.reaching;
@@ -271,8 +275,10 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
         fail("the arm did not lift the object", t, out);
       }
       return;
-    case Phase::FindBasket:
-      if (fixated(in, std::nullopt, out) ||
+    case Phase::FindBasket: {
+      const bool fixated_basket = fixated(in, std::nullopt, out);
+      std::erase_if(fixated_positions_, [&](const Position& p) { return !on_the_table(p); });
+      if ((fixated_basket && !fixated_positions_.empty()) ||
           (t - phase_start_ >= s_.basket_search_s && !basket_seen_.empty())) {
         basket_position_ = median(fixated_positions_.empty() ? basket_seen_ : fixated_positions_);
         reach(plus(*basket_position_, s_.basket_offset), t, out);
@@ -281,6 +287,7 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
         fail("the basket was never fixated", t, out);
       }
       return;
+    }
     case Phase::ReachBasket:
       if (reached(in)) {
         command_hand("release", t, out);

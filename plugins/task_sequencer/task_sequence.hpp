@@ -93,6 +93,9 @@ struct SequencerSettings {
   // errors of 1-2 cm at 0.4 m) is raised to it, so that the hand does not press on the table.
   std::optional<double> table_top;  // root frame z, m
   double lowest_centre = 0.02;
+  // ...and a basket seen higher than table_top + highest_basket is something in front of it
+  // (the lifted hand and the object in it), not the basket.
+  double highest_basket = 0.10;
   Position lift_offset{0, 0, 0.10};    // from the object's position, once grasped
   Position basket_offset{0, 0, 0.15};  // from the basket's position: above it
   double phase_timeout_s = 15;
@@ -137,6 +140,7 @@ class TaskSequence {
   bool fixated(const Perception& in, const std::optional<cubsim::enactive::ObjectName>& name,
                Actions& out);
   bool reached(const Perception& in) const;
+  bool on_the_table(const Position& basket) const;
   void reach(const Position& target, double time, Actions& out);
   void fail(const std::string& why, double time, Actions& out);
   void step_phase(const Perception& in, Actions& out);

@@ -55,8 +55,10 @@ class TaskSequencerPlugin : public cubsim::Plugin {
       throw std::runtime_error("task_sequencer: table_top is one number (root frame z, m)");
     if (!table_top.empty()) s.table_top = table_top[0];
     s.lowest_centre = param<double>("lowest_centre", s.lowest_centre);
-    if (s.lowest_centre < 0 || s.lowest_centre > 0.2)
-      throw std::runtime_error("task_sequencer: lowest_centre must be 0 to 0.2 m");
+    s.highest_basket = param<double>("highest_basket", s.highest_basket);
+    if (s.lowest_centre < 0 || s.lowest_centre > 0.2 || !(s.highest_basket > 0))
+      throw std::runtime_error(
+          "task_sequencer: lowest_centre must be 0 to 0.2 m and highest_basket positive");
     s.lift_offset = offset("lift_offset", s.lift_offset);
     s.basket_offset = offset("basket_offset", s.basket_offset);
     sequence_.emplace(s);

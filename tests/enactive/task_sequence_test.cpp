@@ -185,3 +185,42 @@ TEST(TaskSequence, AReachTargetBelowTheTableIsRaisedToTheLowestObjectCentre) {
     EXPECT_NEAR((*reach.reach_target)[0], 0.27, 1e-9);
   }
 }
+
+TEST(TaskSequence, ABasketSeenHighAboveTheTableIsTheHandInFrontOfItAndIsIgnored) {
+  SequencerSettings settings;
+  settings.table_top = -0.06;
+  Rig rig;
+  rig.sequence = TaskSequence{settings};
+  Perception heard;
+  heard.objects = scene();  // the basket seen on the table while the cube is attended
+  heard.heard = "drop blue cube into basket";
+  rig.tick(heard);
+  rig.ticks(60, {}, 0.55);
+  Perception decided;
+  decided.goal = GoalDecision{Goal::Drop, 1};
+  const Actions reach = rig.tick(decided);
+  Perception p;
+  p.reaching = ReachingStatus{false, true, *reach.reach_target, rig.t + 0.01};
+  rig.tick(p);
+  Perception closed;
+  closed.grasping = GraspingStatus{2, true, true, rig.t + 0.01};
+  const Actions lift = rig.tick(closed);
+  p.reaching = ReachingStatus{false, true, *lift.reach_target, rig.t + 0.01};
+  rig.tick(p);
+  ASSERT_EQ(rig.sequence.phase(), Phase::FindBasket);
+  auto occluded = scene();
+  occluded[2].root = {0.26, -0.08, 0.21};  // the lifted hand's depth where the basket is
+  occluded[2].image_x = 0.5;
+  Actions above;
+  int ticks = 0;
+  for (; ticks < 600 && !above.reach_target; ++ticks) {
+    Perception seen;
+    seen.objects = occluded;
+    seen.gaze = Gaze{true, 0, 0};
+    above = rig.tick(seen);
+  }
+  ASSERT_TRUE(above.reach_target);
+  EXPECT_GE(ticks, 390);  // not the fixation: the basket_search time, then where it was seen
+  EXPECT_NEAR((*above.reach_target)[0], 0.30, 1e-9);
+  EXPECT_NEAR((*above.reach_target)[1], -0.27, 1e-9);
+}
