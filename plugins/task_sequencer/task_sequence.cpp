@@ -63,7 +63,10 @@ Actions TaskSequence::update(const Perception& in) {
     objects_ = *in.objects;
     const auto basket =
         cubsim::enactive::select_object(objects_, s_.colours, {s_.basket_colour, "basket"});
-    if (command_ && basket && objects_[*basket].depth > 0 && on_the_table(objects_[*basket].root))
+    // Before the reach, the arm is not between the eyes and the basket.
+    const bool arm_clear = phase_ == Phase::Attend || phase_ == Phase::SelectGoal;
+    if (command_ && arm_clear && basket && objects_[*basket].depth > 0 &&
+        on_the_table(objects_[*basket].root))
       basket_seen_.push_back(objects_[*basket].root);
   }
   if (in.gaze) gaze_ = in.gaze;
@@ -280,7 +283,11 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
       std::erase_if(fixated_positions_, [&](const Position& p) { return !on_the_table(p); });
       if ((fixated_basket && !fixated_positions_.empty()) ||
           (t - phase_start_ >= s_.basket_search_s && !basket_seen_.empty())) {
-        basket_position_ = median(fixated_positions_.empty() ? basket_seen_ : fixated_positions_);
+        std::vector<Position> seen = basket_seen_;
+        seen.insert(seen.end(), fixated_positions_.begin(), fixated_positions_.end());
+        basket_position_ = median(seen);
+        // It stands on the table: its height is known better than stereo gives it.
+        if (s_.table_top) (*basket_position_)[2] = *s_.table_top;
         reach(plus(*basket_position_, s_.basket_offset), t, out);
         enter(Phase::ReachBasket, t, out);
       } else if (timed_out) {

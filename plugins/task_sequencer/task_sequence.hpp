@@ -97,10 +97,11 @@ struct SequencerSettings {
   // (the lifted hand and the object in it), not the basket.
   double highest_basket = 0.10;
   Position lift_offset{0, 0, 0.10};    // from the object's position, once grasped
-  Position basket_offset{0, 0, 0.15};  // from the basket's position: above it
+  Position basket_offset{0, 0, 0.15};  // from the basket's position (with table_top: its floor)
   double phase_timeout_s = 15;
-  // After this long looking for the basket without fixating it (the arm and the object in hand
-  // hide part of it), the median of where it was seen since the command is used.
+  // The basket's place is the median of where it was seen between the command and the reach
+  // (the arm out of the way) and of its fixation; after this long looking for the basket
+  // without fixating it (the arm and the object in hand hide part of it), of the former alone.
   double basket_search_s = 4;
   double target_match_m = 0.002;  // a reaching status belongs to our target within this
 };
@@ -159,7 +160,8 @@ class TaskSequence {
   double last_hint_ = -1;
   std::vector<Position> fixated_positions_;
   std::optional<Position> object_position_, basket_position_;
-  std::vector<Position> basket_seen_;  // where the basket was seen since the command
+  std::vector<Position>
+      basket_seen_;  // where the basket was seen after the command, before the reach
   Position sent_target_{};
   double sent_time_ = 0;
   bool hand_closed_ = false, arm_away_ = false;
