@@ -63,10 +63,7 @@ Actions TaskSequence::update(const Perception& in) {
     objects_ = *in.objects;
     const auto basket =
         cubsim::enactive::select_object(objects_, s_.colours, {s_.basket_colour, "basket"});
-    // Before the reach, the arm is not between the eyes and the basket.
-    const bool arm_clear = phase_ == Phase::Attend || phase_ == Phase::SelectGoal;
-    if (command_ && arm_clear && basket && objects_[*basket].depth > 0 &&
-        on_the_table(objects_[*basket].root))
+    if (command_ && basket && objects_[*basket].depth > 0 && on_the_table(objects_[*basket].root))
       basket_seen_.push_back(objects_[*basket].root);
   }
   if (in.gaze) gaze_ = in.gaze;
