@@ -70,7 +70,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     if (region.size() != 4 || region[0] >= region[1] || region[2] >= region[3])
       throw std::runtime_error("enactive_eval: region needs x_min x_max y_min y_max (world, m)");
     region_ = {region[0], region[1], region[2], region[3]};
-    const auto reach = param<std::vector<double>>("reach_region", {0.18, 0.24, -0.19, -0.09});
+    const auto reach = param<std::vector<double>>("reach_region", {0.18, 0.24, -0.10, -0.03});
     if (reach.size() != 4 || reach[0] >= reach[1] || reach[2] >= reach[3])
       throw std::runtime_error(
           "enactive_eval: reach_region needs x_min x_max y_min y_max (world, m)");
