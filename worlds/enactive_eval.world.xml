@@ -82,10 +82,10 @@
       <param name="colours" value="red yellow green blue magenta"/>
       <param name="basket_colour" value="magenta"/>
       <param name="table_top" value="-0.06"/>
-      <!-- Vision places the basket's centre 5-6 cm too far and 4 cm to the left (measured on
-           this scene: seen at 0.38 -0.17, truth 0.32 -0.21): the interior's depth and the
-           centre put 2/3 of the apparent radius behind the surface, for a 16 cm object. -->
-      <param name="basket_offset" value="-0.05 -0.03 0.15"/>
+      <!-- Vision places the basket's centre 3 cm too far and 3 cm to the right (measured on
+           this scene, median of its sightings: 0.35 -0.24, truth 0.32 -0.21): the centre is put
+           2/3 of the apparent radius behind the seen surface, much for a 16 cm object. -->
+      <param name="basket_offset" value="-0.03 0.03 0.15"/>
     </plugin>
     <plugin name="reaching" rate="100"/>
     <plugin name="grasping" rate="100"/>

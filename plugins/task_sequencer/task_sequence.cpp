@@ -63,8 +63,12 @@ Actions TaskSequence::update(const Perception& in) {
     objects_ = *in.objects;
     const auto basket =
         cubsim::enactive::select_object(objects_, s_.colours, {s_.basket_colour, "basket"});
-    if (command_ && basket && objects_[*basket].depth > 0 && on_the_table(objects_[*basket].root))
+    // The basket stays put: every sighting on the table counts, those from the home gaze
+    // before any command (nothing in front of it) included; the latest 400 are kept.
+    if (basket && objects_[*basket].depth > 0 && on_the_table(objects_[*basket].root)) {
       basket_seen_.push_back(objects_[*basket].root);
+      if (basket_seen_.size() > 400) basket_seen_.erase(basket_seen_.begin());
+    }
   }
   if (in.gaze) gaze_ = in.gaze;
   if (in.reset) reset(in.time, out);
@@ -117,7 +121,6 @@ void TaskSequence::start(double time, Actions& out) {
   failure_.clear();
   object_position_.reset();
   basket_position_.reset();
-  basket_seen_.clear();
   enter(Phase::Attend, time, out);
   attend_named(out, command_->object.colour,
                cubsim::enactive::select_object(objects_, s_.colours, command_->object));

@@ -99,9 +99,9 @@ struct SequencerSettings {
   Position lift_offset{0, 0, 0.10};    // from the object's position, once grasped
   Position basket_offset{0, 0, 0.15};  // from the basket's position (with table_top: its floor)
   double phase_timeout_s = 15;
-  // The basket's place is the median of where it was seen on the table since the command and
-  // of its fixation; after this long looking for the basket without fixating it (the arm and
-  // the object in hand hide part of it), of the former alone.
+  // The basket's place is the median of where it was seen on the table (its latest 400
+  // sightings, from the home gaze on) and of its fixation; after this long looking for the basket
+  // without fixating it (the arm and the object in hand hide part of it), of the former alone.
   double basket_search_s = 4;
   double target_match_m = 0.002;  // a reaching status belongs to our target within this
 };
