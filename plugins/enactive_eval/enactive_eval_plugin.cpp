@@ -70,6 +70,19 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     if (region.size() != 4 || region[0] >= region[1] || region[2] >= region[3])
       throw std::runtime_error("enactive_eval: region needs x_min x_max y_min y_max (world, m)");
     region_ = {region[0], region[1], region[2], region[3]};
+    const auto reach = param<std::vector<double>>("reach_region", {0.18, 0.24, -0.10, -0.03});
+    if (reach.size() != 4 || reach[0] >= reach[1] || reach[2] >= reach[3])
+      throw std::runtime_error(
+          "enactive_eval: reach_region needs x_min x_max y_min y_max (world, m)");
+    reach_region_ = Region{reach[0], reach[1], reach[2], reach[3]};
+    reach_clearance_ = param<double>("reach_clearance", 0.12);
+    if (reach_clearance_ < 0 || reach_clearance_ > 0.3)
+      throw std::runtime_error("enactive_eval: reach_clearance must be 0 to 0.3 m");
+    const auto spot = param<std::vector<double>>("reach_spot", {});
+    if (!spot.empty() && spot.size() != 2)
+      throw std::runtime_error(
+          "enactive_eval: reach_spot needs x y (world, m), or no value for the world's places");
+    if (spot.size() == 2) reach_spot_ = Spot{spot[0], spot[1]};
     min_distance_ = param<double>("min_distance", 0.07);
     basket_clearance_ = param<double>("basket_clearance", 0.13);
     hand_prefixes_ = param<std::vector<std::string>>(
@@ -95,7 +108,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   void start() override {
     wall_start_ = std::chrono::steady_clock::now();
     for (size_t i = 0; i < object_bodies_.size(); ++i)
-      rest_z_.push_back(host().body_pose(body_index(object_bodies_[i]))[2]);
+      rest_poses_.push_back(host().body_pose(body_index(object_bodies_[i])));
   }
 
   void step(double t, double) override {
@@ -103,7 +116,11 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     if (auto m = phase_.take_new()) read_phase(m->payload.text);
     switch (stage_) {
       case Stage::Layout:
-        if (random_layout_) lay_out();
+        next_command_ = draw_command();
+        if (random_layout_)
+          lay_out(named_body(next_command_));
+        else if (reach_spot_)
+          hand_over(named_body(next_command_));
         enter(Stage::Settle, t);
         return;
       case Stage::Settle:
@@ -206,24 +223,46 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
             j.value("commands_heard", 0L), j.value("complete", false)};
   }
 
-  void lay_out() {
+  // The named object goes first, into reach_region: the arm's learnt reach on the table is a
+  // strip near its edge, narrower than the region the other objects share.
+  void lay_out(size_t named) {
     std::vector<Spot> clear;
     if (basket_body_ >= 0) {
       const auto basket = host().body_pose(basket_body_);
       clear.push_back({basket[0], basket[1]});
     }
-    const auto spots = random_layout(object_bodies_.size(), region_, min_distance_, clear,
-                                     basket_clearance_, [this] { return host().random_uniform(); });
-    for (size_t i = 0; i < spots.size(); ++i)
-      host().place_body(body_index(object_bodies_[i]),
-                        {spots[i].x, spots[i].y, rest_z_[i], 1, 0, 0, 0});
+    std::vector<size_t> order{named};
+    for (size_t i = 0; i < object_bodies_.size(); ++i)
+      if (i != named) order.push_back(i);
+    const auto spots = random_layout(
+        object_bodies_.size(), region_, min_distance_, clear, basket_clearance_,
+        [this] { return host().random_uniform(); }, reach_region_, reach_clearance_);
+    for (size_t k = 0; k < spots.size(); ++k)
+      host().place_body(body_index(object_bodies_[order[k]]),
+                        {spots[k].x, spots[k].y, rest_poses_[order[k]][2], 1, 0, 0, 0});
+  }
+
+  // The fixed layout with a reach spot: the named object and the one lying at the spot change
+  // places, as an experimenter puts what they name in front of the robot's hand.
+  void hand_over(size_t named) {
+    std::vector<cubsim::Pose> poses = rest_poses_;
+    for (size_t i = 0; i < poses.size(); ++i)
+      if (i != named &&
+          std::hypot(poses[i][0] - reach_spot_->x, poses[i][1] - reach_spot_->y) < 0.03)
+        std::swap(poses[i][0], poses[named][0]), std::swap(poses[i][1], poses[named][1]);
+    poses[named][0] = reach_spot_->x, poses[named][1] = reach_spot_->y;
+    for (size_t i = 0; i < poses.size(); ++i)
+      host().place_body(body_index(object_bodies_[i]), poses[i]);
+  }
+
+  Command draw_command() {
+    const auto& all = cubsim::enactive::all_commands();
+    return commands_.empty() ? all[static_cast<size_t>(host().random_u64() % all.size())]
+                             : commands_[static_cast<size_t>(episode_) % commands_.size()];
   }
 
   void say_command(double t) {
-    const auto& all = cubsim::enactive::all_commands();
-    const Command command = commands_.empty()
-                                ? all[static_cast<size_t>(host().random_u64() % all.size())]
-                                : commands_[static_cast<size_t>(episode_) % commands_.size()];
+    const Command command = next_command_;
     const std::string voice = voices_[static_cast<size_t>(host().random_u64() % voices_.size())];
     voice_->say(command.text, voice, static_cast<int64_t>(t * voice_->sample_rate()));
     heard_before_ = seq_.heard;
@@ -378,10 +417,14 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   double say_at_ = 2, episode_timeout_ = 60, fixation_px_ = 20, settle_s_ = 0.6;
   double min_distance_ = 0.085, basket_clearance_ = 0.16;
   std::vector<std::string> voices_, object_bodies_, hand_prefixes_;
-  std::vector<double> rest_z_;
+  std::vector<cubsim::Pose> rest_poses_;
+  std::optional<Spot> reach_spot_;
+  double reach_clearance_ = 0.12;
   int32_t basket_body_ = -1;
   Basket basket_;
   Region region_{};
+  std::optional<Region> reach_region_;
+  Command next_command_{};
   std::optional<Voice> voice_;
   cubsim::Output<cubsim::Audio> audio_;
   cubsim::Input<Text> phase_;

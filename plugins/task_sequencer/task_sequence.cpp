@@ -63,8 +63,12 @@ Actions TaskSequence::update(const Perception& in) {
     objects_ = *in.objects;
     const auto basket =
         cubsim::enactive::select_object(objects_, s_.colours, {s_.basket_colour, "basket"});
-    if (command_ && basket && objects_[*basket].depth > 0)
+    // The basket stays put: every sighting on the table counts, those from the home gaze
+    // before any command (nothing in front of it) included; the latest 400 are kept.
+    if (basket && objects_[*basket].depth > 0 && on_the_table(objects_[*basket].root)) {
       basket_seen_.push_back(objects_[*basket].root);
+      if (basket_seen_.size() > 400) basket_seen_.erase(basket_seen_.begin());
+    }
   }
   if (in.gaze) gaze_ = in.gaze;
   if (in.reset) reset(in.time, out);
@@ -117,7 +121,6 @@ void TaskSequence::start(double time, Actions& out) {
   failure_.clear();
   object_position_.reset();
   basket_position_.reset();
-  basket_seen_.clear();
   enter(Phase::Attend, time, out);
   attend_named(out, command_->object.colour,
                cubsim::enactive::select_object(objects_, s_.colours, command_->object));
@@ -188,6 +191,10 @@ void TaskSequence::reach(const Position& target, double time, Actions& out) {
   arm_away_ = distance(target, kHome) > 0;
 }
 
+bool TaskSequence::on_the_table(const Position& basket) const {
+  return !s_.table_top || basket[2] <= *s_.table_top + s_.highest_basket;
+}
+
 bool TaskSequence::reached(const Perception& in) const {
   if (!in.reaching) return false;
   const ReachingStatus& r = *in.reaching;
@@ -223,6 +230,9 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
     case Phase::Attend:
       if (fixated(in, command_->object, out)) {
         object_position_ = median(fixated_positions_);
+        if (s_.table_top)
+          (*object_position_)[2] =
+              std::max((*object_position_)[2], *s_.table_top + s_.lowest_centre);
         enter(Phase::SelectGoal, t, out);
       } else if (timed_out) {
         fail("the " + command_->object.text() + " was never fixated", t, out);
@@ -268,16 +278,23 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
         fail("the arm did not lift the object", t, out);
       }
       return;
-    case Phase::FindBasket:
-      if (fixated(in, std::nullopt, out) ||
+    case Phase::FindBasket: {
+      const bool fixated_basket = fixated(in, std::nullopt, out);
+      std::erase_if(fixated_positions_, [&](const Position& p) { return !on_the_table(p); });
+      if ((fixated_basket && !fixated_positions_.empty()) ||
           (t - phase_start_ >= s_.basket_search_s && !basket_seen_.empty())) {
-        basket_position_ = median(fixated_positions_.empty() ? basket_seen_ : fixated_positions_);
+        std::vector<Position> seen = basket_seen_;
+        seen.insert(seen.end(), fixated_positions_.begin(), fixated_positions_.end());
+        basket_position_ = median(seen);
+        // It stands on the table: its height is known better than stereo gives it.
+        if (s_.table_top) (*basket_position_)[2] = *s_.table_top;
         reach(plus(*basket_position_, s_.basket_offset), t, out);
         enter(Phase::ReachBasket, t, out);
       } else if (timed_out) {
         fail("the basket was never fixated", t, out);
       }
       return;
+    }
     case Phase::ReachBasket:
       if (reached(in)) {
         command_hand("release", t, out);

@@ -86,14 +86,22 @@ struct SequencerSettings {
   std::vector<std::string> colours{"red", "yellow", "green", "blue", "magenta"};
   std::string basket_colour = "magenta";
   double image_width = 320, image_height = 240;
-  double fixation_px = 10;             // gaze error under which the target counts as centred
-  double fixation_s = 0.4;             // how long it must stay centred
-  Position object_offset{0, 0, 0};     // added to the object's position for reaching it
+  double fixation_px = 10;          // gaze error under which the target counts as centred
+  double fixation_s = 0.4;          // how long it must stay centred
+  Position object_offset{0, 0, 0};  // added to the object's position for reaching it
+  // Objects rest on the table: a reach target below table_top + lowest_centre (stereo depth
+  // errors of 1-2 cm at 0.4 m) is raised to it, so that the hand does not press on the table.
+  std::optional<double> table_top;  // root frame z, m
+  double lowest_centre = 0.02;
+  // ...and a basket seen higher than table_top + highest_basket is something in front of it
+  // (the lifted hand and the object in it), not the basket.
+  double highest_basket = 0.10;
   Position lift_offset{0, 0, 0.10};    // from the object's position, once grasped
-  Position basket_offset{0, 0, 0.15};  // from the basket's position: above it
+  Position basket_offset{0, 0, 0.15};  // from the basket's position (with table_top: its floor)
   double phase_timeout_s = 15;
-  // After this long looking for the basket without fixating it (the arm and the object in hand
-  // hide part of it), the median of where it was seen since the command is used.
+  // The basket's place is the median of where it was seen on the table (its latest 400
+  // sightings, from the home gaze on) and of its fixation; after this long looking for the basket
+  // without fixating it (the arm and the object in hand hide part of it), of the former alone.
   double basket_search_s = 4;
   double target_match_m = 0.002;  // a reaching status belongs to our target within this
 };
@@ -118,6 +126,8 @@ class TaskSequence {
   // True once the current command's sequence is over (Fixate, Holding, Done or Failed).
   bool complete() const;
   const std::optional<Position>& object_position() const { return object_position_; }
+  // The last reach target sent (0 0 0: home).
+  const Position& reach_target() const { return sent_target_; }
 
  private:
   void enter(Phase phase, double time, Actions& out);
@@ -131,6 +141,7 @@ class TaskSequence {
   bool fixated(const Perception& in, const std::optional<cubsim::enactive::ObjectName>& name,
                Actions& out);
   bool reached(const Perception& in) const;
+  bool on_the_table(const Position& basket) const;
   void reach(const Position& target, double time, Actions& out);
   void fail(const std::string& why, double time, Actions& out);
   void step_phase(const Perception& in, Actions& out);
@@ -149,7 +160,8 @@ class TaskSequence {
   double last_hint_ = -1;
   std::vector<Position> fixated_positions_;
   std::optional<Position> object_position_, basket_position_;
-  std::vector<Position> basket_seen_;  // where the basket was seen since the command
+  std::vector<Position>
+      basket_seen_;  // where the basket was seen after the command, before the reach
   Position sent_target_{};
   double sent_time_ = 0;
   bool hand_closed_ = false, arm_away_ = false;

@@ -50,6 +50,15 @@ class TaskSequencerPlugin : public cubsim::Plugin {
                             name);
     };
     s.object_offset = offset("object_offset", s.object_offset);
+    const auto table_top = param<std::vector<double>>("table_top", {});
+    if (table_top.size() > 1)
+      throw std::runtime_error("task_sequencer: table_top is one number (root frame z, m)");
+    if (!table_top.empty()) s.table_top = table_top[0];
+    s.lowest_centre = param<double>("lowest_centre", s.lowest_centre);
+    s.highest_basket = param<double>("highest_basket", s.highest_basket);
+    if (s.lowest_centre < 0 || s.lowest_centre > 0.2 || !(s.highest_basket > 0))
+      throw std::runtime_error(
+          "task_sequencer: lowest_centre must be 0 to 0.2 m and highest_basket positive");
     s.lift_offset = offset("lift_offset", s.lift_offset);
     s.basket_offset = offset("basket_offset", s.basket_offset);
     sequence_.emplace(s);
@@ -144,6 +153,8 @@ class TaskSequencerPlugin : public cubsim::Plugin {
       if (phases[i].name == "reach" || phases[i].name == "fixate" ||
           phases[i].name == "select_goal")
         line += goal_text().empty() ? "" : " (goal " + goal_text() + ")";
+      if (phases[i].name == "reach" || phases[i].name == "lift" || phases[i].name == "reach_basket")
+        line += " to " + position_text(sequence_->reach_target());
       if (phases[i].name == "failed") line += ": " + sequence_->failure();
       host().info(line);
     }
@@ -169,6 +180,11 @@ class TaskSequencerPlugin : public cubsim::Plugin {
   }
   std::string goal_text() const {
     return sequence_->goal() ? cubsim::enactive::goal_name(*sequence_->goal()) : "";
+  }
+  static std::string position_text(const Position& p) {
+    char text[64];
+    std::snprintf(text, sizeof text, "(%.3f %.3f %.3f) m", p[0], p[1], p[2]);
+    return text;
   }
   static std::string seconds(double t) {
     char text[32];
