@@ -7,9 +7,11 @@
      experimenter.command="grasp red ball" (see docs/enactive.md). The run option record DIR keeps
      the eye images and the wide view (a strip like Figure 68). -->
 <world name="enactive" seed="1" gravity="0 0 -9.81" ground="true" duration="60">
-  <!-- The grasping worlds' contact settings: the hand holds the objects it lifts. -->
+  <!-- The grasping worlds' contact settings: the hand holds the objects it lifts. The base and
+       legs never move here: frozen, they cost the solver nothing (docs/performance.md). -->
   <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
-           erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4"/>
+           erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4"
+           freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_*"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
   <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"
          joints="neck_pitch=-0.663 neck_yaw=-0.314 eyes_tilt=-0.384 r_shoulder_pitch=-0.5236 r_shoulder_roll=0.5236 r_elbow=0.7854 l_shoulder_pitch=-0.5236 l_shoulder_roll=0.5236 l_elbow=0.7854"/>
@@ -70,6 +72,9 @@
       <param name="reach_spot" value="0.21 -0.05"/>
     </plugin>
     <plugin name="vision" rate="20">
+      <!-- Centres come from the blobs matched in both eyes; dense disparity would only add
+           depth edges, which this scene does not need (a third of the CPU; docs/vision.md). -->
+      <param name="dense_disparity" value="false"/>
       <param name="colours" value="red yellow green blue magenta"/>
       <param name="colour_red" value="345 12 0.5 1 0.15 1"/>
       <param name="colour_yellow" value="45 70 0.5 1 0.15 1"/>
@@ -95,6 +100,9 @@
       <param name="basket_offset" value="-0.03 0.03 0.15"/>
     </plugin>
     <plugin name="reaching" rate="100"/>
-    <plugin name="grasping" rate="100"/>
+    <!-- The grasp that lifts objects from the table at the reached hand point (models/README.md). -->
+    <plugin name="grasping" rate="100">
+      <param name="model" value="models/grasping_right_t4.model"/>
+    </plugin>
   </plugins>
 </world>

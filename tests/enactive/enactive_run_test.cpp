@@ -3,6 +3,10 @@
 // model paths (models/...) resolve.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "../integration/run_cubsim.hpp"
 
 using cubsim::testing::read_json;
@@ -42,4 +46,30 @@ TEST(EnactiveRun, HearingBlueCubeTheRobotFixatesTheBlueCube) {
   EXPECT_EQ(m["experimenter"]["episodes"], 1);
   EXPECT_EQ(m["experimenter"]["success_rate"], 1.0) << m["experimenter"].dump();
   EXPECT_EQ(m["experimenter"]["wrong_object_rate"], 0.0);
+}
+
+// The README's main job: on "drop blue cube into basket" every phase runs in order and the truth
+// finds the blue cube in the basket at the end.
+TEST(EnactiveRun, TheDemoDropsTheBlueCubeIntoTheBasket) {
+  const auto dir = scratch("demo");
+  const auto out =
+      run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR + "/enactive.world.xml --report " +
+                 (dir / "r.json").string() + " --output " + (dir / "out").string());
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  const auto r = read_json(dir / "r.json");
+  const auto& m = r["metrics"];
+  EXPECT_EQ(m["task_sequencer"]["goal"], "drop");
+  EXPECT_EQ(m["task_sequencer"]["outcome"], "completed");
+  std::vector<std::string> phases;
+  for (const auto& phase : m["task_sequencer"]["phases"]) {
+    phases.push_back(phase["name"].get<std::string>());
+  }
+  const std::vector<std::string> in_order = {"reach", "grasp", "lift", "find_basket",
+                                             "reach_basket", "release", "home", "done"};
+  auto at = phases.begin();
+  for (const auto& name : in_order) {
+    at = std::find(at, phases.end(), name);
+    EXPECT_NE(at, phases.end()) << "phase " << name << " missing or out of order";
+  }
+  EXPECT_EQ(m["experimenter"]["success_rate"], 1.0) << m["experimenter"].dump();
 }
