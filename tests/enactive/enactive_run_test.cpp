@@ -64,7 +64,7 @@ TEST(EnactiveRun, TheDemoDropsTheBlueCubeIntoTheBasket) {
   for (const auto& phase : m["task_sequencer"]["phases"]) {
     phases.push_back(phase["name"].get<std::string>());
   }
-  const std::vector<std::string> in_order = {"reach", "grasp", "lift", "find_basket",
+  const std::vector<std::string> in_order = {"reach",        "grasp",   "lift", "find_basket",
                                              "reach_basket", "release", "home", "done"};
   auto at = phases.begin();
   for (const auto& name : in_order) {
