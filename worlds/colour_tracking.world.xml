@@ -11,7 +11,7 @@
   <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"/>
 
   <plugins>
-    <plugin name="camera_osmesa" instance="camera" rate="30">
+    <plugin name="camera_osmesa" instance="camera" rate="25">
       <param name="screen_pose" value="0.9 0.03 0.95 0 0 0"/>
       <param name="screen_size" value="0.48 0.36"/>
       <param name="screen_port" value="/screen/video"/>
@@ -20,14 +20,14 @@
       <param name="robot" value="icub"/>
       <param name="home_head" value="0 0 0 0 0 0"/>
     </plugin>
-    <plugin name="vision" instance="vision" rate="30">
+    <plugin name="vision" instance="vision" rate="25">
       <param name="robot" value="icub"/>
       <param name="attend" value="none"/>
       <param name="gaze_home" value="0 0 0 0 0 3"/>
       <!-- A moving target wants a stiffer eye loop than the still objects of vision_eval. -->
       <param name="eye_gain" value="10"/>
     </plugin>
-    <plugin name="colour_tracking_eval" instance="colour_tracking" rate="30">
+    <plugin name="colour_tracking_eval" instance="colour_tracking" rate="25">
       <param name="screen_pose" value="0.9 0.03 0.95 0 0 0"/>
       <param name="screen_size" value="0.48 0.36"/>
       <param name="colour" value="green"/>
