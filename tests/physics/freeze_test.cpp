@@ -20,62 +20,28 @@ struct Robot {
 
 Robot fixed_base_robot() {
   Robot r;
-  LinkSpec base;
-  base.model = "bot";
-  base.link = "base";
-  base.pose = at(0, 0, 1);
-  base.mass = 5;
+  LinkSpec base = link_at("bot", "base", at(0, 0, 1), 5);
   base.shapes = {box(0.2, 0.2, 0.1)};
   r.base = r.builder.link(base);
-  JointSpec fixed;
-  fixed.model = "bot";
-  fixed.name = "world_fixed";
-  fixed.type = CUBSIM_JOINT_FIXED;
-  fixed.parent = -1;
-  fixed.child = r.base;
-  fixed.anchor = {0, 0, 1};
-  r.builder.joint(fixed);
+  r.builder.joint(fixed_joint("bot", "world_fixed", -1, r.base, {0, 0, 1}));
 
-  LinkSpec leg;
-  leg.model = "bot";
-  leg.link = "leg";
-  leg.pose = at(0, 0, 0.95);
-  leg.mass = 1.5;
+  LinkSpec leg = link_at("bot", "leg", at(0, 0, 0.95), 1.5);
   leg.com = {0, 0, -0.2};
   Shape shin = cylinder(0.03, 0.3);
   shin.pose = at(0, 0, -0.2);
   leg.shapes = {shin};
   r.leg = r.builder.link(leg);
-  JointSpec hip;
-  hip.model = "bot";
-  hip.name = "hip";
-  hip.parent = r.base;
-  hip.child = r.leg;
-  hip.anchor = {0, 0, 0.95};
-  hip.axis = {0, 1, 0};
-  hip.effort = 50;
+  JointSpec hip = hinge("bot", "hip", r.base, r.leg, {0, 0, 0.95}, {0, 1, 0}, 50);
   hip.initial_position = 0.3;  // the leg swung forward: gravity pulls it back
   r.builder.joint(hip);
 
-  LinkSpec arm;
-  arm.model = "bot";
-  arm.link = "arm";
-  arm.pose = at(0, 0.1, 1.05);
-  arm.mass = 1;
+  LinkSpec arm = link_at("bot", "arm", at(0, 0.1, 1.05), 1);
   arm.com = {0, 0.25, 0};
   Shape hand = sphere(0.03);
   hand.pose = at(0, 0.25, 0);
   arm.shapes = {hand};
   r.arm = r.builder.link(arm);
-  JointSpec shoulder;
-  shoulder.model = "bot";
-  shoulder.name = "shoulder";
-  shoulder.parent = r.base;
-  shoulder.child = r.arm;
-  shoulder.anchor = {0, 0.1, 1.05};
-  shoulder.axis = {1, 0, 0};
-  shoulder.effort = 10;
-  r.builder.joint(shoulder);
+  r.builder.joint(hinge("bot", "shoulder", r.base, r.arm, {0, 0.1, 1.05}, {1, 0, 0}, 10));
   return r;
 }
 

@@ -41,6 +41,35 @@ std::array<double, 6> solid_inertia(const Shape& s, double m) {
 
 }  // namespace
 
+LinkSpec link_at(const std::string& model, const std::string& link, const Pose& pose, double mass) {
+  LinkSpec spec;
+  spec.model = model;
+  spec.link = link;
+  spec.pose = pose;
+  spec.mass = mass;
+  return spec;
+}
+
+JointSpec hinge(const std::string& model, const std::string& name, int32_t parent, int32_t child,
+                std::array<double, 3> anchor, std::array<double, 3> axis, double effort) {
+  JointSpec spec;
+  spec.model = model;
+  spec.name = name;
+  spec.parent = parent;
+  spec.child = child;
+  spec.anchor = anchor;
+  spec.axis = axis;
+  spec.effort = effort;
+  return spec;
+}
+
+JointSpec fixed_joint(const std::string& model, const std::string& name, int32_t parent,
+                      int32_t child, std::array<double, 3> anchor) {
+  JointSpec spec = hinge(model, name, parent, child, anchor, {1, 0, 0}, 0);
+  spec.type = CUBSIM_JOINT_FIXED;
+  return spec;
+}
+
 SceneBuilder& SceneBuilder::gravity(double x, double y, double z) {
   scene_.gravity[0] = x, scene_.gravity[1] = y, scene_.gravity[2] = z;
   return *this;

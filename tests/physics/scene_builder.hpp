@@ -44,6 +44,13 @@ struct JointSpec {
   double initial_position = 0;
 };
 
+// The specs most robot tests start from; set the remaining fields on the result.
+LinkSpec link_at(const std::string& model, const std::string& link, const Pose& pose, double mass);
+JointSpec hinge(const std::string& model, const std::string& name, int32_t parent, int32_t child,
+                std::array<double, 3> anchor, std::array<double, 3> axis, double effort);
+JointSpec fixed_joint(const std::string& model, const std::string& name, int32_t parent,
+                      int32_t child, std::array<double, 3> anchor);
+
 class SceneBuilder {
  public:
   SceneBuilder& gravity(double x, double y, double z);

@@ -16,53 +16,20 @@ struct Robot {
 
 Robot torso_and_arm() {
   Robot r;
-  LinkSpec torso;
-  torso.model = "bot";
-  torso.link = "torso";
-  torso.pose = at(0, 0, 1);
-  torso.mass = 5;
+  LinkSpec torso = link_at("bot", "torso", at(0, 0, 1), 5);
   torso.shapes = {box(0.1, 0.3, 0.4)};
   r.torso = r.builder.link(torso);
-  JointSpec fixed;
-  fixed.model = "bot";
-  fixed.name = "world_fixed";
-  fixed.type = CUBSIM_JOINT_FIXED;
-  fixed.child = r.torso;
-  fixed.anchor = {0, 0, 1};
-  r.builder.joint(fixed);
+  r.builder.joint(fixed_joint("bot", "world_fixed", -1, r.torso, {0, 0, 1}));
 
-  LinkSpec arm;
-  arm.model = "bot";
-  arm.link = "arm";
-  arm.pose = at(0.10, 0, 1);
-  arm.mass = 0.2;
+  LinkSpec arm = link_at("bot", "arm", at(0.10, 0, 1), 0.2);
   arm.com = {0, 0, -0.1};
   r.arm = r.builder.link(arm);
-  JointSpec shoulder;
-  shoulder.model = "bot";
-  shoulder.name = "shoulder";
-  shoulder.parent = r.torso;
-  shoulder.child = r.arm;
-  shoulder.anchor = {0.10, 0, 1};
-  shoulder.axis = {0, 1, 0};
-  shoulder.effort = 20;
-  r.builder.joint(shoulder);
+  r.builder.joint(hinge("bot", "shoulder", r.torso, r.arm, {0.10, 0, 1}, {0, 1, 0}, 20));
 
-  LinkSpec hand;
-  hand.model = "bot";
-  hand.link = "hand";
-  hand.pose = at(0.10, 0, 0.8);
-  hand.mass = 0.5;
+  LinkSpec hand = link_at("bot", "hand", at(0.10, 0, 0.8), 0.5);
   hand.shapes = {box(0.04, 0.08, 0.1)};
   r.hand = r.builder.link(hand);
-  JointSpec wrist;
-  wrist.model = "bot";
-  wrist.name = "wrist";
-  wrist.type = CUBSIM_JOINT_FIXED;
-  wrist.parent = r.arm;
-  wrist.child = r.hand;
-  wrist.anchor = {0.10, 0, 0.8};
-  r.builder.joint(wrist);
+  r.builder.joint(fixed_joint("bot", "wrist", r.arm, r.hand, {0.10, 0, 0.8}));
   return r;
 }
 
