@@ -1,12 +1,12 @@
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
 #include "commands.hpp"
 #include "image_recorder.hpp"
 #include "json_file.hpp"
 #include "run_progress.hpp"
 #include "swap_triggers.hpp"
-
-#include <spdlog/spdlog.h>
-
-#include <iostream>
 
 namespace cubsim::host {
 
@@ -27,6 +27,7 @@ int run_world(const RunCommand& command) {
   if (!command.record_dir.empty()) {
     try {
       recorder = std::make_unique<ImageRecorder>(command.record_dir, command.record_video);
+      simulation->context().bus.images_recorded = true;  // cameras nobody reads render for it
     } catch (const std::exception& e) {
       std::cerr << "cubsim: " << e.what() << '\n';
       return 1;
@@ -67,10 +68,13 @@ int run_world(const RunCommand& command) {
               << " s: " << simulation->error() << '\n';
     return 1;
   }
-  spdlog::info("{}: {} steps, {:.3f} s simulated in {:.3f} s (real-time factor {:.1f})",
-               report["world"].get<std::string>(), report["steps"].get<uint64_t>(),
-               report["sim_time_s"].get<double>(), report["wall_time_s"].get<double>(),
-               report["real_time_factor"].get<double>());
+  spdlog::info(
+      "{}: {} steps, {:.3f} s simulated in {:.3f} s (real-time factor {:.1f}; {:.3f} s of CPU, "
+      "{:.1f} on one core)",
+      report["world"].get<std::string>(), report["steps"].get<uint64_t>(),
+      report["sim_time_s"].get<double>(), report["wall_time_s"].get<double>(),
+      report["real_time_factor"].get<double>(), report["cpu_time_s"].get<double>(),
+      report["real_time_factor_cpu"].get<double>());
   return 0;
 }
 

@@ -116,6 +116,10 @@ int32_t joint_state(void* host, int32_t joint, double* q, double* v, double* e) 
   return physics->descriptor().physics->joint_state(physics->self(), joint, q, v, e);
 }
 
+int32_t port_readers(void* host, int32_t port) {
+  return of(host).context().bus.readers(port);
+}
+
 int32_t place_body(void* host, int32_t body, const double pose[CUBSIM_POSE_SIZE]) {
   PluginInstance* physics = physics_of(host);
   if (physics == nullptr || physics->self() == nullptr) return CUBSIM_NOT_SUPPORTED;
@@ -187,6 +191,7 @@ cubsim_host_services make_host_services(PluginInstance& instance) {
   s.output_dir = &output_dir;
   s.request_stop = &request_stop;
   s.place_body = &place_body;
+  s.port_readers = &port_readers;
   return s;
 }
 

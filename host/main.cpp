@@ -1,4 +1,5 @@
 // cubsim: the command line. Each subcommand lives in its own command_*.cpp.
+#include <malloc.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -12,6 +13,16 @@ namespace {
 
 using cubsim::host::RunCommand;
 using SwapAt = std::vector<std::tuple<double, std::string, std::string>>;
+
+// Images and their working copies are allocated and freed every frame. Above glibc's mmap
+// threshold each one is a fresh mapping whose pages fault in again, which cost vision half its
+// CPU in the enactive world; kept in the heap, freed buffers are simply reused.
+void reuse_large_buffers() {
+  constexpr int kMmapThreshold = 64 << 20;   // bytes: larger allocations still get a mapping
+  constexpr int kTrimThreshold = 256 << 20;  // bytes of free heap kept before returning any
+  mallopt(M_MMAP_THRESHOLD, kMmapThreshold);
+  mallopt(M_TRIM_THRESHOLD, kTrimThreshold);
+}
 
 void setup_logging(bool quiet, bool verbose) {
   auto logger = spdlog::stderr_color_mt("cubsim");
@@ -93,6 +104,7 @@ void finish_batch_arguments(CLI::App& cmd, BatchArguments& batch) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  reuse_large_buffers();
   CLI::App app{"cubsim — simulator and cognitive-architecture host for developmental robotics"};
   app.require_subcommand(0, 1);
   bool show_version = false, quiet = false, verbose = false;

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "cpu_clock.hpp"
+
 namespace cubsim::host {
 
 PluginInstance::PluginInstance(PluginSpec spec, PluginLibrary library, RunContext& context)
@@ -60,7 +62,9 @@ void PluginInstance::start() {
 
 void PluginInstance::step(double sim_time, double dt) {
   const auto begin = std::chrono::steady_clock::now();
+  const double cpu_begin = thread_cpu_seconds();
   const int32_t status = descriptor().step(self_, sim_time, dt);
+  step_cpu_seconds_ += thread_cpu_seconds() - cpu_begin;
   step_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   ++step_count_;
   check(status, "step");
@@ -96,6 +100,7 @@ void PluginInstance::continue_from(const PluginInstance& retired) {
   random_ = retired.random_;
   step_count_ = retired.step_count_;
   step_seconds_ = retired.step_seconds_;
+  step_cpu_seconds_ = retired.step_cpu_seconds_;
   period_ticks = retired.period_ticks;
 }
 

@@ -2,11 +2,6 @@
 // parameters (and which of them it read), its random stream and its timing.
 #pragma once
 
-#include "plugin_library.hpp"
-#include "random_stream.hpp"
-#include "run_context.hpp"
-#include "world_spec.hpp"
-
 #include <cubsim/cubsim.h>
 
 #include <memory>
@@ -14,6 +9,11 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "plugin_library.hpp"
+#include "random_stream.hpp"
+#include "run_context.hpp"
+#include "world_spec.hpp"
 
 namespace cubsim::host {
 
@@ -50,6 +50,8 @@ class PluginInstance {
 
   uint64_t step_count() const { return step_count_; }
   double step_seconds() const { return step_seconds_; }
+  // CPU time of this plugin's steps (its thread's clock): what it costs, whatever the load.
+  double step_cpu_seconds() const { return step_cpu_seconds_; }
   int period_ticks = 1;  // steps every period_ticks physics steps
 
   // Host services, reached through the C table.
@@ -72,6 +74,7 @@ class PluginInstance {
   std::string output_dir_;
   uint64_t step_count_ = 0;
   double step_seconds_ = 0;
+  double step_cpu_seconds_ = 0;
   bool started_ = false;
 };
 

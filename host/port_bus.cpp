@@ -7,15 +7,24 @@ namespace cubsim::host {
 
 const char* message_type_name(int32_t type) {
   switch (type) {
-    case CUBSIM_MSG_VECTOR: return "vector";
-    case CUBSIM_MSG_IMAGE: return "image";
-    case CUBSIM_MSG_AUDIO: return "audio";
-    case CUBSIM_MSG_TEXT: return "text";
-    case CUBSIM_MSG_JOINT_STATE: return "joint_state";
-    case CUBSIM_MSG_JOINT_COMMAND: return "joint_command";
-    case CUBSIM_MSG_CONTACTS: return "contacts";
-    case CUBSIM_MSG_POSES: return "poses";
-    default: return "unknown";
+    case CUBSIM_MSG_VECTOR:
+      return "vector";
+    case CUBSIM_MSG_IMAGE:
+      return "image";
+    case CUBSIM_MSG_AUDIO:
+      return "audio";
+    case CUBSIM_MSG_TEXT:
+      return "text";
+    case CUBSIM_MSG_JOINT_STATE:
+      return "joint_state";
+    case CUBSIM_MSG_JOINT_COMMAND:
+      return "joint_command";
+    case CUBSIM_MSG_CONTACTS:
+      return "contacts";
+    case CUBSIM_MSG_POSES:
+      return "poses";
+    default:
+      return "unknown";
   }
 }
 
@@ -74,6 +83,13 @@ const Port* PortBus::find(const std::string& name) const {
   for (const auto& port : ports_)
     if (port->name == name) return port.get();
   return nullptr;
+}
+
+int32_t PortBus::readers(int32_t handle) const {
+  if (!valid(handle)) return -1;
+  const Port& port = *ports_[handle];
+  const bool recorded = images_recorded && port.type == CUBSIM_MSG_IMAGE;
+  return static_cast<int32_t>(port.readers.size()) + (recorded ? 1 : 0);
 }
 
 }  // namespace cubsim::host

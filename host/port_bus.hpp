@@ -2,14 +2,14 @@
 // stamps. A publish deep-copies the payload so that the publisher's buffers may change at once.
 #pragma once
 
-#include "stored_message.hpp"
-
 #include <cubsim/cubsim.h>
 
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "stored_message.hpp"
 
 namespace cubsim::host {
 
@@ -35,7 +35,14 @@ class PortBus {
 
   const Port* find(const std::string& name) const;
   const std::vector<std::unique_ptr<Port>>& ports() const { return ports_; }
-  bool valid(int32_t handle) const { return handle >= 0 && handle < static_cast<int32_t>(ports_.size()); }
+  bool valid(int32_t handle) const {
+    return handle >= 0 && handle < static_cast<int32_t>(ports_.size());
+  }
+  // The port's consumers: its reading plugins, plus the recorder for an image port while images
+  // are recorded. -1 for an unknown handle.
+  int32_t readers(int32_t handle) const;
+
+  bool images_recorded = false;  // set by cubsim run --record
 
  private:
   std::vector<std::unique_ptr<Port>> ports_;

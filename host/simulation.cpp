@@ -6,6 +6,8 @@
 #include <cmath>
 #include <thread>
 
+#include "cpu_clock.hpp"
+
 namespace cubsim::host {
 
 namespace fs = std::filesystem;
@@ -19,19 +21,17 @@ Simulation::Simulation(const WorldSpec& world, const RunOptions& options)
     : world_(world), options_(options) {
   apply_run_options(world_, options_);
   context_.seed = world_.seed;
-  context_.output_dir = options_.output_dir.empty()
-                            ? fs::path("cubsim_output") / world_.name
-                            : options_.output_dir;
+  context_.output_dir =
+      options_.output_dir.empty() ? fs::path("cubsim_output") / world_.name : options_.output_dir;
   scene_ = std::make_unique<Scene>(world_);
   context_.scene = scene_.get();
 
   if (options_.steps)
     budget_ = *options_.steps;
   else
-    budget_ = static_cast<uint64_t>(
-        std::llround(options_.duration.value_or(world_.duration > 0 ? world_.duration
-                                                                     : kDefaultDuration) /
-                     world_.step));
+    budget_ = static_cast<uint64_t>(std::llround(
+        options_.duration.value_or(world_.duration > 0 ? world_.duration : kDefaultDuration) /
+        world_.step));
 
   load_plugins(options_);
   for (auto& instance : instances_) instance->configure();
@@ -62,7 +62,8 @@ void Simulation::load_plugins(const RunOptions& options) {
     throw LoadError(world_.physics.where, "plugin '" + world_.physics.plugin + "' is a " +
                                               kind_name(physics.descriptor->kind) +
                                               " plugin, not a physics backend");
-  instances_.push_back(std::make_unique<PluginInstance>(world_.physics, std::move(physics), context_));
+  instances_.push_back(
+      std::make_unique<PluginInstance>(world_.physics, std::move(physics), context_));
   context_.physics = instances_.back().get();
   schedule(*instances_.back());
 
@@ -107,15 +108,20 @@ bool Simulation::tick() {
 
 bool Simulation::run() {
   const auto begin = std::chrono::steady_clock::now();
+  const double cpu_begin = process_cpu_seconds();
+  const auto measure = [&] {
+    wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    cpu_seconds_ = process_cpu_seconds() - cpu_begin;
+  };
   try {
     while (tick()) {
       if (options_.realtime)
         std::this_thread::sleep_until(begin + std::chrono::duration<double>(context_.sim_time));
     }
-    wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    measure();
     finish();
   } catch (const std::exception& e) {
-    wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    measure();
     error_ = e.what();
     try {
       finish();
@@ -158,7 +164,8 @@ nlohmann::json Simulation::report() const {
                        {"file", library.file.string()},
                        {"rate_hz", 1.0 / (instance->period_ticks * world_.step)},
                        {"steps", instance->step_count()},
-                       {"step_time_s", instance->step_seconds()}});
+                       {"step_time_s", instance->step_seconds()},
+                       {"step_cpu_s", instance->step_cpu_seconds()}});
   }
   const double sim_time = static_cast<double>(ticks_) * world_.step;
   nlohmann::json out = {
@@ -170,7 +177,10 @@ nlohmann::json Simulation::report() const {
       {"sim_time_s", sim_time},
       {"wall_time_s", wall_seconds_},
       {"real_time_factor", wall_seconds_ > 0 ? sim_time / wall_seconds_ : 0.0},
-      {"status", error_.empty() && !(context_.stop_requested && context_.stop_failed) ? "ok" : "failed"},
+      {"cpu_time_s", cpu_seconds_},
+      {"real_time_factor_cpu", cpu_seconds_ > 0 ? sim_time / cpu_seconds_ : 0.0},
+      {"status",
+       error_.empty() && !(context_.stop_requested && context_.stop_failed) ? "ok" : "failed"},
       {"plugins", plugins},
       {"metrics", context_.metrics}};
   if (!error_.empty()) out["error"] = error_;
@@ -179,7 +189,8 @@ nlohmann::json Simulation::report() const {
     out["swaps"] = nlohmann::json::array();
     for (const SwapRecord& swap : swaps_) out["swaps"].push_back(to_json(swap));
     out["swap_refusals"] = nlohmann::json::array();
-    for (const SwapRefusal& refusal : swap_refusals_) out["swap_refusals"].push_back(to_json(refusal));
+    for (const SwapRefusal& refusal : swap_refusals_)
+      out["swap_refusals"].push_back(to_json(refusal));
     out["resident"] = to_json(resident_memory());
   }
   return out;

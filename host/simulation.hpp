@@ -5,22 +5,21 @@
 // round(1 / (r * step)) physics steps.
 #pragma once
 
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "hot_swap.hpp"
 #include "plugin_finder.hpp"
 #include "plugin_instance.hpp"
 #include "run_context.hpp"
 #include "scene.hpp"
 #include "world_spec.hpp"
-
-#include <nlohmann/json.hpp>
-
-#include <cstdint>
-#include <filesystem>
-#include <functional>
-#include <memory>
-#include <optional>
-#include <string>
-#include <vector>
 
 namespace cubsim::host {
 
@@ -81,6 +80,7 @@ class Simulation {
   uint64_t ticks_ = 0;
   uint64_t budget_ = 0;
   double wall_seconds_ = 0;
+  double cpu_seconds_ = 0;  // the process's CPU clock over the run (every thread)
   bool finished_ = false;
   std::string error_;
   std::vector<SwapRecord> swaps_;

@@ -7,14 +7,16 @@
      experimenter.command="grasp red ball" (see docs/enactive.md). The run option record DIR keeps
      the eye images and the wide view (a strip like Figure 68). -->
 <world name="enactive" seed="1" gravity="0 0 -9.81" ground="true" duration="60">
-  <!-- The grasping worlds' contact settings: the hand holds the objects it lifts. The base and
-       legs never move here: frozen, they cost the solver nothing (docs/performance.md). -->
-  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
+  <!-- The grasping worlds' contact settings: the hand holds the objects it lifts. Only the head
+       and the right arm move here: the base, legs, torso and left arm are frozen (they cost the
+       solver nothing, and a still torso lets the reach land where it was learnt); at a 2 ms step
+       the table grasp lifts the cube as at 1 ms (docs/performance.md). -->
+  <physics plugin="physics_ode" step="0.002" substeps="1" solver="quickstep" iterations="80"
            erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4"
-           freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_*"/>
+           freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_* icub/torso_* icub/l_shoulder_* icub/l_elbow icub/l_wrist_* icub/l_index_* icub/l_middle_* icub/l_ring_* icub/l_little_* icub/l_thumb_*"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
   <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"
-         joints="neck_pitch=-0.663 neck_yaw=-0.314 eyes_tilt=-0.384 r_shoulder_pitch=-0.5236 r_shoulder_roll=0.5236 r_elbow=0.7854 l_shoulder_pitch=-0.5236 l_shoulder_roll=0.5236 l_elbow=0.7854"/>
+         joints="neck_pitch=-0.663 neck_yaw=-0.314 eyes_tilt=-0.384 r_shoulder_pitch=-0.5236 r_shoulder_roll=0.5236 r_elbow=0.7854 l_shoulder_pitch=-0.5236 l_shoulder_roll=0.5236 l_elbow=0.7854 l_thumb_oppose=0.178"/>
 
   <object name="table" shape="box" size="0.6 1.0 0.05" xyz="0.45 0 0.525" mass="0"
           color="0.6 0.4 0.2 1" static="true"/>

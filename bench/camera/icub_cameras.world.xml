@@ -17,7 +17,10 @@
           rpy="0 0 0" mass="0.08" color="0.1 0.8 0.2 1" static="false"/>
 
   <plugins>
-    <plugin name="camera_osmesa" instance="camera" rate="0"></plugin>
+    <!-- Nothing reads the eyes here: the benchmark measures the rendering itself. -->
+    <plugin name="camera_osmesa" instance="camera" rate="0">
+      <param name="render_unread" value="true"/>
+    </plugin>
     <plugin name="icub_control" rate="100">
       <param name="robot" value="icub"/>
     </plugin>

@@ -77,6 +77,7 @@ class CameraOsmesa : public cubsim::Plugin {
     detail_.stacks = param<int>("stacks", detail_.stacks);
     if (detail_.slices < 3 || detail_.stacks < 2)
       throw std::runtime_error("camera_osmesa: 'slices' must be >= 3 and 'stacks' >= 2");
+    render_unread_ = param<bool>("render_unread", false);
     if (param<bool>("eyes", true)) configure_eyes();
     if (host().has_param("wide_pose")) configure_wide();
     configure_screen();
@@ -101,6 +102,12 @@ class CameraOsmesa : public cubsim::Plugin {
     read_body_poses();
     renderer_->pose_bodies(body_poses_);
     for (auto& camera : cameras_) {
+      // A view nobody reads or records costs a render and serves no one (the wide view of a
+      // run without --record, the eyes of a world without vision).
+      if (!render_unread_ && !camera->port.has_readers()) {
+        ++unread_skipped_;
+        continue;
+      }
       // One colour buffer for all cameras: cameras of one size keep the same
       // one current.
       context_->draw_into(rgba_, camera->intrinsics.width, camera->intrinsics.height);
@@ -114,6 +121,7 @@ class CameraOsmesa : public cubsim::Plugin {
 
   void stop() override {
     host().report("frames", static_cast<double>(frames_));
+    host().report("unread_views_skipped", static_cast<double>(unread_skipped_));
     if (frames_ > 1) host().report("mean_render_ms", 1000 * render_seconds_ / (frames_ - 1));
     screen_.reset();
     renderer_.reset();
@@ -264,6 +272,8 @@ class CameraOsmesa : public cubsim::Plugin {
   std::vector<Eigen::Isometry3d> body_poses_;
   double render_seconds_ = 0;
   long long frames_ = 0;
+  bool render_unread_ = false;
+  long long unread_skipped_ = 0;
 };
 
 }  // namespace camera_osmesa

@@ -29,6 +29,6 @@ foreach(spec "abi_two_zero;2;0" "abi_one_next;1;99")
   add_test(NAME abi.refuses_${name}
     COMMAND $<TARGET_FILE:cubsim> check ${REFUSED_DIR}/${name}.world.xml)
   set_tests_properties(abi.refuses_${name} PROPERTIES
-    PASS_REGULAR_EXPRESSION "${name}.so is built for plugin ABI ${major}.${minor}, but this host speaks plugin ABI 1.1"
+    PASS_REGULAR_EXPRESSION "${name}.so is built for plugin ABI ${major}.${minor}, but this host speaks plugin ABI 1.2"
     DEPENDS ${name})
 endforeach()

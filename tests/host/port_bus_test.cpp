@@ -1,8 +1,8 @@
 #include "port_bus.hpp"
 
-#include <cubsim/messages.hpp>
-
 #include <gtest/gtest.h>
+
+#include <cubsim/messages.hpp>
 
 namespace cubsim::host {
 namespace {
@@ -26,6 +26,23 @@ TEST(PortBus, LatestValueWithSequenceAndStamp) {
   const Vector got = Vector::from(*static_cast<const cubsim_vector*>(m->payload));
   EXPECT_EQ(got.values, (std::vector<double>{3, 6}));
   EXPECT_EQ(got.names, (std::vector<std::string>{"x", "y"}));
+}
+
+// A camera asks this before rendering a view: nobody reading and nothing recording means skip it.
+TEST(PortBus, CountsReadersAndTheRecorderOfImagePorts) {
+  PortBus bus;
+  const int32_t image = bus.open("/cam/wide", CUBSIM_MSG_IMAGE, CUBSIM_PORT_OUT, "camera");
+  const int32_t vector = bus.open("/v", CUBSIM_MSG_VECTOR, CUBSIM_PORT_OUT, "writer");
+  EXPECT_EQ(bus.readers(image), 0);
+  bus.open("/v", CUBSIM_MSG_VECTOR, CUBSIM_PORT_IN, "a");
+  bus.open("/v", CUBSIM_MSG_VECTOR, CUBSIM_PORT_IN, "b");
+  bus.open("/v", CUBSIM_MSG_VECTOR, CUBSIM_PORT_IN, "a");  // a hot swap reopens: still one
+  EXPECT_EQ(bus.readers(vector), 2);
+  bus.images_recorded = true;
+  EXPECT_EQ(bus.readers(image), 1);
+  EXPECT_EQ(bus.readers(vector), 2);  // only image ports are recorded
+  EXPECT_EQ(bus.readers(99), -1);
+  EXPECT_EQ(bus.readers(-1), -1);
 }
 
 TEST(PortBus, PublishCopiesThePayload) {
@@ -60,7 +77,8 @@ TEST(PortBus, RefusesAnotherTypeOnTheSameName) {
 TEST(PortBus, RefusesMalformedNamesAndUndersizedStructs) {
   PortBus bus;
   EXPECT_THROW(bus.open("no_slash", CUBSIM_MSG_TEXT, CUBSIM_PORT_OUT, "a"), std::invalid_argument);
-  EXPECT_THROW(bus.open("/trailing/", CUBSIM_MSG_TEXT, CUBSIM_PORT_OUT, "a"), std::invalid_argument);
+  EXPECT_THROW(bus.open("/trailing/", CUBSIM_MSG_TEXT, CUBSIM_PORT_OUT, "a"),
+               std::invalid_argument);
   EXPECT_THROW(bus.open("/x", 42, CUBSIM_PORT_OUT, "a"), std::invalid_argument);
   const int32_t port = bus.open("/t", CUBSIM_MSG_TEXT, CUBSIM_PORT_OUT, "a");
   cubsim_text old_struct{4, 0, nullptr};  // a size smaller than the ABI's struct
@@ -79,7 +97,8 @@ TEST(PortBus, CopiesContactsAndPoses) {
     bus.publish(contacts, &view.c, 0);
   }
   msg.contacts.clear();
-  const Contacts got = Contacts::from(*static_cast<const cubsim_contacts*>(bus.read(contacts)->payload));
+  const Contacts got =
+      Contacts::from(*static_cast<const cubsim_contacts*>(bus.read(contacts)->payload));
   ASSERT_EQ(got.contacts.size(), 1u);
   EXPECT_EQ(got.contacts[0].body_a, "box");
   EXPECT_EQ(got.contacts[0].body_b, "");

@@ -12,7 +12,7 @@ const std::string kTestWorlds = TEST_WORLDS_DIR;
 TEST(Cli, VersionNamesThePluginAbi) {
   const Outcome o = run_cubsim("--version");
   EXPECT_EQ(o.exit_code, 0);
-  EXPECT_EQ(o.output, "cubsim 0.1.0 (plugin ABI 1.1)\n");
+  EXPECT_EQ(o.output, "cubsim 0.1.0 (plugin ABI 1.2)\n");
 }
 
 TEST(Cli, EveryCommandHasHelp) {
@@ -135,7 +135,7 @@ TEST(Cli, PluginsListsTheBundledOnes) {
   const auto listing = nlohmann::json::parse(o.output);
   bool physics = false;
   for (const auto& p : listing["plugins"])
-    if (p["name"] == "physics_ode") physics = p["kind"] == "physics" && p["abi"] == "1.1";
+    if (p["name"] == "physics_ode") physics = p["kind"] == "physics" && p["abi"] == "1.2";
   EXPECT_TRUE(physics) << o.output;
 }
 

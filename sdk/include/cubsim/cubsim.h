@@ -22,7 +22,7 @@ extern "C" {
 #endif
 
 #define CUBSIM_ABI_MAJOR 1
-#define CUBSIM_ABI_MINOR 1
+#define CUBSIM_ABI_MINOR 2
 
 #define CUBSIM_ENTRY_POINT cubsim_plugin_entry
 #define CUBSIM_ENTRY_POINT_NAME "cubsim_plugin_entry"
@@ -336,6 +336,13 @@ typedef struct cubsim_host_services {
    * before the physics step of the same tick. CUBSIM_OK, CUBSIM_BAD_ARGUMENT for a robot link
    * or a pose that is not finite, CUBSIM_NOT_SUPPORTED without a physics backend. */
   int32_t (*place_body)(void* host, int32_t body, const double pose[CUBSIM_POSE_SIZE]);
+
+  /* ---- ABI 1.2 ---- */
+  /* How many consumers a port has now: the plugins that opened it for reading, plus the host
+   * when it records the port (cubsim run --record saves every image port). A producer may skip
+   * work nobody consumes, e.g. a camera nobody watches; ask again each step, since a hot swap
+   * or another plugin can start reading. -1 for an unknown handle. */
+  int32_t (*port_readers)(void* host, int32_t port);
 } cubsim_host_services;
 
 /* ---------------------------------------------------------------- physics backends */

@@ -142,6 +142,9 @@ class Host {
                                     : ": it is a robot link, unknown, or the pose is not finite"));
   }
 
+  // The consumers of a port now (plugins reading it, the host recording it; host ABI >= 1.2).
+  int32_t port_readers(int32_t port) const { return s_->port_readers(s_->host, port); }
+
   // Store a JSON value under metrics.<instance>.<key> in the run's report.
   void report_json(const std::string& key, const std::string& json) const {
     s_->report(s_->host, key.c_str(), json.c_str());

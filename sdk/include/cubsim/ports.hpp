@@ -3,9 +3,9 @@
 #define CUBSIM_PORTS_HPP
 
 #include <cubsim/cubsim.h>
-#include <cubsim/host.hpp>
 
 #include <cstdint>
+#include <cubsim/host.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -26,7 +26,8 @@ class Output {
  public:
   Output() = default;
   Output(Host& host, const std::string& name)
-      : host_(&host), name_(name),
+      : host_(&host),
+        name_(name),
         id_(detail::open_port(host, name, Payload::kType, CUBSIM_PORT_OUT)) {}
 
   void publish(const Payload& message) const { publish_c(message.view().c); }
@@ -39,6 +40,8 @@ class Output {
   }
   const std::string& name() const { return name_; }
   bool is_open() const { return host_ != nullptr; }
+  // Whether anything consumes this port now (a plugin reads it or the host records it).
+  bool has_readers() const { return host_ != nullptr && host_->port_readers(id_) > 0; }
 
  private:
   Host* host_ = nullptr;
@@ -59,7 +62,8 @@ class Input {
  public:
   Input() = default;
   Input(Host& host, const std::string& name)
-      : host_(&host), name_(name),
+      : host_(&host),
+        name_(name),
         id_(detail::open_port(host, name, Payload::kType, CUBSIM_PORT_IN)) {}
 
   // The raw envelope, valid until the calling callback returns; nullptr before any publish.
