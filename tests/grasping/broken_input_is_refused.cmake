@@ -1,7 +1,7 @@
 # Broken parameters and model files stop the run at once with a message naming the problem
 # (a truncated or corrupted model file is refused in grasp_policy_test).
 function(expect_refused why pattern)
-  execute_process(COMMAND ${CUBSIM} run ${SOURCE}/worlds/grasping_eval.world.xml --duration 0.1
+  execute_process(COMMAND ${CUBSIM} run ${SOURCE}/worlds/${world} --duration 0.1
                           --output ${OUT} ${ARGN}
                   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
   if(status EQUAL 0)
@@ -12,6 +12,7 @@ function(expect_refused why pattern)
   endif()
 endfunction()
 
+set(world grasping_eval.world.xml)
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 expect_refused("missing model" "does not exist; train one"
@@ -29,3 +30,13 @@ expect_refused("unknown table top" "'support': the world has no object 'plank'"
                --set grasping_eval.support=plank)
 expect_refused("table top that is a test object" "is also one of the 'objects'"
                --set grasping_eval.support=cube)
+expect_refused("table-top schedule without a table top" "need a 'support'"
+               --set grasping_eval.support_objects=cube)
+set(world grasping_eval_table.world.xml)
+expect_refused("table-top object not tested" "'support_objects': 'box' is not one of"
+               --set grasping_eval_table.objects=cube
+               --set grasping_eval_table.support_objects=box)
+expect_refused("no table-top round" "'support_every' must be >= 1"
+               --set grasping_eval_table.support_every=0)
+expect_refused("table-top offsets outside the hand" "beyond 3 cm across or 4 cm along"
+               --set "grasping_eval_table.support_offsets=0 0.05")

@@ -67,15 +67,15 @@ void write_plot(const std::filesystem::path& file, const std::string& title,
 void AttemptLog::write_csv(const std::filesystem::path& file) const {
   std::ofstream out(file);
   if (!out) throw std::runtime_error("cannot write " + file.string());
-  out << "attempt,object,position,held_steps,reward,grabbed,touching,pushed_m,carried,released,"
-         "used,grabbed_total,lost_total\n";
+  out << "attempt,object,position,on_table,held_steps,reward,grabbed,touching,pushed_m,carried,"
+         "released,used,grabbed_total,lost_total\n";
   int grabbed = 0, lost = 0;
   for (const Attempt& a : attempts_) {
     (a.grabbed ? grabbed : lost) += 1;
-    out << a.number << ',' << a.object << ',' << a.position << ',' << a.held_steps << ','
-        << a.reward << ',' << (a.grabbed ? 1 : 0) << ',' << a.touching << ',' << a.pushed << ','
-        << (a.carried ? 1 : 0) << ',' << (a.released ? 1 : 0) << ',' << grabbed + lost << ','
-        << grabbed << ',' << lost << '\n';
+    out << a.number << ',' << a.object << ',' << a.position << ',' << (a.on_support ? 1 : 0) << ','
+        << a.held_steps << ',' << a.reward << ',' << (a.grabbed ? 1 : 0) << ',' << a.touching << ','
+        << a.pushed << ',' << (a.carried ? 1 : 0) << ',' << (a.released ? 1 : 0) << ','
+        << grabbed + lost << ',' << grabbed << ',' << lost << '\n';
   }
 }
 

@@ -77,6 +77,7 @@ class GraspExperiment : public cubsim::Plugin {
         param<std::vector<double>>("offsets", {0, 0, 0.005, 0, -0.005, 0, 0, 0.005, 0, -0.005}));
     read_objects(param<std::vector<std::string>>("objects", {"cube"}));
     read_support(param<std::string>("support", ""));
+    read_support_schedule();
     check_settings();
 
     hand_body_ = host().find_body(robot_ + "/" + (hand_ == "right" ? "r_hand" : "l_hand"));
@@ -105,7 +106,7 @@ class GraspExperiment : public cubsim::Plugin {
         if (now >= start_delay_ && hand_is(0)) begin_attempt(now);
         break;
       case Phase::Placing:
-        if (!support_)
+        if (!supported_now_)
           place_current();
         else if (!placed_on_support_)
           place_on_support();
@@ -117,14 +118,14 @@ class GraspExperiment : public cubsim::Plugin {
         }
         break;
       case Phase::Closing:
-        if (!support_) place_current();
+        if (!supported_now_) place_current();
         hold_support();
         if (status("state") == 1) seen_closing_ = true;
         if (seen_closing_ && hand_is(2)) {
           current_.touching = static_cast<int>(status("touching"));
           hold_reference_ = object_in_hand();
           current_.pushed = (object_in_hand() - placed_in_hand_).norm();
-          if (support_) host().place_body(support_->body, support_->parking);
+          if (supported_now_) host().place_body(support_->body, support_->parking);
           enter(Phase::Holding, now);
         }
         break;
@@ -151,17 +152,26 @@ class GraspExperiment : public cubsim::Plugin {
 
  private:
   void read_offsets(const std::vector<double>& flat) {
+    offsets_ = checked_offsets(flat, "offsets");
+  }
+
+  static std::vector<Eigen::Vector2d> checked_offsets(const std::vector<double>& flat,
+                                                      const std::string& name) {
     if (flat.empty() || flat.size() % 2 != 0)
       throw std::invalid_argument(
-          "parameter 'offsets' needs pairs of numbers (metres across the palm and towards the "
-          "fingertips), e.g. \"0 0 0.01 0\"");
+          "parameter '" + name +
+          "' needs pairs of numbers (metres across the palm and towards the fingertips), e.g. "
+          "\"0 0 0.01 0\"");
+    std::vector<Eigen::Vector2d> out;
     for (size_t i = 0; i < flat.size(); i += 2) {
-      if (std::abs(flat[i]) > 0.03 || std::abs(flat[i + 1]) > 0.03)
-        throw std::invalid_argument(
-            "parameter 'offsets': an offset beyond 3 cm puts the object "
-            "outside the palm");
-      offsets_.emplace_back(flat[i], flat[i + 1]);
+      // The reach puts the object's centre up to 3.5 cm towards the fingertips.
+      if (std::abs(flat[i]) > 0.03 || std::abs(flat[i + 1]) > 0.04)
+        throw std::invalid_argument("parameter '" + name +
+                                    "': an offset beyond 3 cm across or 4 cm along puts the "
+                                    "object outside the hand");
+      out.emplace_back(flat[i], flat[i + 1]);
     }
+    return out;
   }
 
   void read_objects(const std::vector<std::string>& names) {
@@ -209,6 +219,45 @@ class GraspExperiment : public cubsim::Plugin {
     support_ = s;
   }
 
+  // Which attempts stand on the support: those of `support_objects` in every `support_every`-th
+  // round of the objects (1: every round), so that one training run mixes the table-top grasp
+  // the reach delivers with the grasp under the hand. The table-top attempts may put their
+  // objects elsewhere under the palm (`support_offsets`, `support_gap`): where the reach puts
+  // the hand.
+  void read_support_schedule() {
+    support_every_ = param<int>("support_every", 1);
+    const auto names = param<std::vector<std::string>>("support_objects", {});
+    const auto offsets = param<std::vector<double>>("support_offsets", {});
+    support_gap_ = param<double>("support_gap", gap_);
+    const bool used =
+        !names.empty() || !offsets.empty() || support_every_ != 1 || support_gap_ != gap_;
+    if (used && !support_)
+      throw std::invalid_argument(
+          "parameters 'support_every', 'support_objects', 'support_offsets' and 'support_gap' "
+          "need a 'support' (a movable slab to stand the objects on)");
+    if (support_every_ < 1)
+      throw std::invalid_argument("parameter 'support_every' must be >= 1 (1: every round)");
+    if (!(support_gap_ >= 0 && support_gap_ < 0.02))
+      throw std::invalid_argument("parameter 'support_gap' must lie in [0, 0.02) m");
+    for (const TestObject& o : objects_)
+      supported_.push_back(names.empty() ||
+                           std::find(names.begin(), names.end(), o.name) != names.end());
+    for (const std::string& name : names)
+      if (std::none_of(objects_.begin(), objects_.end(),
+                       [&](const TestObject& o) { return o.name == name; }))
+        throw std::invalid_argument("parameter 'support_objects': '" + name +
+                                    "' is not one of the 'objects'");
+    support_offsets_ = offsets.empty() ? offsets_ : checked_offsets(offsets, "support_offsets");
+  }
+
+  // The schedule entry's object stands on the support in this attempt.
+  bool on_support(int attempt) const {
+    if (!support_) return false;
+    const auto [object, position] = schedule_[static_cast<size_t>(attempt)];
+    const int round = attempt / static_cast<int>(objects_.size());
+    return supported_[static_cast<size_t>(object)] && (!training_ || round % support_every_ == 0);
+  }
+
   void check_settings() const {
     if (attempts_wanted_ < 1 || repeats_ < 1 || hold_steps_ < 1)
       throw std::invalid_argument("parameters 'attempts', 'repeats' and 'hold_steps' must be >= 1");
@@ -254,6 +303,8 @@ class GraspExperiment : public cubsim::Plugin {
     current_.object = objects_[static_cast<size_t>(object)].name;
     current_.position = position;
     placed_on_support_ = false;
+    supported_now_ = on_support(next_);
+    current_.on_support = supported_now_;
     enter(Phase::Placing, now);
   }
 
@@ -273,9 +324,10 @@ class GraspExperiment : public cubsim::Plugin {
   // only the slab is held and the object is free.
   void place_on_support() {
     const TestObject& o = current_object();
-    const Eigen::Vector2d offset = offsets_[static_cast<size_t>(schedule_[next_].second)];
+    const size_t position = static_cast<size_t>(schedule_[next_].second);
+    const Eigen::Vector2d offset = support_offsets_[position % support_offsets_.size()];
     const cubsim::Pose pose =
-        upright_pose_under_palm(host().body_pose(hand_body_), palm_, o.top, gap_, offset);
+        upright_pose_under_palm(host().body_pose(hand_body_), palm_, o.top, support_gap_, offset);
     support_pose_ = support_pose_under(pose, o.bottom, support_->top);
     host().place_body(support_->body, support_pose_);
     host().place_body(o.body, pose);
@@ -284,7 +336,7 @@ class GraspExperiment : public cubsim::Plugin {
   }
 
   void hold_support() {
-    if (support_) host().place_body(support_->body, support_pose_);
+    if (supported_now_) host().place_body(support_->body, support_pose_);
   }
 
   // How far the palm's normal leans from straight down: the table-top case stands the objects
@@ -421,10 +473,13 @@ class GraspExperiment : public cubsim::Plugin {
   void report_per_object() {
     for (const TestObject& o : objects_) {
       int n = 0, held = 0, carried = 0, released = 0, last = 0, last_held = 0;
+      int on_table = 0, table_held = 0;
       double steps = 0, pushed = 0;
       for (const Attempt& a : log_.attempts()) {
         if (a.object != o.name) continue;
         ++n;
+        on_table += a.on_support ? 1 : 0;
+        table_held += a.on_support && a.grabbed ? 1 : 0;
         pushed += a.pushed;
         held += a.grabbed ? 1 : 0;
         carried += a.carried ? 1 : 0;
@@ -445,6 +500,10 @@ class GraspExperiment : public cubsim::Plugin {
            << ", \"mean_pushed_m\": " << pushed / n
            << ", \"last_10_success_rate\": " << double(last_held) / std::max(last, 1);
       if (!carry_client_.empty()) json << ", \"carry_success_rate\": " << double(carried) / n;
+      if (on_table > 0 && on_table < n)
+        json << ", \"table_attempts\": " << on_table
+             << ", \"table_success_rate\": " << double(table_held) / on_table
+             << ", \"hand_success_rate\": " << double(held - table_held) / (n - on_table);
       json << "}";
       host().report_json(o.name, json.str());
     }
@@ -480,6 +539,11 @@ class GraspExperiment : public cubsim::Plugin {
   Eigen::Vector3d hold_reference_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d placed_in_hand_ = Eigen::Vector3d::Zero();
   std::optional<TestObject> support_;
+  int support_every_ = 1;
+  double support_gap_ = 0.002;
+  std::vector<bool> supported_;  // per object: stands on the support in its table rounds
+  std::vector<Eigen::Vector2d> support_offsets_;
+  bool supported_now_ = false;
   cubsim::Pose support_pose_{};
   AttemptLog log_;
   std::chrono::steady_clock::time_point wall_start_;

@@ -14,8 +14,9 @@ struct Attempt {
   int number = 0;
   std::string object;
   int position = 0;
-  int held_steps = 0;  // of the hold test's maximum
-  double reward = 0;   // in [0, 1]; 0 = dropped at once
+  bool on_support = false;  // stood on the table top rather than held under the hand
+  int held_steps = 0;       // of the hold test's maximum
+  double reward = 0;        // in [0, 1]; 0 = dropped at once
   bool grabbed = false;
   int touching = 0;   // sensors on when the hand had closed
   double pushed = 0;  // m the object moved in the hand's frame while the fingers closed
