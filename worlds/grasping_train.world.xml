@@ -1,8 +1,9 @@
 <?xml version="1.0"?>
-<!-- Grasping training (thesis section 6.3.2): the iCub holds its right arm palm down over free
-     space; attempt after attempt an object is put under the palm, the grasping network closes the
-     fingers, gravity is let act and the reward (ticks held, up to 250) trains the network by
-     associative reward-penalty. Writes attempts.csv, reward_per_attempt.png (Figure 48) and
+<!-- Grasping training (thesis section 6.3.2): the iCub holds its right arm as reaching leaves it
+     on an object on the table; attempt after attempt an object is put under the palm (the cube
+     standing on a table top where the reach puts it, the ball, teddy bear and box held there),
+     the grasping network closes the fingers, gravity is let act and the reward (ticks held, up
+     to 250) trains the network by associative reward-penalty. Writes attempts.csv, reward_per_attempt.png (Figure 48) and
      objects_used_grabbed_lost.png (Figure 49); saves models/grasping_right.model. -->
 <world name="grasping_train" seed="2" gravity="0 0 -9.81" ground="true" duration="600">
   <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
