@@ -3,7 +3,7 @@
      the seven objects out at random, non-overlapping places within reach (the basket stays), says
      a random one of the 28 commands in a voice the speech model never heard in training, and
      judges from the simulator's truth. Episodes: the run option set enactive_eval.episodes=N
-     (default 100). Figures under metrics.enactive_eval; episodes.csv and enactive_eval.png in
+     (default 100); set enactive_eval.hear=text to bypass speech. Figures under metrics.enactive_eval; episodes.csv and enactive_eval.png in
      the output folder. -->
 <world name="enactive_eval" seed="1" gravity="0 0 -9.81" ground="true" duration="100000">
   <!-- The grasping worlds' contact settings: the hand holds the objects it lifts. The base and
@@ -62,6 +62,9 @@
       <param name="episodes" value="100"/>
       <param name="layout" value="random"/>
       <param name="say_at" value="1.0"/>
+      <!-- speech: the command said aloud in one of the voices below; text: the word and its
+           learned PB given straight to the robot (the motor side measured without speech). -->
+      <param name="hear" value="speech"/>
       <param name="voices" value="en-gb-x-gbcwmd+m1 en-gb-x-gbcwmd+f2 en-gb-x-gbcwmd+m7 en-029+m3 en-029+f1 en-029+f4 en-gb+m7 en-us+f4 en-gb-scotland+m7 en-gb-x-rp+f4"/>
     </plugin>
     <plugin name="vision" rate="20">

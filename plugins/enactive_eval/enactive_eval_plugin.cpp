@@ -16,6 +16,7 @@
 #include "ground_truth.hpp"
 #include "scene_layout.hpp"
 #include "spoken_command.hpp"
+#include "text_command.hpp"
 
 namespace {
 
@@ -95,7 +96,24 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     const std::string audio_port = param<std::string>("audio_port", "/audio/in");
     if (sample_rate <= 0 || block <= 0)
       throw std::runtime_error("enactive_eval: sample_rate and block must be positive");
-    if (speak_) {  // otherwise the microphone is the robot's only audio source
+    const std::string hear = param<std::string>("hear", "speech");
+    if (hear != "speech" && hear != "text")
+      throw std::runtime_error("enactive_eval: hear '" + hear +
+                               "' is neither speech (say it aloud) nor text (give the word and "
+                               "its PB straight to the robot, bypassing speech)");
+    if (hear == "text" && speak_) {
+      const std::string model =
+          param<std::string>("speech_model", "models/enactive_commands.speech-model");
+      try {
+        command_pbs_ = load_command_pbs(model);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(std::string("enactive_eval: hear=text needs the speech "
+                                             "model's PBs (parameter speech_model): ") +
+                                 e.what());
+      }
+      pb_ = output<cubsim::Vector>("/speech/pb");
+      word_ = output<Text>("/speech/word");
+    } else if (speak_) {  // otherwise the microphone is the robot's only audio source
       voice_.emplace(sample_rate, block);
       audio_ = output<cubsim::Audio>(audio_port);
     }
@@ -263,9 +281,17 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
 
   void say_command(double t) {
     const Command command = next_command_;
+    heard_before_ = seq_.heard;
+    if (!command_pbs_.empty()) {  // hear=text: what speech would publish, hearing it right
+      const auto& pb = command_pbs_.at(command.text);
+      pb_.publish({{pb[0], pb[1]}, {"pb1", "pb2"}});
+      word_.publish({heard_word_message(command.text)});
+      host().info("enactive_eval: t=" + seconds(t) + " s episode " + std::to_string(episode_) +
+                  ": gives \"" + command.text + "\" as text");
+      return begin_episode(command, "text", t);
+    }
     const std::string voice = voices_[static_cast<size_t>(host().random_u64() % voices_.size())];
     voice_->say(command.text, voice, static_cast<int64_t>(t * voice_->sample_rate()));
-    heard_before_ = seq_.heard;
     host().info("enactive_eval: t=" + seconds(t) + " s episode " + std::to_string(episode_) +
                 ": says \"" + command.text + "\" (voice " + voice + ")");
     begin_episode(command, voice, t);
@@ -280,6 +306,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     record_.voice = voice;
     record_.said_at = t;
     command_ = command;
+    record_.object_start = named_position();
     touched_.clear();
     enter(Stage::Listen, t);
   }
@@ -354,6 +381,11 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     return out;
   }
 
+  std::array<double, 3> named_position() {
+    const auto p = host().body_pose(body_index(object_bodies_[named_body(command_)]));
+    return {p[0], p[1], p[2]};
+  }
+
   Basket basket_with_pose() {
     Basket b = basket_;
     const auto p = host().body_pose(basket_body_);
@@ -389,12 +421,17 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     record_.phase = seq_.phase;
     record_.failure = record_.success ? "" : (failure.empty() ? "outcome not reached" : failure);
     record_.sim_s = t - record_.said_at;
+    record_.object_end = named_position();
     records_.push_back(record_);
     host().info("enactive_eval: t=" + seconds(t) + " s episode " + std::to_string(episode_) +
                 ": \"" + record_.command + "\" heard as \"" + record_.heard + "\", goal " +
                 (record_.goal.empty() ? "none" : record_.goal) + ": " +
                 (record_.success ? "success" : "FAILURE (" + record_.failure + ")") +
-                (record_.wrong_object ? ", wrong object" : ""));
+                (record_.wrong_object ? ", wrong object" : "") +
+                (record_.success
+                     ? ""
+                     : "; the " + command_.object.text() + " " + where(record_.object_start) +
+                           " -> " + where(record_.object_end)));
     stage_ = Stage::Finished;
   }
 
@@ -403,6 +440,12 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     if (episode_ < episodes_) return enter(speak_ ? Stage::Layout : Stage::Settle, t);
     enter(Stage::Finished, t);
     host().request_stop(false, "enactive_eval: " + std::to_string(episodes_) + " episode(s) done");
+  }
+
+  static std::string where(const std::array<double, 3>& p) {
+    char text[64];
+    std::snprintf(text, sizeof text, "(%.3f %.3f %.3f)", p[0], p[1], p[2]);
+    return text;
   }
 
   static std::string seconds(double t) {
@@ -427,6 +470,9 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   Command next_command_{};
   std::optional<Voice> voice_;
   cubsim::Output<cubsim::Audio> audio_;
+  CommandPbs command_pbs_;  // hear=text only
+  cubsim::Output<cubsim::Vector> pb_;
+  cubsim::Output<Text> word_;
   cubsim::Input<Text> phase_;
   cubsim::Output<Text> reset_;
   cubsim::Input<cubsim::Contacts> contacts_;

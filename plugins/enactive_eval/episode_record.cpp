@@ -60,11 +60,15 @@ EvaluationSummary summarise(const std::vector<EpisodeRecord>& episodes) {
 void write_episodes_csv(const std::string& path, const std::vector<EpisodeRecord>& episodes) {
   std::ofstream out(path);
   out << "episode,command,voice,heard,goal,final_phase,success,wrong_object,said_at,sim_s,"
-         "failure\n";
-  for (const EpisodeRecord& e : episodes)
+         "failure,object_x0,object_y0,object_z0,object_x1,object_y1,object_z1\n";
+  for (const EpisodeRecord& e : episodes) {
     out << e.index << ',' << quoted(e.command) << ',' << e.voice << ',' << quoted(e.heard) << ','
         << e.goal << ',' << e.phase << ',' << e.success << ',' << e.wrong_object << ',' << e.said_at
-        << ',' << e.sim_s << ',' << quoted(e.failure) << '\n';
+        << ',' << e.sim_s << ',' << quoted(e.failure);
+    for (const auto* p : {&e.object_start, &e.object_end})
+      for (const double v : *p) out << ',' << v;
+    out << '\n';
+  }
 }
 
 void write_success_plot(const std::string& path, const EvaluationSummary& summary) {

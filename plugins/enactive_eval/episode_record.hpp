@@ -1,6 +1,7 @@
 // One episode of the enactive evaluation as it is reported and written to episodes.csv.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,8 @@ struct EpisodeRecord {
   std::string command, voice, heard, goal, phase, failure;
   bool success = false, wrong_object = false;
   double said_at = 0, sim_s = 0;  // when the command was said; from then to the verdict
+  // The named object's true centre (world, m) when the command was given and at the verdict.
+  std::array<double, 3> object_start{}, object_end{};
 };
 
 struct EvaluationSummary {

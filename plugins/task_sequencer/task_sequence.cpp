@@ -122,6 +122,9 @@ void TaskSequence::start(double time, Actions& out) {
   object_position_.reset();
   basket_position_.reset();
   enter(Phase::Attend, time, out);
+  named_seen_at_ = time;
+  search_step_.reset();
+  search_steps_ = 0;
   attend_named(out, command_->object.colour,
                cubsim::enactive::select_object(objects_, s_.colours, command_->object));
 }
@@ -135,6 +138,25 @@ void TaskSequence::attend_named(Actions& out, const std::string& colour,
   char text[96];
   std::snprintf(text, sizeof text, "%s %.4f %.4f", colour.c_str(), objects_[*seen].image_x,
                 objects_[*seen].image_y);
+  out.attend = text;
+}
+
+void TaskSequence::search(const Perception& in, Actions& out) {
+  if (!in.objects || s_.search_postures.empty()) return;
+  if (cubsim::enactive::select_object(objects_, s_.colours, command_->object)) {
+    named_seen_at_ = in.time;
+    search_step_.reset();  // fixated() turns the gaze to it
+    return;
+  }
+  if (in.time - named_seen_at_ < s_.search_after_s) return;
+  if (search_step_ && in.time - search_step_since_ < s_.search_hold_s) return;
+  search_step_ = search_step_ ? (*search_step_ + 1) % s_.search_postures.size() : 0;
+  search_step_since_ = in.time;
+  ++search_steps_;
+  const HeadPosture& p = s_.search_postures[*search_step_];
+  char text[128];
+  std::snprintf(text, sizeof text, "look %.1f %.1f %.1f %.1f %.1f %.1f", p[0], p[1], p[2], p[3],
+                p[4], p[5]);
   out.attend = text;
 }
 
@@ -228,6 +250,7 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
     case Phase::Failed:
       return;
     case Phase::Attend:
+      search(in, out);
       if (fixated(in, command_->object, out)) {
         object_position_ = median(fixated_positions_);
         if (s_.table_top)
@@ -235,7 +258,11 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
               std::max((*object_position_)[2], *s_.table_top + s_.lowest_centre);
         enter(Phase::SelectGoal, t, out);
       } else if (timed_out) {
-        fail("the " + command_->object.text() + " was never fixated", t, out);
+        fail("the " + command_->object.text() + " was never fixated" +
+                 (search_steps_ > 0
+                      ? " (not found from " + std::to_string(search_steps_) + " search postures)"
+                      : ""),
+             t, out);
       }
       return;
     case Phase::SelectGoal:

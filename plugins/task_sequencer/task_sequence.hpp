@@ -25,6 +25,7 @@ using cubsim::enactive::Command;
 using cubsim::enactive::Goal;
 using cubsim::enactive::SeenObject;
 using Position = std::array<double, 3>;
+using HeadPosture = std::array<double, 6>;
 
 enum class Phase {
   Waiting,      // no command heard yet
@@ -104,6 +105,14 @@ struct SequencerSettings {
   // without fixating it (the arm and the object in hand hide part of it), of the former alone.
   double basket_search_s = 4;
   double target_match_m = 0.002;  // a reaching status belongs to our target within this
+  // Search: when vision has not reported the named object for search_after_s, the head scans
+  // these postures (vision's `look`: neck pitch, roll, yaw, eyes tilt, version, vergence, deg),
+  // search_hold_s each, until it is seen; the phase timeout bounds the search.
+  double search_after_s = 0.5;
+  double search_hold_s = 1.0;
+  std::vector<HeadPosture> search_postures{{-38, 0, -18, -34, 0, 0}, {-38, 0, -32, -30, 0, 0},
+                                           {-38, 0, -4, -30, 0, 0},  {-38, 0, -36, -18, 0, 0},
+                                           {-38, 0, 0, -18, 0, 0},   {-30, 0, -18, -10, 0, 0}};
 };
 
 struct PhaseEntry {
@@ -123,6 +132,8 @@ class TaskSequence {
   const std::optional<Goal>& goal() const { return goal_; }
   const std::string& failure() const { return failure_; }
   long commands_heard() const { return heard_; }
+  // Search postures looked from for the current command (0: the object was in view).
+  long search_steps() const { return search_steps_; }
   // True once the current command's sequence is over (Fixate, Holding, Done or Failed).
   bool complete() const;
   const std::optional<Position>& object_position() const { return object_position_; }
@@ -140,6 +151,8 @@ class TaskSequence {
   // Advances fixation on the object `name` refers to (nothing: the basket); true once fixated.
   bool fixated(const Perception& in, const std::optional<cubsim::enactive::ObjectName>& name,
                Actions& out);
+  // Attend: while the named object is out of sight, scans the search postures.
+  void search(const Perception& in, Actions& out);
   bool reached(const Perception& in) const;
   bool on_the_table(const Position& basket) const;
   void reach(const Position& target, double time, Actions& out);
@@ -158,6 +171,10 @@ class TaskSequence {
   std::optional<Gaze> gaze_;
   std::optional<double> centred_since_;
   double last_hint_ = -1;
+  double named_seen_at_ = 0;  // when vision last reported the named object (or Attend began)
+  std::optional<size_t> search_step_;  // the posture being looked from, while searching
+  double search_step_since_ = 0;
+  long search_steps_ = 0;
   std::vector<Position> fixated_positions_;
   std::optional<Position> object_position_, basket_position_;
   std::vector<Position>

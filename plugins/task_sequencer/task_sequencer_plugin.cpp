@@ -3,6 +3,7 @@
 // grasping. Logs every phase with its sim time and reports the phase list and the outcome.
 #include <cubsim/plugin.hpp>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "enactive/heard_word.hpp"
 #include "task_sequence.hpp"
@@ -25,6 +26,38 @@ Position position_param(const std::vector<double>& v, const std::string& name) {
     throw std::runtime_error("task_sequencer: parameter '" + name +
                              "' needs three numbers x y z (m, robot root frame)");
   return {v[0], v[1], v[2]};
+}
+
+// "p r y t v g; p r y t v g; ...": head postures in degrees, six numbers each.
+std::vector<HeadPosture> postures_param(const std::string& text) {
+  std::vector<HeadPosture> out;
+  std::istringstream groups(text);
+  std::string group;
+  while (std::getline(groups, group, ';')) {
+    if (group.find_first_not_of(' ') == std::string::npos) continue;
+    std::istringstream numbers(group);
+    HeadPosture p{};
+    for (double& v : p)
+      if (!(numbers >> v))
+        throw std::runtime_error("task_sequencer: search_postures '" + group +
+                                 "' is not six numbers (neck pitch, roll, yaw, eyes tilt, "
+                                 "version, vergence, deg); separate postures by ';'");
+    std::string extra;
+    if (numbers >> extra)
+      throw std::runtime_error("task_sequencer: search_postures '" + group +
+                               "' has more than six numbers; separate postures by ';'");
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::string postures_text(const std::vector<HeadPosture>& postures) {
+  std::ostringstream text;
+  for (const HeadPosture& p : postures) {
+    if (text.tellp() > 0) text << "; ";
+    for (size_t i = 0; i < p.size(); ++i) text << (i ? " " : "") << p[i];
+  }
+  return text.str();
 }
 
 class TaskSequencerPlugin : public cubsim::Plugin {
@@ -61,6 +94,12 @@ class TaskSequencerPlugin : public cubsim::Plugin {
           "task_sequencer: lowest_centre must be 0 to 0.2 m and highest_basket positive");
     s.lift_offset = offset("lift_offset", s.lift_offset);
     s.basket_offset = offset("basket_offset", s.basket_offset);
+    s.search_after_s = param<double>("search_after", s.search_after_s);
+    s.search_hold_s = param<double>("search_hold", s.search_hold_s);
+    if (s.search_after_s < 0 || s.search_hold_s <= 0)
+      throw std::runtime_error("task_sequencer: search_after must be >= 0 and search_hold > 0 (s)");
+    s.search_postures =
+        postures_param(param<std::string>("search_postures", postures_text(s.search_postures)));
     sequence_.emplace(s);
 
     word_ = input<Text>("/speech/word");
@@ -85,7 +124,13 @@ class TaskSequencerPlugin : public cubsim::Plugin {
     const Perception in = perceive(sim_time);
     const size_t logged = sequence_->phases().size();
     const Actions out = sequence_->update(in);
-    if (out.attend) attend_.publish({*out.attend});
+    if (out.attend) {
+      attend_.publish({*out.attend});
+      if (out.attend->starts_with("look "))
+        host().info("task_sequencer: t=" + seconds(sim_time) + " s the " +
+                    sequence_->command()->object.text() + " is not in view: search, " +
+                    *out.attend);
+    }
     if (out.grasp) grasp_.publish({*out.grasp});
     if (out.reach_target) {
       Vector target;  // no values: home
@@ -107,6 +152,7 @@ class TaskSequencerPlugin : public cubsim::Plugin {
     host().report_json("command", nlohmann::json(command_text()).dump());
     host().report_json("goal", nlohmann::json(goal_text()).dump());
     host().report("commands_heard", static_cast<double>(sequence_->commands_heard()));
+    host().report("search_steps", static_cast<double>(sequence_->search_steps()));
     if (!sequence_->failure().empty())
       host().report_json("failure", nlohmann::json(sequence_->failure()).dump());
   }

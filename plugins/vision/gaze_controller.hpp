@@ -32,6 +32,8 @@ class GazeController {
   // head: current motor positions, degrees. target: none = go home.
   std::array<double, 6> velocities(const std::array<double, 6>& head,
                                    const std::optional<TargetAngles>& target) const;
+  // Where the head goes with no target (a search posture, or the home posture again).
+  void look_at(const std::array<double, 6>& posture) { settings_.home = posture; }
 
  private:
   GazeSettings settings_;

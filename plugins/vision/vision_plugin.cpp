@@ -141,12 +141,17 @@ class VisionPlugin : public cubsim::Plugin {
 
  private:
   // `asked` is a colour class, `any` or `none`, optionally followed by an image position x y
-  // (0-1 of the left image) near which to pick the object of that colour.
+  // (0-1 of the left image) near which to pick the object of that colour; or `look` and a head
+  // posture: no object, the head goes there (to search for one out of view).
   void attend(const std::string& asked) {
     std::istringstream words(asked);
     std::string colour;
     words >> colour;
-    if (colour == "none") return tracker_.attend(vision::ColourTracker::kNone);
+    if (colour == "none" || colour == "look") {
+      tracker_.attend(vision::ColourTracker::kNone);
+      if (gaze_) gaze_->look_at(colour == "none" ? settings_.gaze.home : posture(words, asked));
+      return;
+    }
     int index = vision::ColourTracker::kAny;
     for (size_t k = 0; k < settings_.pipeline.colours.size(); ++k)
       if (settings_.pipeline.colours[k].name == colour) index = static_cast<int>(k);
@@ -160,6 +165,17 @@ class VisionPlugin : public cubsim::Plugin {
                  height = last_left_.height ? last_left_.height : 240.0;
     if (words >> x >> y) hint = cv::Point2d(x * width, y * height);
     tracker_.attend(index, hint);
+  }
+
+  // `look` is followed by a head posture: six motor positions in degrees, in gaze_home's order.
+  static std::array<double, 6> posture(std::istringstream& words, const std::string& asked) {
+    std::array<double, 6> p{};
+    for (double& v : p)
+      if (!(words >> v))
+        throw std::runtime_error("vision: asked to '" + asked +
+                                 "'; look needs six head positions in degrees (neck pitch, roll, "
+                                 "yaw, eyes tilt, version, vergence)");
+    return p;
   }
 
   // FNV-1a over both images' pixels: equal means the same pictures again.

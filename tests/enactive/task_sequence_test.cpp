@@ -224,3 +224,43 @@ TEST(TaskSequence, ABasketSeenHighAboveTheTableIsTheHandInFrontOfItAndIsIgnored)
   EXPECT_NEAR((*above.reach_target)[0], 0.30, 1e-9);
   EXPECT_NEAR((*above.reach_target)[1], -0.27, 1e-9);
 }
+
+TEST(TaskSequence, ANamedObjectOutOfViewIsSearchedForThenAttendedOrGivenUpOn) {
+  Rig rig;
+  Perception in;
+  in.heard = "reach blue cube";
+  in.objects = std::vector<SeenObject>{scene()[2]};  // the basket only: the cube is out of view
+  in.gaze = Gaze{false, 0, 0};
+  rig.tick(in);
+  in.heard.reset();
+  rig.ticks(40, in);  // 0.4 s: not yet searching
+  for (const Actions& a : rig.actions) EXPECT_FALSE(a.attend && a.attend->starts_with("look"));
+  rig.ticks(20, in);
+  const auto looks = [&] {
+    std::vector<std::string> out;
+    for (const Actions& a : rig.actions)
+      if (a.attend && a.attend->starts_with("look ")) out.push_back(*a.attend);
+    return out;
+  };
+  ASSERT_EQ(looks().size(), 1u);
+  EXPECT_EQ(looks()[0], "look -38.0 0.0 -18.0 -34.0 0.0 0.0");
+  rig.ticks(100, in);  // a second posture after search_hold_s
+  ASSERT_EQ(looks().size(), 2u);
+  EXPECT_NE(looks()[0], looks()[1]);
+  EXPECT_EQ(rig.sequence.search_steps(), 2);
+  // Seen from there: the gaze is sent to the cube, and the search stops.
+  in.objects = scene();
+  rig.actions.clear();
+  rig.ticks(150, in);
+  EXPECT_TRUE(looks().empty());
+  bool attended_cube = false;
+  for (const Actions& a : rig.actions)
+    attended_cube |= a.attend && a.attend->starts_with("blue 0.55");
+  EXPECT_TRUE(attended_cube);
+  EXPECT_EQ(rig.sequence.phase(), Phase::Attend);
+  // Never seen again: the phase timeout ends the search with a clear failure.
+  in.objects = std::vector<SeenObject>{scene()[2]};
+  rig.ticks(1600, in);
+  EXPECT_EQ(rig.sequence.phase(), Phase::Failed);
+  EXPECT_NE(rig.sequence.failure().find("search postures"), std::string::npos);
+}
