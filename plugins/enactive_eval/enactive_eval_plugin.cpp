@@ -29,7 +29,7 @@ enum class Stage { Layout, Settle, Listen, Verdict, Reset, Finished };
 
 // The task sequencer's latest /task_sequencer/phase.
 struct SequencerView {
-  std::string phase = "waiting", command, goal;
+  std::string phase = "waiting", command, goal, failure;
   long heard = 0;
   bool complete = false;
 };
@@ -160,7 +160,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
         return;
       case Stage::Verdict:
         watch_contacts();
-        if (t - stage_start_ >= 0.5) judge(t, seq_.phase == "failed" ? "the sequence failed" : "");
+        if (t - stage_start_ >= 0.5)
+          judge(t, seq_.phase == "failed" ? "the sequence failed in " + seq_.failure : "");
         return;
       case Stage::Reset:
         if (t - stage_start_ >= 0.5 && (seq_.phase == "done" || seq_.phase == "waiting" ||
@@ -237,8 +238,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   void read_phase(const std::string& json) {
     const nlohmann::json j = nlohmann::json::parse(json, nullptr, false);
     if (j.is_discarded()) return;
-    seq_ = {j.value("phase", ""), j.value("command", ""), j.value("goal", ""),
-            j.value("commands_heard", 0L), j.value("complete", false)};
+    seq_ = {j.value("phase", ""),   j.value("command", ""),        j.value("goal", ""),
+            j.value("failure", ""), j.value("commands_heard", 0L), j.value("complete", false)};
   }
 
   // The named object goes first, into reach_region: the arm's learnt reach on the table is a

@@ -71,6 +71,7 @@ Actions TaskSequence::update(const Perception& in) {
     }
   }
   if (in.gaze) gaze_ = in.gaze;
+  if (in.grasping) holding_ = in.grasping->holding;
   if (in.reset) reset(in.time, out);
   if (in.heard) hear(*in.heard, in.time, out);
   step_phase(in, out);
@@ -84,6 +85,8 @@ void TaskSequence::hear(const std::string& word, double time, Actions& out) {
   if (!command) return;
   ++heard_;
   pending_ = command;
+  attempt_ = 1;
+  retry_reason_.clear();
   if (!put_away(time, out)) start(time, out);
 }
 
@@ -235,6 +238,19 @@ void TaskSequence::fail(const std::string& why, double time, Actions& out) {
   enter(Phase::Failed, time, out);
 }
 
+void TaskSequence::retry(const std::string& why, double time, Actions& out) {
+  if (attempt_ >= s_.grasp_attempts)
+    return fail(why + " (attempt " + std::to_string(attempt_) + " of " +
+                    std::to_string(s_.grasp_attempts) + ")",
+                time, out);
+  ++attempt_;
+  retry_reason_ = why;
+  log_.push_back({"retry", time});
+  pending_ = command_;
+  command_hand("release", time, out);
+  enter(Phase::Release, time, out);
+}
+
 void TaskSequence::step_phase(const Perception& in, Actions& out) {
   const double t = in.time;
   const bool timed_out = t - phase_start_ > s_.phase_timeout_s;
@@ -289,8 +305,7 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
       return;
     case Phase::Grasp:
       if (grasp_done(2)) {
-        if (!in.grasping->holding) return fail("the hand closed on nothing", t, out);
-        if (*goal_ == Goal::Grasp) return enter(Phase::Holding, t, out);
+        if (!in.grasping->holding) return retry("the hand closed on nothing", t, out);
         reach(plus(*object_position_, s_.lift_offset), t, out);
         enter(Phase::Lift, t, out);
       } else if (timed_out) {
@@ -299,6 +314,9 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
       return;
     case Phase::Lift:
       if (reached(in)) {
+        // Up here nothing but the object can touch the hand.
+        if (!holding_) return retry("the object slipped out of the hand as it was lifted", t, out);
+        if (*goal_ == Goal::Grasp) return enter(Phase::Holding, t, out);
         out.attend = s_.basket_colour;
         enter(Phase::FindBasket, t, out);
       } else if (timed_out) {

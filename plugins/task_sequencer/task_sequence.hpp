@@ -3,7 +3,7 @@
 //
 //   idle  = attend the named object and keep looking at it;
 //   reach = attend, reach it, go home;
-//   grasp = attend, reach, grasp (and keep holding);
+//   grasp = attend, reach, grasp, lift (and keep holding it up);
 //   drop  = attend, reach, grasp, lift, find the basket by its colour, reach above it, release
 //           (the grasp inverted), go home.
 //
@@ -34,7 +34,7 @@ enum class Phase {
   Fixate,       // goal idle: keep looking (the sequence is complete)
   Reach,        // hand to the object
   Grasp,        // closing the hand
-  Holding,      // goal grasp: keep holding (complete)
+  Holding,      // goal grasp: keep holding it lifted (complete)
   Lift,         // hand and object up from the table
   FindBasket,   // attend the basket's colour
   ReachBasket,  // hand above the basket
@@ -108,6 +108,10 @@ struct SequencerSettings {
   // Search: when vision has not reported the named object for search_after_s, the head scans
   // these postures (vision's `look`: neck pitch, roll, yaw, eyes tilt, version, vergence, deg),
   // search_hold_s each, until it is seen; the phase timeout bounds the search.
+  // A grasp that closes on nothing, or loses the object as it is lifted (the skin no longer
+  // touches anything 10 cm above the table), is tried again from the start (attend, reach,
+  // grasp) — up to this many attempts in all.
+  int grasp_attempts = 3;
   double search_after_s = 0.5;
   double search_hold_s = 1.0;
   std::vector<HeadPosture> search_postures{{-38, 0, -18, -34, 0, 0}, {-38, 0, -32, -30, 0, 0},
@@ -134,6 +138,9 @@ class TaskSequence {
   long commands_heard() const { return heard_; }
   // Search postures looked from for the current command (0: the object was in view).
   long search_steps() const { return search_steps_; }
+  // Grasp attempts for the current command (1: no retry), and why the last retry was made.
+  int attempt() const { return attempt_; }
+  const std::string& retry_reason() const { return retry_reason_; }
   // True once the current command's sequence is over (Fixate, Holding, Done or Failed).
   bool complete() const;
   const std::optional<Position>& object_position() const { return object_position_; }
@@ -157,6 +164,8 @@ class TaskSequence {
   bool on_the_table(const Position& basket) const;
   void reach(const Position& target, double time, Actions& out);
   void fail(const std::string& why, double time, Actions& out);
+  // Lets go, goes home and starts the command again, or fails when no attempt is left.
+  void retry(const std::string& why, double time, Actions& out);
   void step_phase(const Perception& in, Actions& out);
 
   SequencerSettings s_;
@@ -175,6 +184,9 @@ class TaskSequence {
   std::optional<size_t> search_step_;  // the posture being looked from, while searching
   double search_step_since_ = 0;
   long search_steps_ = 0;
+  int attempt_ = 1;       // of the grasp, for the current command
+  bool holding_ = false;  // grasping's latest `holding`
+  std::string retry_reason_;
   std::vector<Position> fixated_positions_;
   std::optional<Position> object_position_, basket_position_;
   std::vector<Position>

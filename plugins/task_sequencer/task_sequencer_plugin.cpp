@@ -94,6 +94,9 @@ class TaskSequencerPlugin : public cubsim::Plugin {
           "task_sequencer: lowest_centre must be 0 to 0.2 m and highest_basket positive");
     s.lift_offset = offset("lift_offset", s.lift_offset);
     s.basket_offset = offset("basket_offset", s.basket_offset);
+    s.grasp_attempts = param<int>("grasp_attempts", s.grasp_attempts);
+    if (s.grasp_attempts < 1)
+      throw std::runtime_error("task_sequencer: grasp_attempts must be at least 1");
     s.search_after_s = param<double>("search_after", s.search_after_s);
     s.search_hold_s = param<double>("search_hold", s.search_hold_s);
     if (s.search_after_s < 0 || s.search_hold_s <= 0)
@@ -153,6 +156,7 @@ class TaskSequencerPlugin : public cubsim::Plugin {
     host().report_json("goal", nlohmann::json(goal_text()).dump());
     host().report("commands_heard", static_cast<double>(sequence_->commands_heard()));
     host().report("search_steps", static_cast<double>(sequence_->search_steps()));
+    host().report("grasp_attempts", static_cast<double>(sequence_->attempt()));
     if (!sequence_->failure().empty())
       host().report_json("failure", nlohmann::json(sequence_->failure()).dump());
   }
@@ -202,6 +206,9 @@ class TaskSequencerPlugin : public cubsim::Plugin {
       if (phases[i].name == "reach" || phases[i].name == "lift" || phases[i].name == "reach_basket")
         line += " to " + position_text(sequence_->reach_target());
       if (phases[i].name == "failed") line += ": " + sequence_->failure();
+      if (phases[i].name == "retry")
+        line +=
+            " (" + sequence_->retry_reason() + "): attempt " + std::to_string(sequence_->attempt());
       host().info(line);
     }
     publish_phase();
@@ -212,7 +219,8 @@ class TaskSequencerPlugin : public cubsim::Plugin {
                      {"command", command_text()},
                      {"goal", goal_text()},
                      {"commands_heard", sequence_->commands_heard()},
-                     {"complete", sequence_->complete()}};
+                     {"complete", sequence_->complete()},
+                     {"failure", sequence_->failure()}};
     phase_port_.publish({j.dump()});
   }
 

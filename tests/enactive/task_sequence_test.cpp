@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace task_sequencer;
 
 namespace {
@@ -263,4 +265,54 @@ TEST(TaskSequence, ANamedObjectOutOfViewIsSearchedForThenAttendedOrGivenUpOn) {
   rig.ticks(1600, in);
   EXPECT_EQ(rig.sequence.phase(), Phase::Failed);
   EXPECT_NE(rig.sequence.failure().find("search postures"), std::string::npos);
+}
+
+TEST(TaskSequence, AGraspLostAsItIsLiftedIsTriedAgainFromTheStartThenGivenUp) {
+  SequencerSettings settings;
+  settings.grasp_attempts = 2;
+  Rig rig{TaskSequence{settings}, 0, {}};
+  Perception heard;
+  heard.objects = scene();
+  heard.heard = "grasp blue cube";
+  rig.tick(heard);
+  const auto arrive = [&](const Position& target) {
+    Perception p;
+    p.reaching = ReachingStatus{false, true, target, rig.t + 0.01};
+    return rig.tick(p);
+  };
+  const auto grasp_and_lose_it = [&] {
+    rig.ticks(60, {}, 0.55);
+    Perception decided;
+    decided.goal = GoalDecision{Goal::Grasp, 1};
+    const Actions reach = rig.tick(decided);
+    EXPECT_TRUE(reach.reach_target);
+    if (!reach.reach_target) return;
+    arrive(*reach.reach_target);
+    Perception closed;
+    closed.grasping = GraspingStatus{2, true, true, rig.t + 0.01};
+    const Actions lift = rig.tick(closed);
+    EXPECT_TRUE(lift.reach_target);
+    if (!lift.reach_target) return;
+    Perception empty;  // lifted: the skin touches nothing
+    empty.grasping = GraspingStatus{2, true, false, rig.t + 0.01};
+    rig.tick(empty);
+    arrive(*lift.reach_target);
+  };
+  grasp_and_lose_it();
+  EXPECT_EQ(rig.sequence.phase(), Phase::Release);
+  EXPECT_EQ(rig.sequence.attempt(), 2);
+  EXPECT_NE(rig.sequence.retry_reason().find("slipped"), std::string::npos);
+  Perception open;
+  open.grasping = GraspingStatus{0, true, false, rig.t + 0.01};
+  rig.tick(open);
+  ASSERT_EQ(rig.sequence.phase(), Phase::Home);
+  arrive({0, 0, 0});
+  EXPECT_EQ(rig.sequence.phase(), Phase::Attend);  // the same command again
+  grasp_and_lose_it();
+  EXPECT_EQ(rig.sequence.phase(), Phase::Failed);
+  EXPECT_NE(rig.sequence.failure().find("attempt 2 of 2"), std::string::npos)
+      << rig.sequence.failure();
+  const auto n = names(rig.sequence);
+  EXPECT_EQ(std::count(n.begin(), n.end(), "retry"), 1);
+  EXPECT_EQ(std::count(n.begin(), n.end(), "attend"), 2);
 }
