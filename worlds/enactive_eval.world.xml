@@ -65,6 +65,9 @@
       <!-- speech: the command said aloud in one of the voices below; text: the word and its
            learned PB given straight to the robot (the motor side measured without speech). -->
       <param name="hear" value="speech"/>
+      <!-- The named object goes where the learnt reach and the grasp lift cubes (docs/reaching.md:
+           6 of 6 at x 0.19-0.23, y -0.09 to -0.03), the others at least 12 cm from it. -->
+      <param name="reach_region" value="0.19 0.23 -0.09 -0.03"/>
       <param name="voices" value="en-gb-x-gbcwmd+m1 en-gb-x-gbcwmd+f2 en-gb-x-gbcwmd+m7 en-029+m3 en-029+f1 en-029+f4 en-gb+m7 en-us+f4 en-gb-scotland+m7 en-gb-x-rp+f4"/>
     </plugin>
     <plugin name="vision" rate="20">

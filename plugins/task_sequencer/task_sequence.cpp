@@ -71,7 +71,6 @@ Actions TaskSequence::update(const Perception& in) {
     }
   }
   if (in.gaze) gaze_ = in.gaze;
-  if (in.grasping) holding_ = in.grasping->holding;
   if (in.reset) reset(in.time, out);
   if (in.heard) hear(*in.heard, in.time, out);
   step_phase(in, out);
@@ -216,6 +215,24 @@ void TaskSequence::reach(const Position& target, double time, Actions& out) {
   arm_away_ = distance(target, kHome) > 0;
 }
 
+// The skin cannot tell (a cube held between the thumb and the fingers' sides touches no
+// sensor), but the eyes can: an object of the named colour still lying on the table where the
+// hand took it was not lifted.
+bool TaskSequence::left_behind() const {
+  if (!s_.table_top) return false;
+  const int colour =
+      static_cast<int>(std::find(s_.colours.begin(), s_.colours.end(), command_->object.colour) -
+                       s_.colours.begin());
+  for (const SeenObject& o : objects_) {
+    if (o.colour != colour || o.depth <= 0) continue;
+    const bool on_table = o.root[2] < *s_.table_top + s_.lowest_centre + s_.left_behind_m;
+    const double apart =
+        std::hypot(o.root[0] - (*object_position_)[0], o.root[1] - (*object_position_)[1]);
+    if (on_table && apart < s_.left_behind_m) return true;
+  }
+  return false;
+}
+
 bool TaskSequence::on_the_table(const Position& basket) const {
   return !s_.table_top || basket[2] <= *s_.table_top + s_.highest_basket;
 }
@@ -306,17 +323,22 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
     case Phase::Grasp:
       if (grasp_done(2)) {
         if (!in.grasping->holding) return retry("the hand closed on nothing", t, out);
+        if (*goal_ == Goal::Grasp) return enter(Phase::Holding, t, out);
         reach(plus(*object_position_, s_.lift_offset), t, out);
         enter(Phase::Lift, t, out);
+        lifted_at_.reset();
+        left_behind_frames_ = 0;
       } else if (timed_out) {
         fail("the hand did not close", t, out);
       }
       return;
     case Phase::Lift:
-      if (reached(in)) {
-        // Up here nothing but the object can touch the hand.
-        if (!holding_) return retry("the object slipped out of the hand as it was lifted", t, out);
-        if (*goal_ == Goal::Grasp) return enter(Phase::Holding, t, out);
+      if (!lifted_at_ && reached(in)) lifted_at_ = t;
+      if (lifted_at_) {
+        if (in.objects && left_behind()) ++left_behind_frames_;
+        if (t - *lifted_at_ < s_.lift_check_s) return;
+        if (left_behind_frames_ >= 2)
+          return retry("the object stayed on the table as the hand lifted", t, out);
         out.attend = s_.basket_colour;
         enter(Phase::FindBasket, t, out);
       } else if (timed_out) {

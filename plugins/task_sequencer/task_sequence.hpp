@@ -108,10 +108,13 @@ struct SequencerSettings {
   // Search: when vision has not reported the named object for search_after_s, the head scans
   // these postures (vision's `look`: neck pitch, roll, yaw, eyes tilt, version, vergence, deg),
   // search_hold_s each, until it is seen; the phase timeout bounds the search.
-  // A grasp that closes on nothing, or loses the object as it is lifted (the skin no longer
-  // touches anything 10 cm above the table), is tried again from the start (attend, reach,
-  // grasp) — up to this many attempts in all.
+  // A grasp that closes on nothing (no skin contact), or leaves the object on the table as the
+  // hand lifts (vision sees one of its colour within left_behind_m of where it was, on the
+  // table, in the lift_check_s after the lift), is tried again from the start (attend, reach,
+  // grasp) — up to grasp_attempts in all.
   int grasp_attempts = 3;
+  double lift_check_s = 0.5;
+  double left_behind_m = 0.05;
   double search_after_s = 0.5;
   double search_hold_s = 1.0;
   std::vector<HeadPosture> search_postures{{-38, 0, -18, -34, 0, 0}, {-38, 0, -32, -30, 0, 0},
@@ -162,6 +165,7 @@ class TaskSequence {
   void search(const Perception& in, Actions& out);
   bool reached(const Perception& in) const;
   bool on_the_table(const Position& basket) const;
+  bool left_behind() const;
   void reach(const Position& target, double time, Actions& out);
   void fail(const std::string& why, double time, Actions& out);
   // Lets go, goes home and starts the command again, or fails when no attempt is left.
@@ -184,8 +188,9 @@ class TaskSequence {
   std::optional<size_t> search_step_;  // the posture being looked from, while searching
   double search_step_since_ = 0;
   long search_steps_ = 0;
-  int attempt_ = 1;       // of the grasp, for the current command
-  bool holding_ = false;  // grasping's latest `holding`
+  int attempt_ = 1;                  // of the grasp, for the current command
+  std::optional<double> lifted_at_;  // when the lift target was reached
+  int left_behind_frames_ = 0;
   std::string retry_reason_;
   std::vector<Position> fixated_positions_;
   std::optional<Position> object_position_, basket_position_;

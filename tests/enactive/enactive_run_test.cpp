@@ -1,6 +1,6 @@
-// The enactive plugins in the real cubsim executable, on the grounding world, judged from the
-// simulator's truth by the experimenter plugin. Runs from the repository root, where the worlds'
-// model paths (models/...) resolve.
+// The enactive plugins in the real cubsim executable, on the grounding, demo and evaluation
+// worlds, judged from the simulator's truth by the experimenter plugin. Runs from the repository
+// root, where the worlds' model paths (models/...) resolve.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -72,4 +72,39 @@ TEST(EnactiveRun, TheDemoDropsTheBlueCubeIntoTheBasket) {
     EXPECT_NE(at, phases.end()) << "phase " << name << " missing or out of order";
   }
   EXPECT_EQ(m["experimenter"]["success_rate"], 1.0) << m["experimenter"].dump();
+}
+
+// The motor side on its own: two random layouts, the commands given as text (no speech); each
+// named object within the learnt reach, judged from the truth.
+TEST(EnactiveRun, CommandsGivenAsTextAreCarriedOutInRandomLayouts) {
+  const auto dir = scratch("text");
+  const auto out = run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR +
+                              "/enactive_eval.world.xml --set enactive_eval.episodes=2 "
+                              "--set enactive_eval.hear=text "
+                              "--set \"enactive_eval.command=grasp red cube; reach green ball\" "
+                              "--report " +
+                              (dir / "r.json").string() + " --output " + (dir / "out").string());
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  const auto& m = read_json(dir / "r.json")["metrics"]["enactive_eval"];
+  EXPECT_EQ(m["episodes"], 2);
+  EXPECT_EQ(m["heard_right_rate"], 1.0) << m.dump();
+  EXPECT_EQ(m["goal_selection_accuracy"], 1.0) << m.dump();
+  EXPECT_GE(m["success_rate"].get<double>(), 0.5) << m.dump();
+  EXPECT_EQ(m["wrong_object_rate"], 0.0) << m.dump();
+}
+
+TEST(EnactiveRun, BadEvaluationAndSearchSettingsStopTheRunNamingThem) {
+  const std::string world = std::string("run ") + CUBSIM_WORLDS_DIR + "/enactive_eval.world.xml ";
+  const auto hear = run_cubsim(world + "--duration 0.01 --set enactive_eval.hear=shout");
+  EXPECT_NE(hear.exit_code, 0);
+  EXPECT_NE(hear.output.find("hear 'shout'"), std::string::npos) << hear.output;
+  const auto model = run_cubsim(world +
+                                "--duration 0.01 --set enactive_eval.hear=text "
+                                "--set enactive_eval.speech_model=models/none.speech-model");
+  EXPECT_NE(model.exit_code, 0);
+  EXPECT_NE(model.output.find("speech_model"), std::string::npos) << model.output;
+  const auto postures =
+      run_cubsim(world + "--duration 0.01 --set \"task_sequencer.search_postures=-38 0 -18\"");
+  EXPECT_NE(postures.exit_code, 0);
+  EXPECT_NE(postures.output.find("search_postures"), std::string::npos) << postures.output;
 }

@@ -109,7 +109,9 @@ TEST(TaskSequence, DropRunsEveryPhaseInOrderAndTargetsTheCubeThenAboveTheBasket)
   const Actions lift = rig.tick(closed);
   ASSERT_TRUE(lift.reach_target);
   EXPECT_NEAR((*lift.reach_target)[2], -0.04 + 0.10, 1e-9);
-  const Actions look = arrive(*lift.reach_target);
+  arrive(*lift.reach_target);
+  Actions look;  // the object is checked to have left the table first
+  for (int i = 0; i < 60 && !look.attend; ++i) look = rig.tick({});
   ASSERT_TRUE(look.attend);
   EXPECT_EQ(*look.attend, "magenta");
   Actions above;
@@ -209,6 +211,7 @@ TEST(TaskSequence, ABasketSeenHighAboveTheTableIsTheHandInFrontOfItAndIsIgnored)
   const Actions lift = rig.tick(closed);
   p.reaching = ReachingStatus{false, true, *lift.reach_target, rig.t + 0.01};
   rig.tick(p);
+  rig.ticks(60, {});
   ASSERT_EQ(rig.sequence.phase(), Phase::FindBasket);
   auto occluded = scene();
   occluded[2].root = {0.26, -0.08, 0.21};  // the lifted hand's depth where the basket is
@@ -270,10 +273,11 @@ TEST(TaskSequence, ANamedObjectOutOfViewIsSearchedForThenAttendedOrGivenUpOn) {
 TEST(TaskSequence, AGraspLostAsItIsLiftedIsTriedAgainFromTheStartThenGivenUp) {
   SequencerSettings settings;
   settings.grasp_attempts = 2;
+  settings.table_top = -0.06;
   Rig rig{TaskSequence{settings}, 0, {}};
   Perception heard;
   heard.objects = scene();
-  heard.heard = "grasp blue cube";
+  heard.heard = "drop blue cube into basket";
   rig.tick(heard);
   const auto arrive = [&](const Position& target) {
     Perception p;
@@ -283,7 +287,7 @@ TEST(TaskSequence, AGraspLostAsItIsLiftedIsTriedAgainFromTheStartThenGivenUp) {
   const auto grasp_and_lose_it = [&] {
     rig.ticks(60, {}, 0.55);
     Perception decided;
-    decided.goal = GoalDecision{Goal::Grasp, 1};
+    decided.goal = GoalDecision{Goal::Drop, 1};
     const Actions reach = rig.tick(decided);
     EXPECT_TRUE(reach.reach_target);
     if (!reach.reach_target) return;
@@ -293,15 +297,15 @@ TEST(TaskSequence, AGraspLostAsItIsLiftedIsTriedAgainFromTheStartThenGivenUp) {
     const Actions lift = rig.tick(closed);
     EXPECT_TRUE(lift.reach_target);
     if (!lift.reach_target) return;
-    Perception empty;  // lifted: the skin touches nothing
-    empty.grasping = GraspingStatus{2, true, false, rig.t + 0.01};
-    rig.tick(empty);
     arrive(*lift.reach_target);
+    Perception left;  // the hand is up, the cube still on the table where it was
+    left.objects = scene();
+    rig.ticks(60, left);
   };
   grasp_and_lose_it();
   EXPECT_EQ(rig.sequence.phase(), Phase::Release);
   EXPECT_EQ(rig.sequence.attempt(), 2);
-  EXPECT_NE(rig.sequence.retry_reason().find("slipped"), std::string::npos);
+  EXPECT_NE(rig.sequence.retry_reason().find("stayed on the table"), std::string::npos);
   Perception open;
   open.grasping = GraspingStatus{0, true, false, rig.t + 0.01};
   rig.tick(open);
