@@ -146,6 +146,16 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
           if (seq_.heard > heard_before_)
             begin_episode(commands_[episode_ % commands_.size()], "microphone", t);
         } else if (t - stage_start_ >= settle_s_ && t >= (episode_ == 0 ? say_at_ : 0)) {
+          if (random_layout_ && displaced() && relayouts_ < 3) {  // knocked while laid out
+            ++relayouts_;
+            host().warn("enactive_eval: t=" + seconds(t) + " s episode " +
+                        std::to_string(episode_) + ": the " + next_command_.object.text() +
+                        " moved as the scene settled; laid out again");
+            lay_out(named_body(next_command_));
+            stage_start_ = t;
+            return;
+          }
+          relayouts_ = 0;
           say_command(t);
         }
         return;
@@ -256,6 +266,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     const auto spots = random_layout(
         object_bodies_.size(), region_, min_distance_, clear, basket_clearance_,
         [this] { return host().random_uniform(); }, reach_region_, reach_clearance_);
+    placed_named_ = spots.front();
     for (size_t k = 0; k < spots.size(); ++k)
       host().place_body(body_index(object_bodies_[order[k]]),
                         {spots[k].x, spots[k].y, rest_poses_[order[k]][2], 1, 0, 0, 0});
@@ -272,6 +283,14 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     poses[named][0] = reach_spot_->x, poses[named][1] = reach_spot_->y;
     for (size_t i = 0; i < poses.size(); ++i)
       host().place_body(body_index(object_bodies_[i]), poses[i]);
+  }
+
+  // The named object is no longer where it was put (more than 2 cm off, or fallen).
+  bool displaced() {
+    const auto p = host().body_pose(body_index(object_bodies_[named_body(next_command_)]));
+    const auto rest = rest_poses_[named_body(next_command_)];
+    return std::hypot(p[0] - placed_named_.x, p[1] - placed_named_.y) > 0.02 ||
+           std::abs(p[2] - rest[2]) > 0.02;
   }
 
   Command draw_command() {
@@ -463,6 +482,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   std::vector<std::string> voices_, object_bodies_, hand_prefixes_;
   std::vector<cubsim::Pose> rest_poses_;
   std::optional<Spot> reach_spot_;
+  Spot placed_named_{0, 0};  // where the random layout put the named object
+  int relayouts_ = 0;
   double reach_clearance_ = 0.12;
   int32_t basket_body_ = -1;
   Basket basket_;

@@ -36,8 +36,8 @@ Position median(std::vector<Position> positions) {
 
 const char* phase_name(Phase phase) {
   static constexpr const char* kNames[] = {
-      "waiting", "attend",      "select_goal",  "fixate",  "reach", "grasp", "holding",
-      "lift",    "find_basket", "reach_basket", "release", "home",  "done",  "failed"};
+      "waiting",     "attend",       "select_goal", "fixate", "reach", "grasp",  "holding", "lift",
+      "find_basket", "reach_basket", "release",     "home",   "done",  "failed", "touch"};
   return kNames[static_cast<int>(phase)];
 }
 
@@ -310,14 +310,19 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
       return;
     case Phase::Reach:
       if (reached(in)) {
-        if (*goal_ == Goal::Reach) {
-          reach(kHome, t, out);
-          return enter(Phase::Home, t, out);
-        }
         command_hand("grasp", t, out);
+        if (*goal_ == Goal::Reach) return enter(Phase::Touch, t, out);
         enter(Phase::Grasp, t, out);
       } else if (timed_out) {
         fail("the arm did not reach the object", t, out);
+      }
+      return;
+    case Phase::Touch:
+      if (grasp_done(2)) {
+        command_hand("release", t, out);
+        enter(Phase::Release, t, out);
+      } else if (timed_out) {
+        fail("the hand did not close on the object", t, out);
       }
       return;
     case Phase::Grasp:

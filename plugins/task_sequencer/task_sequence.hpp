@@ -2,7 +2,7 @@
 // the goal selection network chose into behaviour, phase by phase.
 //
 //   idle  = attend the named object and keep looking at it;
-//   reach = attend, reach it, go home;
+//   reach = attend, reach it, touch it (close and open the fingers), go home;
 //   grasp = attend, reach, grasp, lift (and keep holding it up);
 //   drop  = attend, reach, grasp, lift, find the basket by its colour, reach above it, release
 //           (the grasp inverted), go home.
@@ -42,6 +42,8 @@ enum class Phase {
   Home,         // arm home, gaze home
   Done,         // complete, arm home
   Failed,       // a phase did not complete; see failure()
+  Touch,        // goal reach: the fingers close on the object once, then open (the open hand's
+                // grasp point is between the thumb and the fingers, touching nothing)
 };
 const char* phase_name(Phase phase);
 

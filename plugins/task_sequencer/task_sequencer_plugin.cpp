@@ -95,6 +95,10 @@ class TaskSequencerPlugin : public cubsim::Plugin {
     s.lift_offset = offset("lift_offset", s.lift_offset);
     s.basket_offset = offset("basket_offset", s.basket_offset);
     s.grasp_attempts = param<int>("grasp_attempts", s.grasp_attempts);
+    s.lift_check_s = param<double>("lift_check", s.lift_check_s);
+    s.left_behind_m = param<double>("left_behind", s.left_behind_m);
+    if (s.lift_check_s < 0 || s.left_behind_m < 0)
+      throw std::runtime_error("task_sequencer: lift_check and left_behind must be >= 0");
     if (s.grasp_attempts < 1)
       throw std::runtime_error("task_sequencer: grasp_attempts must be at least 1");
     s.search_after_s = param<double>("search_after", s.search_after_s);
