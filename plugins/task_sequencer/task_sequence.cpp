@@ -225,7 +225,7 @@ bool TaskSequence::left_behind() const {
                        s_.colours.begin());
   for (const SeenObject& o : objects_) {
     if (o.colour != colour || o.depth <= 0) continue;
-    const bool on_table = o.root[2] < *s_.table_top + s_.lowest_centre + s_.left_behind_m;
+    const bool on_table = o.root[2] < *s_.table_top + s_.lowest_centre + 0.03;
     const double apart =
         std::hypot(o.root[0] - (*object_position_)[0], o.root[1] - (*object_position_)[1]);
     if (on_table && apart < s_.left_behind_m) return true;

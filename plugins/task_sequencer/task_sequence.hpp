@@ -116,7 +116,7 @@ struct SequencerSettings {
   // grasp) — up to grasp_attempts in all.
   int grasp_attempts = 3;
   double lift_check_s = 0.5;
-  double left_behind_m = 0.05;
+  double left_behind_m = 0.08;  // a ball rolls a few cm as the fingers let it go
   double search_after_s = 0.5;
   double search_hold_s = 1.0;
   std::vector<HeadPosture> search_postures{{-38, 0, -18, -34, 0, 0}, {-38, 0, -32, -30, 0, 0},
