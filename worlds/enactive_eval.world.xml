@@ -93,10 +93,11 @@
       <param name="colours" value="red yellow green blue magenta"/>
       <param name="basket_colour" value="magenta"/>
       <param name="table_top" value="-0.06"/>
-      <!-- Vision places the basket's centre 3 cm too far and 3 cm to the right (measured on
-           this scene, median of its sightings: 0.35 -0.24, truth 0.32 -0.21): the centre is put
-           2/3 of the apparent radius behind the seen surface, much for a 16 cm object. -->
-      <param name="basket_offset" value="-0.03 0.03 0.15"/>
+      <!-- In random layouts vision places the basket's centre at 0.31 -0.20 (median of its
+           sightings, six drop episodes, all within 2 mm; truth 0.32 -0.21): 1 cm near and 1 cm
+           left. The demo scene's correction (3 cm the other way) put the cube against the
+           basket's near wall here. -->
+      <param name="basket_offset" value="0.01 -0.01 0.15"/>
     </plugin>
     <plugin name="reaching" rate="100"/>
     <!-- The grasp that lifts objects from the table at the reached hand point (models/README.md). -->
