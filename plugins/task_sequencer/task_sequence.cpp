@@ -351,6 +351,9 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
       }
       return;
     case Phase::FindBasket: {
+      // The lifted hand hid the table below it; the object left there shows as the gaze turns.
+      if (in.objects && left_behind() && ++left_behind_frames_ >= 3)
+        return retry("the object was left on the table (seen on the way to the basket)", t, out);
       const bool fixated_basket = fixated(in, std::nullopt, out);
       std::erase_if(fixated_positions_, [&](const Position& p) { return !on_the_table(p); });
       if ((fixated_basket && !fixated_positions_.empty()) ||
@@ -368,6 +371,8 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
       return;
     }
     case Phase::ReachBasket:
+      if (in.objects && left_behind() && ++left_behind_frames_ >= 3)
+        return retry("the object was left on the table (seen on the way to the basket)", t, out);
       if (reached(in)) {
         command_hand("release", t, out);
         enter(Phase::Release, t, out);

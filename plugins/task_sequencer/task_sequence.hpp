@@ -107,16 +107,16 @@ struct SequencerSettings {
   // without fixating it (the arm and the object in hand hide part of it), of the former alone.
   double basket_search_s = 4;
   double target_match_m = 0.002;  // a reaching status belongs to our target within this
-  // Search: when vision has not reported the named object for search_after_s, the head scans
-  // these postures (vision's `look`: neck pitch, roll, yaw, eyes tilt, version, vergence, deg),
-  // search_hold_s each, until it is seen; the phase timeout bounds the search.
-  // A grasp that closes on nothing (no skin contact), or leaves the object on the table as the
-  // hand lifts (vision sees one of its colour within left_behind_m of where it was, on the
-  // table, in the lift_check_s after the lift), is tried again from the start (attend, reach,
-  // grasp) — up to grasp_attempts in all.
+  // A grasp that closes on nothing (no skin contact), or leaves the object on the table (vision
+  // sees one of its colour on the table within left_behind_m of where it was: twice in the
+  // lift_check_s after the lift, or three times from then until the hand is above the basket),
+  // is tried again from the start (attend, reach, grasp) — up to grasp_attempts in all.
   int grasp_attempts = 3;
   double lift_check_s = 0.5;
   double left_behind_m = 0.08;  // a ball rolls a few cm as the fingers let it go
+  // Search: when vision has not reported the named object for search_after_s, the head scans
+  // these postures (vision's `look`: neck pitch, roll, yaw, eyes tilt, version, vergence, deg),
+  // search_hold_s each, until it is seen; the phase timeout bounds the search.
   double search_after_s = 0.5;
   double search_hold_s = 1.0;
   std::vector<HeadPosture> search_postures{{-38, 0, -18, -34, 0, 0}, {-38, 0, -32, -30, 0, 0},

@@ -216,6 +216,7 @@ TEST(TaskSequence, ABasketSeenHighAboveTheTableIsTheHandInFrontOfItAndIsIgnored)
   auto occluded = scene();
   occluded[2].root = {0.26, -0.08, 0.21};  // the lifted hand's depth where the basket is
   occluded[2].image_x = 0.5;
+  occluded[1].root = {0.27, -0.08, 0.06};  // the cube is up in the hand
   Actions above;
   int ticks = 0;
   for (; ticks < 600 && !above.reach_target; ++ticks) {
