@@ -81,11 +81,12 @@ TEST(EnactiveRun, CommandsGivenAsTextAreCarriedOutInRandomLayouts) {
   const auto out = run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR +
                               "/enactive_eval.world.xml --set enactive_eval.episodes=2 "
                               "--set enactive_eval.hear=text "
-                              "--set \"enactive_eval.command=grasp red cube; reach green ball\" "
+                              "--set \"enactive_eval.command=grasp red cube; reach blue cube\" "
                               "--report " +
                               (dir / "r.json").string() + " --output " + (dir / "out").string());
   ASSERT_EQ(out.exit_code, 0) << out.output;
-  const auto& m = read_json(dir / "r.json")["metrics"]["enactive_eval"];
+  const auto r = read_json(dir / "r.json");
+  const auto& m = r["metrics"]["enactive_eval"];
   EXPECT_EQ(m["episodes"], 2);
   EXPECT_EQ(m["heard_right_rate"], 1.0) << m.dump();
   EXPECT_EQ(m["goal_selection_accuracy"], 1.0) << m.dump();
