@@ -16,6 +16,7 @@
 #include "ground_truth.hpp"
 #include "scene_layout.hpp"
 #include "spoken_command.hpp"
+#include "text_command.hpp"
 
 namespace {
 
@@ -28,7 +29,7 @@ enum class Stage { Layout, Settle, Listen, Verdict, Reset, Finished };
 
 // The task sequencer's latest /task_sequencer/phase.
 struct SequencerView {
-  std::string phase = "waiting", command, goal;
+  std::string phase = "waiting", command, goal, failure;
   long heard = 0;
   bool complete = false;
 };
@@ -95,7 +96,24 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     const std::string audio_port = param<std::string>("audio_port", "/audio/in");
     if (sample_rate <= 0 || block <= 0)
       throw std::runtime_error("enactive_eval: sample_rate and block must be positive");
-    if (speak_) {  // otherwise the microphone is the robot's only audio source
+    const std::string hear = param<std::string>("hear", "speech");
+    if (hear != "speech" && hear != "text")
+      throw std::runtime_error("enactive_eval: hear '" + hear +
+                               "' is neither speech (say it aloud) nor text (give the word and "
+                               "its PB straight to the robot, bypassing speech)");
+    if (hear == "text" && speak_) {
+      const std::string model =
+          param<std::string>("speech_model", "models/enactive_commands.speech-model");
+      try {
+        command_pbs_ = load_command_pbs(model);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(std::string("enactive_eval: hear=text needs the speech "
+                                             "model's PBs (parameter speech_model): ") +
+                                 e.what());
+      }
+      pb_ = output<cubsim::Vector>("/speech/pb");
+      word_ = output<Text>("/speech/word");
+    } else if (speak_) {  // otherwise the microphone is the robot's only audio source
       voice_.emplace(sample_rate, block);
       audio_ = output<cubsim::Audio>(audio_port);
     }
@@ -128,6 +146,16 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
           if (seq_.heard > heard_before_)
             begin_episode(commands_[episode_ % commands_.size()], "microphone", t);
         } else if (t - stage_start_ >= settle_s_ && t >= (episode_ == 0 ? say_at_ : 0)) {
+          if (random_layout_ && displaced() && relayouts_ < 3) {  // knocked while laid out
+            ++relayouts_;
+            host().warn("enactive_eval: t=" + seconds(t) + " s episode " +
+                        std::to_string(episode_) + ": the " + next_command_.object.text() +
+                        " moved as the scene settled; laid out again");
+            lay_out(named_body(next_command_));
+            stage_start_ = t;
+            return;
+          }
+          relayouts_ = 0;
           say_command(t);
         }
         return;
@@ -142,7 +170,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
         return;
       case Stage::Verdict:
         watch_contacts();
-        if (t - stage_start_ >= 0.5) judge(t, seq_.phase == "failed" ? "the sequence failed" : "");
+        if (t - stage_start_ >= 0.5)
+          judge(t, seq_.phase == "failed" ? "the sequence failed in " + seq_.failure : "");
         return;
       case Stage::Reset:
         if (t - stage_start_ >= 0.5 && (seq_.phase == "done" || seq_.phase == "waiting" ||
@@ -219,8 +248,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   void read_phase(const std::string& json) {
     const nlohmann::json j = nlohmann::json::parse(json, nullptr, false);
     if (j.is_discarded()) return;
-    seq_ = {j.value("phase", ""), j.value("command", ""), j.value("goal", ""),
-            j.value("commands_heard", 0L), j.value("complete", false)};
+    seq_ = {j.value("phase", ""),   j.value("command", ""),        j.value("goal", ""),
+            j.value("failure", ""), j.value("commands_heard", 0L), j.value("complete", false)};
   }
 
   // The named object goes first, into reach_region: the arm's learnt reach on the table is a
@@ -237,6 +266,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     const auto spots = random_layout(
         object_bodies_.size(), region_, min_distance_, clear, basket_clearance_,
         [this] { return host().random_uniform(); }, reach_region_, reach_clearance_);
+    placed_named_ = spots.front();
     for (size_t k = 0; k < spots.size(); ++k)
       host().place_body(body_index(object_bodies_[order[k]]),
                         {spots[k].x, spots[k].y, rest_poses_[order[k]][2], 1, 0, 0, 0});
@@ -255,6 +285,14 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
       host().place_body(body_index(object_bodies_[i]), poses[i]);
   }
 
+  // The named object is no longer where it was put (more than 2 cm off, or fallen).
+  bool displaced() {
+    const auto p = host().body_pose(body_index(object_bodies_[named_body(next_command_)]));
+    const auto rest = rest_poses_[named_body(next_command_)];
+    return std::hypot(p[0] - placed_named_.x, p[1] - placed_named_.y) > 0.02 ||
+           std::abs(p[2] - rest[2]) > 0.02;
+  }
+
   Command draw_command() {
     const auto& all = cubsim::enactive::all_commands();
     return commands_.empty() ? all[static_cast<size_t>(host().random_u64() % all.size())]
@@ -263,9 +301,17 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
 
   void say_command(double t) {
     const Command command = next_command_;
+    heard_before_ = seq_.heard;
+    if (!command_pbs_.empty()) {  // hear=text: what speech would publish, hearing it right
+      const auto& pb = command_pbs_.at(command.text);
+      pb_.publish({{pb[0], pb[1]}, {"pb1", "pb2"}});
+      word_.publish({heard_word_message(command.text)});
+      host().info("enactive_eval: t=" + seconds(t) + " s episode " + std::to_string(episode_) +
+                  ": gives \"" + command.text + "\" as text");
+      return begin_episode(command, "text", t);
+    }
     const std::string voice = voices_[static_cast<size_t>(host().random_u64() % voices_.size())];
     voice_->say(command.text, voice, static_cast<int64_t>(t * voice_->sample_rate()));
-    heard_before_ = seq_.heard;
     host().info("enactive_eval: t=" + seconds(t) + " s episode " + std::to_string(episode_) +
                 ": says \"" + command.text + "\" (voice " + voice + ")");
     begin_episode(command, voice, t);
@@ -280,6 +326,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     record_.voice = voice;
     record_.said_at = t;
     command_ = command;
+    record_.object_start = named_position();
     touched_.clear();
     enter(Stage::Listen, t);
   }
@@ -354,6 +401,11 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     return out;
   }
 
+  std::array<double, 3> named_position() {
+    const auto p = host().body_pose(body_index(object_bodies_[named_body(command_)]));
+    return {p[0], p[1], p[2]};
+  }
+
   Basket basket_with_pose() {
     Basket b = basket_;
     const auto p = host().body_pose(basket_body_);
@@ -389,12 +441,17 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     record_.phase = seq_.phase;
     record_.failure = record_.success ? "" : (failure.empty() ? "outcome not reached" : failure);
     record_.sim_s = t - record_.said_at;
+    record_.object_end = named_position();
     records_.push_back(record_);
     host().info("enactive_eval: t=" + seconds(t) + " s episode " + std::to_string(episode_) +
                 ": \"" + record_.command + "\" heard as \"" + record_.heard + "\", goal " +
                 (record_.goal.empty() ? "none" : record_.goal) + ": " +
                 (record_.success ? "success" : "FAILURE (" + record_.failure + ")") +
-                (record_.wrong_object ? ", wrong object" : ""));
+                (record_.wrong_object ? ", wrong object" : "") +
+                (record_.success
+                     ? ""
+                     : "; the " + command_.object.text() + " " + where(record_.object_start) +
+                           " -> " + where(record_.object_end)));
     stage_ = Stage::Finished;
   }
 
@@ -403,6 +460,12 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     if (episode_ < episodes_) return enter(speak_ ? Stage::Layout : Stage::Settle, t);
     enter(Stage::Finished, t);
     host().request_stop(false, "enactive_eval: " + std::to_string(episodes_) + " episode(s) done");
+  }
+
+  static std::string where(const std::array<double, 3>& p) {
+    char text[64];
+    std::snprintf(text, sizeof text, "(%.3f %.3f %.3f)", p[0], p[1], p[2]);
+    return text;
   }
 
   static std::string seconds(double t) {
@@ -419,6 +482,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   std::vector<std::string> voices_, object_bodies_, hand_prefixes_;
   std::vector<cubsim::Pose> rest_poses_;
   std::optional<Spot> reach_spot_;
+  Spot placed_named_{0, 0};  // where the random layout put the named object
+  int relayouts_ = 0;
   double reach_clearance_ = 0.12;
   int32_t basket_body_ = -1;
   Basket basket_;
@@ -427,6 +492,9 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   Command next_command_{};
   std::optional<Voice> voice_;
   cubsim::Output<cubsim::Audio> audio_;
+  CommandPbs command_pbs_;  // hear=text only
+  cubsim::Output<cubsim::Vector> pb_;
+  cubsim::Output<Text> word_;
   cubsim::Input<Text> phase_;
   cubsim::Output<Text> reset_;
   cubsim::Input<cubsim::Contacts> contacts_;

@@ -36,8 +36,8 @@ Position median(std::vector<Position> positions) {
 
 const char* phase_name(Phase phase) {
   static constexpr const char* kNames[] = {
-      "waiting", "attend",      "select_goal",  "fixate",  "reach", "grasp", "holding",
-      "lift",    "find_basket", "reach_basket", "release", "home",  "done",  "failed"};
+      "waiting",     "attend",       "select_goal", "fixate", "reach", "grasp",  "holding", "lift",
+      "find_basket", "reach_basket", "release",     "home",   "done",  "failed", "touch"};
   return kNames[static_cast<int>(phase)];
 }
 
@@ -84,6 +84,8 @@ void TaskSequence::hear(const std::string& word, double time, Actions& out) {
   if (!command) return;
   ++heard_;
   pending_ = command;
+  attempt_ = 1;
+  retry_reason_.clear();
   if (!put_away(time, out)) start(time, out);
 }
 
@@ -122,6 +124,9 @@ void TaskSequence::start(double time, Actions& out) {
   object_position_.reset();
   basket_position_.reset();
   enter(Phase::Attend, time, out);
+  named_seen_at_ = time;
+  search_step_.reset();
+  search_steps_ = 0;
   attend_named(out, command_->object.colour,
                cubsim::enactive::select_object(objects_, s_.colours, command_->object));
 }
@@ -135,6 +140,25 @@ void TaskSequence::attend_named(Actions& out, const std::string& colour,
   char text[96];
   std::snprintf(text, sizeof text, "%s %.4f %.4f", colour.c_str(), objects_[*seen].image_x,
                 objects_[*seen].image_y);
+  out.attend = text;
+}
+
+void TaskSequence::search(const Perception& in, Actions& out) {
+  if (!in.objects || s_.search_postures.empty()) return;
+  if (cubsim::enactive::select_object(objects_, s_.colours, command_->object)) {
+    named_seen_at_ = in.time;
+    search_step_.reset();  // fixated() turns the gaze to it
+    return;
+  }
+  if (in.time - named_seen_at_ < s_.search_after_s) return;
+  if (search_step_ && in.time - search_step_since_ < s_.search_hold_s) return;
+  search_step_ = search_step_ ? (*search_step_ + 1) % s_.search_postures.size() : 0;
+  search_step_since_ = in.time;
+  ++search_steps_;
+  const HeadPosture& p = s_.search_postures[*search_step_];
+  char text[128];
+  std::snprintf(text, sizeof text, "look %.1f %.1f %.1f %.1f %.1f %.1f", p[0], p[1], p[2], p[3],
+                p[4], p[5]);
   out.attend = text;
 }
 
@@ -191,6 +215,24 @@ void TaskSequence::reach(const Position& target, double time, Actions& out) {
   arm_away_ = distance(target, kHome) > 0;
 }
 
+// The skin cannot tell (a cube held between the thumb and the fingers' sides touches no
+// sensor), but the eyes can: an object of the named colour still lying on the table where the
+// hand took it was not lifted.
+bool TaskSequence::left_behind() const {
+  if (!s_.table_top) return false;
+  const int colour =
+      static_cast<int>(std::find(s_.colours.begin(), s_.colours.end(), command_->object.colour) -
+                       s_.colours.begin());
+  for (const SeenObject& o : objects_) {
+    if (o.colour != colour || o.depth <= 0) continue;
+    const bool on_table = o.root[2] < *s_.table_top + s_.lowest_centre + 0.03;
+    const double apart =
+        std::hypot(o.root[0] - (*object_position_)[0], o.root[1] - (*object_position_)[1]);
+    if (on_table && apart < s_.left_behind_m) return true;
+  }
+  return false;
+}
+
 bool TaskSequence::on_the_table(const Position& basket) const {
   return !s_.table_top || basket[2] <= *s_.table_top + s_.highest_basket;
 }
@@ -213,6 +255,19 @@ void TaskSequence::fail(const std::string& why, double time, Actions& out) {
   enter(Phase::Failed, time, out);
 }
 
+void TaskSequence::retry(const std::string& why, double time, Actions& out) {
+  if (attempt_ >= s_.grasp_attempts)
+    return fail(why + " (attempt " + std::to_string(attempt_) + " of " +
+                    std::to_string(s_.grasp_attempts) + ")",
+                time, out);
+  ++attempt_;
+  retry_reason_ = why;
+  log_.push_back({"retry", time});
+  pending_ = command_;
+  command_hand("release", time, out);
+  enter(Phase::Release, time, out);
+}
+
 void TaskSequence::step_phase(const Perception& in, Actions& out) {
   const double t = in.time;
   const bool timed_out = t - phase_start_ > s_.phase_timeout_s;
@@ -228,6 +283,7 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
     case Phase::Failed:
       return;
     case Phase::Attend:
+      search(in, out);
       if (fixated(in, command_->object, out)) {
         object_position_ = median(fixated_positions_);
         if (s_.table_top)
@@ -235,7 +291,11 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
               std::max((*object_position_)[2], *s_.table_top + s_.lowest_centre);
         enter(Phase::SelectGoal, t, out);
       } else if (timed_out) {
-        fail("the " + command_->object.text() + " was never fixated", t, out);
+        fail("the " + command_->object.text() + " was never fixated" +
+                 (search_steps_ > 0
+                      ? " (not found from " + std::to_string(search_steps_) + " search postures)"
+                      : ""),
+             t, out);
       }
       return;
     case Phase::SelectGoal:
@@ -250,28 +310,40 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
       return;
     case Phase::Reach:
       if (reached(in)) {
-        if (*goal_ == Goal::Reach) {
-          reach(kHome, t, out);
-          return enter(Phase::Home, t, out);
-        }
         command_hand("grasp", t, out);
+        if (*goal_ == Goal::Reach) return enter(Phase::Touch, t, out);
         enter(Phase::Grasp, t, out);
       } else if (timed_out) {
         fail("the arm did not reach the object", t, out);
       }
       return;
+    case Phase::Touch:
+      if (grasp_done(2)) {
+        command_hand("release", t, out);
+        enter(Phase::Release, t, out);
+      } else if (timed_out) {
+        fail("the hand did not close on the object", t, out);
+      }
+      return;
     case Phase::Grasp:
       if (grasp_done(2)) {
-        if (!in.grasping->holding) return fail("the hand closed on nothing", t, out);
+        if (!in.grasping->holding) return retry("the hand closed on nothing", t, out);
         if (*goal_ == Goal::Grasp) return enter(Phase::Holding, t, out);
         reach(plus(*object_position_, s_.lift_offset), t, out);
         enter(Phase::Lift, t, out);
+        lifted_at_.reset();
+        left_behind_frames_ = 0;
       } else if (timed_out) {
         fail("the hand did not close", t, out);
       }
       return;
     case Phase::Lift:
-      if (reached(in)) {
+      if (!lifted_at_ && reached(in)) lifted_at_ = t;
+      if (lifted_at_) {
+        if (in.objects && left_behind()) ++left_behind_frames_;
+        if (t - *lifted_at_ < s_.lift_check_s) return;
+        if (left_behind_frames_ >= 2)
+          return retry("the object stayed on the table as the hand lifted", t, out);
         out.attend = s_.basket_colour;
         enter(Phase::FindBasket, t, out);
       } else if (timed_out) {
@@ -279,6 +351,9 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
       }
       return;
     case Phase::FindBasket: {
+      // The lifted hand hid the table below it; the object left there shows as the gaze turns.
+      if (in.objects && left_behind() && ++left_behind_frames_ >= 3)
+        return retry("the object was left on the table (seen on the way to the basket)", t, out);
       const bool fixated_basket = fixated(in, std::nullopt, out);
       std::erase_if(fixated_positions_, [&](const Position& p) { return !on_the_table(p); });
       if ((fixated_basket && !fixated_positions_.empty()) ||
@@ -296,6 +371,8 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
       return;
     }
     case Phase::ReachBasket:
+      if (in.objects && left_behind() && ++left_behind_frames_ >= 3)
+        return retry("the object was left on the table (seen on the way to the basket)", t, out);
       if (reached(in)) {
         command_hand("release", t, out);
         enter(Phase::Release, t, out);

@@ -2,8 +2,8 @@
 // the goal selection network chose into behaviour, phase by phase.
 //
 //   idle  = attend the named object and keep looking at it;
-//   reach = attend, reach it, go home;
-//   grasp = attend, reach, grasp (and keep holding);
+//   reach = attend, reach it, touch it (close and open the fingers), go home;
+//   grasp = attend, reach, grasp, lift (and keep holding it up);
 //   drop  = attend, reach, grasp, lift, find the basket by its colour, reach above it, release
 //           (the grasp inverted), go home.
 //
@@ -25,6 +25,7 @@ using cubsim::enactive::Command;
 using cubsim::enactive::Goal;
 using cubsim::enactive::SeenObject;
 using Position = std::array<double, 3>;
+using HeadPosture = std::array<double, 6>;
 
 enum class Phase {
   Waiting,      // no command heard yet
@@ -33,7 +34,7 @@ enum class Phase {
   Fixate,       // goal idle: keep looking (the sequence is complete)
   Reach,        // hand to the object
   Grasp,        // closing the hand
-  Holding,      // goal grasp: keep holding (complete)
+  Holding,      // goal grasp: keep holding it lifted (complete)
   Lift,         // hand and object up from the table
   FindBasket,   // attend the basket's colour
   ReachBasket,  // hand above the basket
@@ -41,6 +42,8 @@ enum class Phase {
   Home,         // arm home, gaze home
   Done,         // complete, arm home
   Failed,       // a phase did not complete; see failure()
+  Touch,        // goal reach: the fingers close on the object once, then open (the open hand's
+                // grasp point is between the thumb and the fingers, touching nothing)
 };
 const char* phase_name(Phase phase);
 
@@ -104,6 +107,21 @@ struct SequencerSettings {
   // without fixating it (the arm and the object in hand hide part of it), of the former alone.
   double basket_search_s = 4;
   double target_match_m = 0.002;  // a reaching status belongs to our target within this
+  // A grasp that closes on nothing (no skin contact), or leaves the object on the table (vision
+  // sees one of its colour on the table within left_behind_m of where it was: twice in the
+  // lift_check_s after the lift, or three times from then until the hand is above the basket),
+  // is tried again from the start (attend, reach, grasp) — up to grasp_attempts in all.
+  int grasp_attempts = 3;
+  double lift_check_s = 0.5;
+  double left_behind_m = 0.08;  // a ball rolls a few cm as the fingers let it go
+  // Search: when vision has not reported the named object for search_after_s, the head scans
+  // these postures (vision's `look`: neck pitch, roll, yaw, eyes tilt, version, vergence, deg),
+  // search_hold_s each, until it is seen; the phase timeout bounds the search.
+  double search_after_s = 0.5;
+  double search_hold_s = 1.0;
+  std::vector<HeadPosture> search_postures{{-38, 0, -18, -34, 0, 0}, {-38, 0, -32, -30, 0, 0},
+                                           {-38, 0, -4, -30, 0, 0},  {-38, 0, -36, -18, 0, 0},
+                                           {-38, 0, 0, -18, 0, 0},   {-30, 0, -18, -10, 0, 0}};
 };
 
 struct PhaseEntry {
@@ -123,6 +141,11 @@ class TaskSequence {
   const std::optional<Goal>& goal() const { return goal_; }
   const std::string& failure() const { return failure_; }
   long commands_heard() const { return heard_; }
+  // Search postures looked from for the current command (0: the object was in view).
+  long search_steps() const { return search_steps_; }
+  // Grasp attempts for the current command (1: no retry), and why the last retry was made.
+  int attempt() const { return attempt_; }
+  const std::string& retry_reason() const { return retry_reason_; }
   // True once the current command's sequence is over (Fixate, Holding, Done or Failed).
   bool complete() const;
   const std::optional<Position>& object_position() const { return object_position_; }
@@ -140,10 +163,15 @@ class TaskSequence {
   // Advances fixation on the object `name` refers to (nothing: the basket); true once fixated.
   bool fixated(const Perception& in, const std::optional<cubsim::enactive::ObjectName>& name,
                Actions& out);
+  // Attend: while the named object is out of sight, scans the search postures.
+  void search(const Perception& in, Actions& out);
   bool reached(const Perception& in) const;
   bool on_the_table(const Position& basket) const;
+  bool left_behind() const;
   void reach(const Position& target, double time, Actions& out);
   void fail(const std::string& why, double time, Actions& out);
+  // Lets go, goes home and starts the command again, or fails when no attempt is left.
+  void retry(const std::string& why, double time, Actions& out);
   void step_phase(const Perception& in, Actions& out);
 
   SequencerSettings s_;
@@ -158,6 +186,14 @@ class TaskSequence {
   std::optional<Gaze> gaze_;
   std::optional<double> centred_since_;
   double last_hint_ = -1;
+  double named_seen_at_ = 0;  // when vision last reported the named object (or Attend began)
+  std::optional<size_t> search_step_;  // the posture being looked from, while searching
+  double search_step_since_ = 0;
+  long search_steps_ = 0;
+  int attempt_ = 1;                  // of the grasp, for the current command
+  std::optional<double> lifted_at_;  // when the lift target was reached
+  int left_behind_frames_ = 0;
+  std::string retry_reason_;
   std::vector<Position> fixated_positions_;
   std::optional<Position> object_position_, basket_position_;
   std::vector<Position>

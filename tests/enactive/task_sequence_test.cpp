@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace task_sequencer;
 
 namespace {
@@ -107,7 +109,9 @@ TEST(TaskSequence, DropRunsEveryPhaseInOrderAndTargetsTheCubeThenAboveTheBasket)
   const Actions lift = rig.tick(closed);
   ASSERT_TRUE(lift.reach_target);
   EXPECT_NEAR((*lift.reach_target)[2], -0.04 + 0.10, 1e-9);
-  const Actions look = arrive(*lift.reach_target);
+  arrive(*lift.reach_target);
+  Actions look;  // the object is checked to have left the table first
+  for (int i = 0; i < 60 && !look.attend; ++i) look = rig.tick({});
   ASSERT_TRUE(look.attend);
   EXPECT_EQ(*look.attend, "magenta");
   Actions above;
@@ -207,10 +211,12 @@ TEST(TaskSequence, ABasketSeenHighAboveTheTableIsTheHandInFrontOfItAndIsIgnored)
   const Actions lift = rig.tick(closed);
   p.reaching = ReachingStatus{false, true, *lift.reach_target, rig.t + 0.01};
   rig.tick(p);
+  rig.ticks(60, {});
   ASSERT_EQ(rig.sequence.phase(), Phase::FindBasket);
   auto occluded = scene();
   occluded[2].root = {0.26, -0.08, 0.21};  // the lifted hand's depth where the basket is
   occluded[2].image_x = 0.5;
+  occluded[1].root = {0.27, -0.08, 0.06};  // the cube is up in the hand
   Actions above;
   int ticks = 0;
   for (; ticks < 600 && !above.reach_target; ++ticks) {
@@ -223,4 +229,95 @@ TEST(TaskSequence, ABasketSeenHighAboveTheTableIsTheHandInFrontOfItAndIsIgnored)
   EXPECT_GE(ticks, 390);  // not the fixation: the basket_search time, then where it was seen
   EXPECT_NEAR((*above.reach_target)[0], 0.30, 1e-9);
   EXPECT_NEAR((*above.reach_target)[1], -0.27, 1e-9);
+}
+
+TEST(TaskSequence, ANamedObjectOutOfViewIsSearchedForThenAttendedOrGivenUpOn) {
+  Rig rig;
+  Perception in;
+  in.heard = "reach blue cube";
+  in.objects = std::vector<SeenObject>{scene()[2]};  // the basket only: the cube is out of view
+  in.gaze = Gaze{false, 0, 0};
+  rig.tick(in);
+  in.heard.reset();
+  rig.ticks(40, in);  // 0.4 s: not yet searching
+  for (const Actions& a : rig.actions) EXPECT_FALSE(a.attend && a.attend->starts_with("look"));
+  rig.ticks(20, in);
+  const auto looks = [&] {
+    std::vector<std::string> out;
+    for (const Actions& a : rig.actions)
+      if (a.attend && a.attend->starts_with("look ")) out.push_back(*a.attend);
+    return out;
+  };
+  ASSERT_EQ(looks().size(), 1u);
+  EXPECT_EQ(looks()[0], "look -38.0 0.0 -18.0 -34.0 0.0 0.0");
+  rig.ticks(100, in);  // a second posture after search_hold_s
+  ASSERT_EQ(looks().size(), 2u);
+  EXPECT_NE(looks()[0], looks()[1]);
+  EXPECT_EQ(rig.sequence.search_steps(), 2);
+  // Seen from there: the gaze is sent to the cube, and the search stops.
+  in.objects = scene();
+  rig.actions.clear();
+  rig.ticks(150, in);
+  EXPECT_TRUE(looks().empty());
+  bool attended_cube = false;
+  for (const Actions& a : rig.actions)
+    attended_cube |= a.attend && a.attend->starts_with("blue 0.55");
+  EXPECT_TRUE(attended_cube);
+  EXPECT_EQ(rig.sequence.phase(), Phase::Attend);
+  // Never seen again: the phase timeout ends the search with a clear failure.
+  in.objects = std::vector<SeenObject>{scene()[2]};
+  rig.ticks(1600, in);
+  EXPECT_EQ(rig.sequence.phase(), Phase::Failed);
+  EXPECT_NE(rig.sequence.failure().find("search postures"), std::string::npos);
+}
+
+TEST(TaskSequence, AGraspLostAsItIsLiftedIsTriedAgainFromTheStartThenGivenUp) {
+  SequencerSettings settings;
+  settings.grasp_attempts = 2;
+  settings.table_top = -0.06;
+  Rig rig{TaskSequence{settings}, 0, {}};
+  Perception heard;
+  heard.objects = scene();
+  heard.heard = "drop blue cube into basket";
+  rig.tick(heard);
+  const auto arrive = [&](const Position& target) {
+    Perception p;
+    p.reaching = ReachingStatus{false, true, target, rig.t + 0.01};
+    return rig.tick(p);
+  };
+  const auto grasp_and_lose_it = [&] {
+    rig.ticks(60, {}, 0.55);
+    Perception decided;
+    decided.goal = GoalDecision{Goal::Drop, 1};
+    const Actions reach = rig.tick(decided);
+    EXPECT_TRUE(reach.reach_target);
+    if (!reach.reach_target) return;
+    arrive(*reach.reach_target);
+    Perception closed;
+    closed.grasping = GraspingStatus{2, true, true, rig.t + 0.01};
+    const Actions lift = rig.tick(closed);
+    EXPECT_TRUE(lift.reach_target);
+    if (!lift.reach_target) return;
+    arrive(*lift.reach_target);
+    Perception left;  // the hand is up, the cube still on the table where it was
+    left.objects = scene();
+    rig.ticks(60, left);
+  };
+  grasp_and_lose_it();
+  EXPECT_EQ(rig.sequence.phase(), Phase::Release);
+  EXPECT_EQ(rig.sequence.attempt(), 2);
+  EXPECT_NE(rig.sequence.retry_reason().find("stayed on the table"), std::string::npos);
+  Perception open;
+  open.grasping = GraspingStatus{0, true, false, rig.t + 0.01};
+  rig.tick(open);
+  ASSERT_EQ(rig.sequence.phase(), Phase::Home);
+  arrive({0, 0, 0});
+  EXPECT_EQ(rig.sequence.phase(), Phase::Attend);  // the same command again
+  grasp_and_lose_it();
+  EXPECT_EQ(rig.sequence.phase(), Phase::Failed);
+  EXPECT_NE(rig.sequence.failure().find("attempt 2 of 2"), std::string::npos)
+      << rig.sequence.failure();
+  const auto n = names(rig.sequence);
+  EXPECT_EQ(std::count(n.begin(), n.end(), "retry"), 1);
+  EXPECT_EQ(std::count(n.begin(), n.end(), "attend"), 2);
 }
