@@ -5,6 +5,7 @@
 // its bare name. One episode is the demo (worlds/enactive.world.xml); many, with random layouts,
 // commands and held-out voices, are the evaluation (worlds/enactive_eval.world.xml).
 #include <chrono>
+#include <ctime>
 #include <cubsim/plugin.hpp>
 #include <filesystem>
 #include <map>
@@ -125,6 +126,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
 
   void start() override {
     wall_start_ = std::chrono::steady_clock::now();
+    cpu_start_ = std::clock();
     for (size_t i = 0; i < object_bodies_.size(); ++i)
       rest_poses_.push_back(host().body_pose(body_index(object_bodies_[i])));
   }
@@ -207,6 +209,9 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     host().report("success_rate_when_heard_right", s.success_rate_when_heard_right);
     host().report("goal_selection_accuracy", s.goal_selection_accuracy);
     host().report("real_time_factor", wall > 0 ? host().sim_time() / wall : 0);
+    // The process's CPU (every plugin is in it): the factor on one core, whatever the load.
+    const double cpu = static_cast<double>(std::clock() - cpu_start_) / CLOCKS_PER_SEC;
+    host().report("real_time_factor_cpu", cpu > 0 ? host().sim_time() / cpu : 0);
     nlohmann::json by_goal = nlohmann::json::object();
     for (const auto& [goal, rate] : s.success_rate_by_goal) by_goal[goal] = rate;
     host().report_json("success_rate_by_goal", by_goal.dump());
@@ -509,6 +514,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   std::set<size_t> touched_;
   cubsim::Contacts last_contacts_;
   std::chrono::steady_clock::time_point wall_start_;
+  std::clock_t cpu_start_ = 0;
 };
 
 }  // namespace
