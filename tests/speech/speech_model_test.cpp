@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cubsim/nn/model_file.hpp>
 #include <numbers>
@@ -127,6 +128,61 @@ TEST(TrajectoryTemplates, RejectsATrajectoryUnlikeTheChosenWord) {
   const auto other = trained.model.recognise(extractor.temporal_patterns(up_and_down));
   EXPECT_GT(other.template_distance, 1.0) << other.label;
   EXPECT_TRUE(other.rejected);
+}
+
+// Beyond the thesis: the word chosen by prediction error plus the template distance, and one
+// rejection threshold on that sum, a quantile of the training utterances' own sums.
+TEST(SpeechModel, ChoosesByErrorAndTemplateDistanceAndRejectsAboveTheTrainingQuantile) {
+  cubsim::speech::FeatureExtractor extractor({});
+  cubsim::speech::TrainingSettings settings;
+  settings.epochs = 100;
+  settings.som_cycles = 10;
+  settings.template_margin = 1.0;
+  cubsim::nn::Rng rng(4);
+  const auto training = two_speaker_groups(extractor);
+  auto model =
+      cubsim::speech::train_speech_model(training, kLabels, extractor.config(), settings, rng)
+          .model;
+  std::vector<cubsim::nn::Sequence> known;
+  for (const auto& u : training) known.push_back(model.som_trajectory(u.patterns));
+  model.recognition().template_weight = 1e6;  // the template distance alone decides
+  model.recognition().combined_rejection =
+      cubsim::speech::combined_score_quantile(model, known, 1.0);
+  for (const auto& label : kLabels) {
+    const auto patterns = extractor.temporal_patterns(word(label, 1.0));
+    const auto scores = model.word_scores(model.som_trajectory(*patterns));
+    const auto nearest = std::min_element(scores.begin(), scores.end(), [](auto& a, auto& b) {
+      return a.template_distance < b.template_distance;
+    });
+    const auto heard = model.recognise(patterns);
+    EXPECT_EQ(heard.label, kLabels[static_cast<size_t>(nearest - scores.begin())]);
+    EXPECT_EQ(heard.label, label);
+  }
+  // Every training utterance lies within the threshold of quantile 1; a sweep up and down
+  // again, none of the words, does not.
+  for (const auto& u : training) EXPECT_FALSE(model.recognise_patterns(u.patterns).rejected);
+  std::vector<float> up_and_down(8000, 0.0f);
+  double phase = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double hz = 300 + 2200 * (1 - std::abs(i - 2000) / 2000.0);
+    phase += 2 * std::numbers::pi * hz / 8000;
+    up_and_down[static_cast<size_t>(2000 + i)] = static_cast<float>(0.4 * std::sin(phase));
+  }
+  EXPECT_TRUE(model.recognise(extractor.temporal_patterns(up_and_down)).rejected);
+
+  const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_weighted.speech-model";
+  cubsim::nn::save_model(path, model);
+  const auto loaded = cubsim::speech::load_speech_model(path);
+  EXPECT_EQ(loaded.recognition().template_weight, 1e6);
+  EXPECT_EQ(loaded.recognition().combined_rejection, model.recognition().combined_rejection);
+  // A version-4 file (the same model without the two version-5 values) still loads, with the
+  // thesis's rule: the prediction error alone.
+  cubsim::StateWriter old(cubsim::speech::SpeechModel::kKind, 4);
+  model.save(old);
+  std::vector<uint8_t> bytes = old.bytes();
+  bytes.resize(bytes.size() - 2 * sizeof(double));
+  cubsim::nn::write_model_file(path, bytes);
+  EXPECT_EQ(cubsim::speech::load_speech_model(path).recognition().template_weight, 0.0);
 }
 
 TEST(SpeechModel, RefusesBadSettingsAndForeignFilesNamingWhatIsWrong) {

@@ -44,6 +44,9 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.training.template_margin = param("template_margin", s.training.template_margin);
     s.training.template_quantile = param("template_quantile", s.training.template_quantile);
     cubsim::speech::prototype_group("en-gb+m1-s160-p50", s.prototype_groups);  // fails early
+    s.template_weight = param("template_weight", s.template_weight);
+    s.combined_rejection_quantile =
+        param("combined_rejection_quantile", s.combined_rejection_quantile);
     s.snr_db = param("snr_db", s.snr_db);
     s.trained_model = param<std::string>("model", "");
     seed_ = host().random_u64();

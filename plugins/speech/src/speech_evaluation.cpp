@@ -84,7 +84,17 @@ struct Scores {
   // Per utterance, to trade the template test's reach off afterwards.
   std::vector<double> template_distance;
   std::vector<bool> right_unless_templates, rejected_unless_templates;
+  // Per utterance, to trade the template weight off afterwards: every word's score and the
+  // index of the right word (labels' size when it is not in the vocabulary).
+  std::vector<std::vector<WordScore>> word_scores;
+  std::vector<size_t> right_word;
+  std::vector<std::string> voice;
 };
+
+size_t word_index(const SpeechModel& model, const std::string& label) {
+  const auto& labels = model.labels();
+  return static_cast<size_t>(std::find(labels.begin(), labels.end(), label) - labels.begin());
+}
 
 Scores score(const SpeechModel& model, FeatureExtractor& extractor,
              const std::vector<Utterance>& utterances, int sample_rate, double snr_db,
@@ -94,9 +104,15 @@ Scores score(const SpeechModel& model, FeatureExtractor& extractor,
     const std::vector<float> samples =
         noise ? with_white_noise(u.samples, sample_rate, snr_db, *noise) : u.samples;
     const auto start = std::chrono::steady_clock::now();
-    const Recognition r = model.recognise(extractor.temporal_patterns(samples));
+    const auto patterns = extractor.temporal_patterns(samples);
+    const Recognition r = model.recognise(patterns);
     s.recognition_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (patterns) {
+      s.word_scores.push_back(model.word_scores(model.som_trajectory(*patterns)));
+      s.right_word.push_back(word_index(model, u.entry.label));
+      s.voice.push_back(u.entry.voice);
+    }
     s.audio_seconds += static_cast<double>(samples.size()) / sample_rate;
     ++s.count;
     s.rejected += r.rejected;
@@ -121,6 +137,33 @@ std::pair<double, double> template_trade_off(const Scores& known, const Scores& 
     rejected += unknown.rejected_unless_templates[i] || unknown.template_distance[i] > factor;
   return {known.count ? double(right) / double(known.count) : 0.0,
           unknown.count ? double(rejected) / double(unknown.count) : 0.0};
+}
+
+// Accuracy without rejection had the word been chosen with this template weight.
+double accuracy_at_template_weight(const Scores& s, double weight, long count) {
+  long right = 0;
+  for (size_t u = 0; u < s.word_scores.size(); ++u) {
+    const auto& scores = s.word_scores[u];
+    const auto chosen = std::min_element(scores.begin(), scores.end(), [&](auto& a, auto& b) {
+      return a.combined(weight) < b.combined(weight);
+    });
+    right += static_cast<size_t>(chosen - scores.begin()) == s.right_word[u];
+  }
+  return count ? double(right) / double(count) : 0.0;
+}
+
+void write_scores_csv(const std::filesystem::path& path,
+                      const std::vector<std::pair<const char*, const Scores*>>& sets) {
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (!file) throw std::runtime_error(path.string() + ": cannot write the scores CSV");
+  for (const auto& [name, s] : sets)
+    for (size_t u = 0; u < s->word_scores.size(); ++u) {
+      std::fprintf(file, "%s,%s,%zu", name, s->voice[u].c_str(), s->right_word[u]);
+      for (const WordScore& w : s->word_scores[u])
+        std::fprintf(file, ",%.6g,%.6g", w.error, w.template_distance);
+      std::fprintf(file, "\n");
+    }
+  std::fclose(file);
 }
 
 double fraction(long part, long whole) {
@@ -200,6 +243,25 @@ TrajectoryTemplates fit_templates(const SpeechModel& model, FeatureExtractor& ex
   return TrajectoryTemplates::fit(by_word, s.template_quantile, s.template_margin);
 }
 
+// Chooses the word by prediction error and template distance (RecognitionSettings::
+// template_weight) and rejects by a quantile of the training utterances' combined scores.
+void set_combined_rejection(SpeechModel& model, FeatureExtractor& extractor,
+                            const std::vector<Utterance>& training,
+                            const EvaluationSettings& settings) {
+  auto& recognition = model.recognition();
+  recognition.template_weight = settings.template_weight;
+  recognition.combined_rejection = 0;
+  if (settings.template_weight == 0 || settings.combined_rejection_quantile <= 0) return;
+  if (model.templates().empty())
+    throw std::invalid_argument("a template weight needs the template test (a template margin)");
+  std::vector<nn::Sequence> known;
+  for (const Utterance& u : training)
+    if (const auto patterns = extractor.temporal_patterns(u.samples))
+      known.push_back(model.som_trajectory(*patterns));
+  recognition.combined_rejection =
+      combined_score_quantile(model, known, settings.combined_rejection_quantile);
+}
+
 // The smallest distance between two words' learned PBs: how far apart /speech/pb puts them.
 double smallest_pb_separation(const SpeechModel& model) {
   double smallest = std::numeric_limits<double>::infinity();
@@ -254,6 +316,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   if (given && settings.training.template_margin > 0)
     trained.model.templates() = fit_templates(trained.model, extractor, split.training,
                                               vocabulary.labels, settings.training);
+  if (settings.template_weight >= 0)
+    set_combined_rejection(trained.model, extractor, split.training, settings);
   if (!model_out.empty()) nn::save_model(model_out, trained.model);
   const int rate = settings.features.sample_rate;
   const Scores known = score(trained.model, extractor, split.test_known, rate, 0, nullptr);
@@ -264,6 +328,9 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   const long noise_rejected =
       noise_rejections(trained.model, extractor, settings.noise_clips, rate, rng);
 
+  if (!settings.scores_csv.empty())
+    write_scores_csv(settings.scores_csv,
+                     {{"known", &known}, {"unknown", &unknown}, {"training", &trained_voices}});
   EvaluationReport report{{}, trained.record, vocabulary.labels};
   auto& m = report.metrics;
   m["utterances"] = static_cast<double>(known.count + unknown.count);
@@ -300,6 +367,16 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
       m[key] = accuracy;
       std::snprintf(key, sizeof key, "template_reach_x%.2f_rejected_unknown", factor);
       m[key] = rejected;
+    }
+  m["template_weight"] = trained.model.recognition().template_weight;
+  m["combined_rejection"] = trained.model.recognition().combined_rejection;
+  if (!trained.model.templates().empty())
+    for (const double weight : {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 1e6}) {
+      char key[80];
+      std::snprintf(key, sizeof key, "template_weight_%g_accuracy_without_rejection", weight);
+      m[key] = accuracy_at_template_weight(known, weight, known.count);
+      std::snprintf(key, sizeof key, "template_weight_%g_training_voices", weight);
+      m[key] = accuracy_at_template_weight(trained_voices, weight, trained_voices.count);
     }
   return report;
 }

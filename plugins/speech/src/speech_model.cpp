@@ -32,6 +32,9 @@ SpeechModel::SpeechModel(FeatureConfig features, nn::SelfOrganisingMap som, nn::
       (!thresholds.empty() && thresholds.size() != labels_.size()) ||
       std::any_of(thresholds.begin(), thresholds.end(), [](double t) { return !(t > 0); }))
     throw std::invalid_argument("a speech model needs positive rejection thresholds");
+  if (!(recognition_.template_weight >= 0) || !(recognition_.combined_rejection >= 0))
+    throw std::invalid_argument(
+        "a speech model's template weight and combined rejection must be 0 or more");
 }
 
 nn::Sequence SpeechModel::som_trajectory(const Eigen::MatrixXd& patterns) const {
@@ -61,18 +64,23 @@ double SpeechModel::prediction_error(const nn::Sequence& trajectory,
   return mixed_feedback_error(rnnpb_, trajectory, pb, recognition_.feedback);
 }
 
-SpeechModel::PrototypeScores SpeechModel::score_prototypes(const nn::Sequence& trajectory) const {
+std::vector<std::pair<const PbPrototype*, double>> SpeechModel::best_prototypes(
+    const nn::Sequence& trajectory) const {
   // Scores are errors relative to the rejection threshold, the word's own when there is one.
-  std::vector<double> word_best(labels_.size(), std::numeric_limits<double>::infinity());
-  PrototypeScores scores{&prototypes_.front(), std::numeric_limits<double>::infinity(),
-                         std::numeric_limits<double>::infinity()};
+  std::vector<std::pair<const PbPrototype*, double>> best(
+      labels_.size(), {nullptr, std::numeric_limits<double>::infinity()});
   for (const PbPrototype& p : prototypes_) {
     const double score = prediction_error(trajectory, p.pb) / rejection_threshold(p.word);
-    word_best[p.word] = std::min(word_best[p.word], score);
-    if (score < scores.best) scores.best = score, scores.chosen = &p;
+    if (score < best[p.word].second) best[p.word] = {&p, score};
   }
+  return best;
+}
+
+std::vector<WordScore> SpeechModel::word_scores(const nn::Sequence& trajectory) const {
+  const auto best = best_prototypes(trajectory);
+  std::vector<WordScore> scores(labels_.size());
   for (size_t w = 0; w < labels_.size(); ++w)
-    if (w != scores.chosen->word) scores.second = std::min(scores.second, word_best[w]);
+    scores[w] = {best[w].second, templates_.relative_distance(trajectory, w)};
   return scores;
 }
 
@@ -87,21 +95,34 @@ Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) con
   // Gradient descent on the PB from (0.5, 0.5) often stops in a local minimum between words;
   // started from the best prototype it settles in that word's basin, which gives /speech/pb
   // its meaning.
-  const PrototypeScores scores = score_prototypes(trajectory);
-  const size_t word = scores.chosen->word;
+  const auto best = best_prototypes(trajectory);
+  const std::vector<WordScore> scores = word_scores(trajectory);
+  const double weight = recognition_.template_weight;
+  size_t word = 0;
+  for (size_t w = 1; w < scores.size(); ++w)
+    if (scores[w].combined(weight) < scores[word].combined(weight)) word = w;
+  double second = std::numeric_limits<double>::infinity();
+  for (size_t w = 0; w < scores.size(); ++w)
+    if (w != word) second = std::min(second, scores[w].combined(weight));
   Recognition result;
   result.label = labels_[word];
-  result.pb = infer_pb(rnnpb_, trajectory, scores.chosen->pb, recognition_.iterations,
+  result.pb = infer_pb(rnnpb_, trajectory, best[word].first->pb, recognition_.iterations,
                        recognition_.pb_rate, recognition_.feedback);
   double nearest = std::numeric_limits<double>::infinity();
   for (const PbPrototype& p : prototypes_)
     if (const double d = (p.pb - result.pb).norm(); d < nearest)
       nearest = d, result.nearest_pb_label = labels_[p.word];
-  result.prediction_error = scores.best * rejection_threshold(word);
-  result.template_distance = templates_.relative_distance(trajectory, word);
-  result.rejected_by_error = scores.best > 1.0;
-  result.rejected = result.rejected_by_error || result.template_distance > 1.0;
-  result.confidence = result.rejected ? 0.0 : 1.0 - scores.best / (scores.second + 1e-12);
+  result.prediction_error = scores[word].error * rejection_threshold(word);
+  result.template_distance = scores[word].template_distance;
+  if (weight > 0 && recognition_.combined_rejection > 0) {
+    result.rejected_by_error = scores[word].combined(weight) > recognition_.combined_rejection;
+    result.rejected = result.rejected_by_error;
+  } else {
+    result.rejected_by_error = scores[word].error > 1.0;
+    result.rejected = result.rejected_by_error || result.template_distance > 1.0;
+  }
+  result.confidence =
+      result.rejected ? 0.0 : 1.0 - scores[word].combined(weight) / (second + 1e-12);
   return result;
 }
 
@@ -137,6 +158,8 @@ void SpeechModel::save(StateWriter& out) const {
   }
   templates_.save(out);
   out.put(static_cast<int32_t>(features_.analysis_window));
+  out.put(recognition_.template_weight);
+  out.put(recognition_.combined_rejection);
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -185,6 +208,13 @@ SpeechModel SpeechModel::load(StateReader& in) {
     templates = TrajectoryTemplates::load(in);
   }
   if (in.version() >= 4) features.analysis_window = in.get<int32_t>();
+  if (in.version() >= 5) {
+    recognition.template_weight = in.get<double>();
+    recognition.combined_rejection = in.get<double>();
+  }
+  if (!(recognition.template_weight >= 0 && recognition.template_weight < 1e7) ||
+      !(recognition.combined_rejection >= 0))
+    throw std::runtime_error("implausible template weight or combined rejection in a speech model");
   if (features.analysis_window < 32 || features.analysis_window > features.block_size)
     throw std::runtime_error("implausible analysis window in a speech model");
   if (!(features.pre_emphasis >= 0 && features.pre_emphasis < 1))
@@ -193,6 +223,24 @@ SpeechModel SpeechModel::load(StateReader& in) {
                     recognition, std::move(prototypes));
   model.templates() = std::move(templates);
   return model;
+}
+
+double combined_score_quantile(const SpeechModel& model, const std::vector<nn::Sequence>& known,
+                               double quantile) {
+  if (known.empty() || !(quantile > 0 && quantile <= 1))
+    throw std::invalid_argument(
+        "the combined rejection needs known trajectories and a quantile in (0, 1]");
+  const double weight = model.recognition().template_weight;
+  std::vector<double> best;
+  for (const nn::Sequence& trajectory : known) {
+    const std::vector<WordScore> scores = model.word_scores(trajectory);
+    best.push_back(std::min_element(scores.begin(), scores.end(), [&](auto& a, auto& b) {
+                     return a.combined(weight) < b.combined(weight);
+                   })->combined(weight));
+  }
+  std::sort(best.begin(), best.end());
+  const auto at = static_cast<size_t>(quantile * double(best.size() - 1));
+  return best[at];
 }
 
 SpeechModel load_speech_model(const std::filesystem::path& path) {

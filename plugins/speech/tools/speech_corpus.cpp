@@ -3,13 +3,20 @@
 //
 //   speech_corpus --out DIR --vocabulary words|phrases|commands
 //                 [--accents en-gb,en-us,...] [--variants m1,f2,...]
+//                 [--renditions N --held-out-accents A,.. --held-out-variants V,..]
 //
 // Each accent and variant pair is one voice; its speed and pitch vary with the pair so that
-// the corpus also spans speaking rates and pitches.
+// the corpus also spans speaking rates and pitches. `--renditions N` says the vocabulary's
+// words in N speeds and pitches of every voice that is not held out (more training material
+// per training voice); the first rendition is the one above, so held-out voices and a corpus
+// of one rendition are unchanged. Files already there are kept, so a corpus can be extended.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <microphone/resampler.hpp>
+#include <stdexcept>
+#include <string>
 
 #include "speech/corpus.hpp"
 #include "speech/espeak_synthesiser.hpp"
@@ -19,15 +26,31 @@ namespace {
 
 using cubsim::speech::CorpusVoice;
 
+bool listed(const std::vector<std::string>& list, const std::string& item) {
+  return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+struct Renditions {
+  int count = 1;
+  std::vector<std::string> held_out_accents, held_out_variants;  // these voices get one
+
+  int of(const std::string& accent, const std::string& variant) const {
+    return listed(held_out_accents, accent) || listed(held_out_variants, variant) ? 1 : count;
+  }
+};
+
 std::vector<CorpusVoice> voices(const std::vector<std::string>& accents,
-                                const std::vector<std::string>& variants) {
+                                const std::vector<std::string>& variants,
+                                const Renditions& renditions) {
   const int speeds[] = {140, 160, 180, 150, 170};
   const int pitches[] = {40, 55, 70, 50, 35, 60, 45};
   std::vector<CorpusVoice> out;
   size_t n = 0;
   for (const auto& accent : accents)
     for (const auto& variant : variants) {
-      out.push_back({accent, variant, speeds[n % 5], pitches[n % 7]});
+      // Steps of 2 speeds and 3 pitches keep up to 5 renditions of a voice all different.
+      for (size_t r = 0; r < static_cast<size_t>(renditions.of(accent, variant)); ++r)
+        out.push_back({accent, variant, speeds[(n + 2 * r) % 5], pitches[(n + 3 * r) % 7]});
       ++n;
     }
   return out;
@@ -45,31 +68,51 @@ int main(int argc, char** argv) {
   std::vector<std::string> variants = {"m1", "m2", "m3", "m4", "m5", "m6",
                                        "m7", "f1", "f2", "f3", "f4"};
   int sample_rate = 8000;
+  Renditions renditions;
   app.add_option("--out", out, "folder for the WAV files")->required();
   app.add_option("--vocabulary", vocabulary_name, "words, phrases or commands");
   app.add_option("--accents", accents, "espeak-ng voices")->delimiter(',');
   app.add_option("--variants", variants, "espeak-ng variants (m1..m7, f1..f4)")->delimiter(',');
   app.add_option("--sample-rate", sample_rate, "Hz");
+  app.add_option("--renditions", renditions.count,
+                 "speeds and pitches of each voice not held out, 1..5");
+  app.add_option("--held-out-accents", renditions.held_out_accents,
+                 "accents said in one rendition only")
+      ->delimiter(',');
+  app.add_option("--held-out-variants", renditions.held_out_variants,
+                 "variants said in one rendition only")
+      ->delimiter(',');
   CLI11_PARSE(app, argc, argv);
   try {
+    if (renditions.count < 1 || renditions.count > 5)
+      throw std::invalid_argument("--renditions " + std::to_string(renditions.count) +
+                                  ": use 1 to 5 speeds and pitches per voice");
     const cubsim::speech::Vocabulary vocabulary = cubsim::speech::vocabulary(vocabulary_name);
     std::filesystem::create_directories(out);
     cubsim::speech::EspeakSynthesiser synthesiser;
     std::vector<std::string> labels = vocabulary.labels;
     labels.insert(labels.end(), vocabulary.out_of_vocabulary.begin(),
                   vocabulary.out_of_vocabulary.end());
+    const auto first_rendition = voices(accents, variants, Renditions{});
     long written = 0;
-    for (const CorpusVoice& voice : voices(accents, variants))
+    for (const CorpusVoice& voice : voices(accents, variants, renditions))
       for (const std::string& label : labels) {
+        // Words to reject are heard only from held-out voices, so extra renditions leave
+        // them out.
+        const bool extra = std::find(first_rendition.begin(), first_rendition.end(), voice) ==
+                           first_rendition.end();
+        if (extra && !listed(vocabulary.labels, label)) continue;
+        const auto file = out / cubsim::speech::corpus_file_name(label, voice);
+        if (std::filesystem::exists(file)) continue;
         auto clip = cubsim::audio::resample(synthesiser.say(label, voice), sample_rate);
         // espeak-ng trims its output; a recording has quiet before and after the word.
         const std::vector<float> quiet(static_cast<size_t>(sample_rate * 0.3), 0.0f);
         clip.samples.insert(clip.samples.begin(), quiet.begin(), quiet.end());
         clip.samples.insert(clip.samples.end(), quiet.begin(), quiet.end());
-        cubsim::audio::write_clip(out / cubsim::speech::corpus_file_name(label, voice), clip);
+        cubsim::audio::write_clip(file, clip);
         ++written;
       }
-    std::printf("%ld utterances of %zu labels (%zu in the vocabulary) in %s\n", written,
+    std::printf("%ld new utterances of %zu labels (%zu in the vocabulary) in %s\n", written,
                 labels.size(), vocabulary.labels.size(), out.c_str());
     return 0;
   } catch (const std::exception& e) {

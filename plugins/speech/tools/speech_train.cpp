@@ -46,6 +46,13 @@ int main(int argc, char** argv) {
                  "recognise with this feedback instead of the model's");
   app.add_option("--rejection-scale", settings.rejection_scale,
                  "multiply the rejection thresholds by this before testing");
+  app.add_option("--template-weight", settings.template_weight,
+                 "choose the word by prediction error + this x template distance (0 = thesis)");
+  app.add_option("--combined-rejection-quantile", settings.combined_rejection_quantile,
+                 "with a template weight: reject above this quantile of the training "
+                 "utterances' combined scores (0 = the two tests apart)");
+  app.add_option("--scores-csv", settings.scores_csv,
+                 "write every utterance's word scores to this CSV");
   app.add_option("--som-cycles", settings.training.som_cycles, "SOM cycles");
   app.add_option("--bands", settings.features.bands, "spectral bands fed to the SOM");
   app.add_option("--analysis-window", settings.features.analysis_window,

@@ -18,6 +18,7 @@ struct CorpusVoice {
 
   std::string name() const;
   std::string espeak_name() const { return accent + "+" + variant; }
+  bool operator==(const CorpusVoice&) const = default;
 };
 
 // Parses a voice name; throws std::invalid_argument quoting it when it is malformed.

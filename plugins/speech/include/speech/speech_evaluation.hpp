@@ -36,6 +36,13 @@ struct EvaluationSettings {
   std::filesystem::path trained_model;
   double recognition_feedback = -1;  // >= 0: recognise with this feedback instead of the model's
   double rejection_scale = 1.0;      // multiplies the model's rejection thresholds
+  double template_weight = -1;       // >= 0: RecognitionSettings::template_weight instead
+  // With a template weight: the combined rejection threshold is this quantile of the training
+  // utterances' combined scores (0: the two tests apart).
+  double combined_rejection_quantile = 0.95;
+  // When set, every utterance's word scores are written here (CSV: set, voice, label, right
+  // word, then error and template distance per word) to study decision rules afterwards.
+  std::filesystem::path scores_csv;
 };
 
 // The prototype group of a voice under `prototype_groups`; throws naming the setting when it is

@@ -49,6 +49,24 @@ struct RecognitionSettings {
   // When set, one threshold per word (from its own training utterances' errors): the answer is
   // the word whose PB predicts best relative to its threshold, rejected when above it.
   std::vector<double> word_rejection_error;
+  // Beyond the thesis: the word is chosen by its prediction error over the rejection threshold
+  // plus this weight times the trajectory's distance to the word's mean trajectory over its
+  // reach (TrajectoryTemplates); 0 is the thesis's rule, the prediction error alone.
+  double template_weight = 0.0;
+  // With a template weight: an utterance is rejected when the chosen word's combined score is
+  // above this (a quantile of the training utterances' own), instead of by the two tests
+  // apart; 0 keeps the two tests.
+  double combined_rejection = 0.0;
+};
+
+// How well one word explains a trajectory: its best prototype's prediction error over the
+// rejection threshold, and the trajectory's distance to its mean over its reach.
+struct WordScore {
+  double error = 0, template_distance = 0;
+  double combined(double template_weight) const {
+    // 0 x infinity (a trajectory of another length) would be NaN.
+    return template_weight > 0 ? error + template_weight * template_distance : error;
+  }
 };
 
 // One learned PB vector and the word it stands for.
@@ -61,8 +79,8 @@ class SpeechModel {
  public:
   static constexpr const char* kKind = "speech.model";
   // Version 3 added the prototypes, the pre-emphasis and the templates, version 4 the analysis
-  // window; older files (from version 2) still load.
-  static constexpr uint32_t kVersion = 4;
+  // window, version 5 the template weight; older files (from version 2) still load.
+  static constexpr uint32_t kVersion = 5;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.
@@ -74,6 +92,8 @@ class SpeechModel {
   nn::Sequence som_trajectory(const Eigen::MatrixXd& patterns) const;
   Recognition recognise_patterns(const Eigen::MatrixXd& patterns) const;
   Recognition recognise(const std::optional<Eigen::MatrixXd>& patterns) const;
+  // One score per word, in the order of labels().
+  std::vector<WordScore> word_scores(const nn::Sequence& trajectory) const;
   // Mean squared error of the trajectory's prediction under one PB.
   double prediction_error(const nn::Sequence& trajectory, const Eigen::VectorXd& pb) const;
 
@@ -94,13 +114,9 @@ class SpeechModel {
   static SpeechModel load(StateReader& in);
 
  private:
-  // The best-predicting prototype, its score (error over threshold) and the best score of any
-  // other word.
-  struct PrototypeScores {
-    const PbPrototype* chosen;
-    double best, second;
-  };
-  PrototypeScores score_prototypes(const nn::Sequence& trajectory) const;
+  // The best-predicting prototype of every word, and its error over the threshold.
+  std::vector<std::pair<const PbPrototype*, double>> best_prototypes(
+      const nn::Sequence& trajectory) const;
   double rejection_threshold(size_t word) const;
 
   FeatureConfig features_;
@@ -112,6 +128,11 @@ class SpeechModel {
   std::vector<PbPrototype> prototypes_;
   TrajectoryTemplates templates_;
 };
+
+// The rejection threshold on the combined score (RecognitionSettings::combined_rejection):
+// the `quantile` of the chosen word's combined score over these (known) trajectories.
+double combined_score_quantile(const SpeechModel& model, const std::vector<nn::Sequence>& known,
+                               double quantile);
 
 // Loads a model file of any version from kOldestVersion to kVersion; throws nn::ModelFileError
 // naming the file and what to do otherwise.
