@@ -139,31 +139,43 @@ std::pair<double, double> template_trade_off(const Scores& known, const Scores& 
           unknown.count ? double(rejected) / double(unknown.count) : 0.0};
 }
 
-// Accuracy without rejection had the word been chosen with this template weight.
-double accuracy_at_template_weight(const Scores& s, double weight, long count) {
-  long right = 0;
+// The chosen word's combined score of each utterance.
+std::vector<std::pair<bool, double>> chosen_scores(const Scores& s, double weight) {
+  std::vector<std::pair<bool, double>> out;
   for (size_t u = 0; u < s.word_scores.size(); ++u) {
     const auto& scores = s.word_scores[u];
     const auto chosen = std::min_element(scores.begin(), scores.end(), [&](auto& a, auto& b) {
       return a.combined(weight) < b.combined(weight);
     });
-    right += static_cast<size_t>(chosen - scores.begin()) == s.right_word[u];
+    out.push_back({static_cast<size_t>(chosen - scores.begin()) == s.right_word[u],
+                   chosen->combined(weight)});
   }
+  return out;
+}
+
+// Accuracy without rejection had the word been chosen with this template weight.
+double accuracy_at_template_weight(const Scores& s, double weight, long count) {
+  long right = 0;
+  for (const auto& [correct, score] : chosen_scores(s, weight)) right += correct;
   return count ? double(right) / double(count) : 0.0;
 }
 
-void write_scores_csv(const std::filesystem::path& path,
-                      const std::vector<std::pair<const char*, const Scores*>>& sets) {
-  std::FILE* file = std::fopen(path.c_str(), "w");
-  if (!file) throw std::runtime_error(path.string() + ": cannot write the scores CSV");
-  for (const auto& [name, s] : sets)
-    for (size_t u = 0; u < s->word_scores.size(); ++u) {
-      std::fprintf(file, "%s,%s,%zu", name, s->voice[u].c_str(), s->right_word[u]);
-      for (const WordScore& w : s->word_scores[u])
-        std::fprintf(file, ",%.6g,%.6g", w.error, w.template_distance);
-      std::fprintf(file, "\n");
-    }
-  std::fclose(file);
+// Accuracy on known words and rejection of unknown ones had the combined rejection threshold
+// been this quantile of the training utterances' combined scores.
+std::pair<double, double> combined_rejection_trade_off(const Scores& training, const Scores& known,
+                                                       const Scores& unknown, double weight,
+                                                       double quantile) {
+  std::vector<double> reference;
+  for (const auto& [right, score] : chosen_scores(training, weight)) reference.push_back(score);
+  if (reference.empty()) return {0.0, 0.0};
+  std::sort(reference.begin(), reference.end());
+  const double threshold = reference[static_cast<size_t>(quantile * double(reference.size() - 1))];
+  long right = 0, rejected = 0;
+  for (const auto& [correct, score] : chosen_scores(known, weight))
+    right += correct && score <= threshold;
+  for (const auto& [correct, score] : chosen_scores(unknown, weight)) rejected += score > threshold;
+  return {known.count ? double(right) / double(known.count) : 0.0,
+          unknown.count ? double(rejected) / double(unknown.count) : 0.0};
 }
 
 double fraction(long part, long whole) {
@@ -370,6 +382,16 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     }
   m["template_weight"] = trained.model.recognition().template_weight;
   m["combined_rejection"] = trained.model.recognition().combined_rejection;
+  if (const double weight = trained.model.recognition().template_weight; weight > 0)
+    for (const double quantile : {0.8, 0.9, 0.95, 0.99}) {
+      const auto [accuracy, rejected] =
+          combined_rejection_trade_off(trained_voices, known, unknown, weight, quantile);
+      char key[80];
+      std::snprintf(key, sizeof key, "combined_rejection_q%.2f_accuracy", quantile);
+      m[key] = accuracy;
+      std::snprintf(key, sizeof key, "combined_rejection_q%.2f_rejected_unknown", quantile);
+      m[key] = rejected;
+    }
   if (!trained.model.templates().empty())
     for (const double weight : {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 1e6}) {
       char key[80];
