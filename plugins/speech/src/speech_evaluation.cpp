@@ -178,6 +178,20 @@ std::pair<double, double> combined_rejection_trade_off(const Scores& training, c
           unknown.count ? double(rejected) / double(unknown.count) : 0.0};
 }
 
+void write_scores_csv(const std::filesystem::path& path,
+                      const std::vector<std::pair<const char*, const Scores*>>& sets) {
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (!file) throw std::runtime_error(path.string() + ": cannot write the scores CSV");
+  for (const auto& [name, s] : sets)
+    for (size_t u = 0; u < s->word_scores.size(); ++u) {
+      std::fprintf(file, "%s,%s,%zu", name, s->voice[u].c_str(), s->right_word[u]);
+      for (const WordScore& w : s->word_scores[u])
+        std::fprintf(file, ",%.6g,%.6g", w.error, w.template_distance);
+      std::fprintf(file, "\n");
+    }
+  std::fclose(file);
+}
+
 double fraction(long part, long whole) {
   return whole ? double(part) / double(whole) : 0.0;
 }
