@@ -255,18 +255,24 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
           fraction(mean_correct, static_cast<long>(heard.size()))};
 }
 
-// The template test for a model trained without it, from the training voices' trajectories.
+// The template test for a model trained without it (or with one mean per word), from the
+// training voices' trajectories, one mean per word and voice group.
 TrajectoryTemplates fit_templates(const SpeechModel& model, FeatureExtractor& extractor,
                                   const std::vector<Utterance>& training,
                                   const std::vector<std::string>& labels,
-                                  const TrainingSettings& s) {
-  std::vector<std::vector<nn::Sequence>> by_word(labels.size());
+                                  const EvaluationSettings& settings) {
+  std::vector<std::map<std::string, std::vector<nn::Sequence>>> by_word(labels.size());
   for (const Utterance& u : training) {
     const auto word = std::find(labels.begin(), labels.end(), u.entry.label) - labels.begin();
     if (const auto patterns = extractor.temporal_patterns(u.samples))
-      by_word[static_cast<size_t>(word)].push_back(model.som_trajectory(*patterns));
+      by_word[static_cast<size_t>(word)][prototype_group(u.entry.voice, settings.template_groups)]
+          .push_back(model.som_trajectory(*patterns));
   }
-  return TrajectoryTemplates::fit(by_word, s.template_quantile, s.template_margin);
+  std::vector<std::vector<std::vector<nn::Sequence>>> groups(labels.size());
+  for (size_t w = 0; w < labels.size(); ++w)
+    for (auto& [group, trajectories] : by_word[w]) groups[w].push_back(std::move(trajectories));
+  return TrajectoryTemplates::fit_groups(groups, settings.training.template_quantile,
+                                         settings.training.template_margin);
 }
 
 // Chooses the word by prediction error and template distance (RecognitionSettings::
@@ -323,6 +329,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   std::optional<SpeechModel> given;
   if (!settings.trained_model.empty()) given = load_speech_model(settings.trained_model);
   prototype_group("en-gb+m1-s160-p50", settings.prototype_groups);  // a bad setting fails first
+  prototype_group("en-gb+m1-s160-p50", settings.template_groups);
   FeatureExtractor extractor(given ? given->features() : settings.features);
   auto trained = given
                      ? TrainedSpeech{*given, {}}
@@ -339,9 +346,9 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     r.rejection_error *= settings.rejection_scale;
     for (double& t : r.word_rejection_error) t *= settings.rejection_scale;
   }
-  if (given && settings.training.template_margin > 0)
-    trained.model.templates() = fit_templates(trained.model, extractor, split.training,
-                                              vocabulary.labels, settings.training);
+  if ((given || settings.template_groups != "word") && settings.training.template_margin > 0)
+    trained.model.templates() =
+        fit_templates(trained.model, extractor, split.training, vocabulary.labels, settings);
   if (settings.template_weight >= 0)
     set_combined_rejection(trained.model, extractor, split.training, settings);
   if (!model_out.empty()) nn::save_model(model_out, trained.model);
@@ -395,6 +402,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
       m[key] = rejected;
     }
   m["template_weight"] = trained.model.recognition().template_weight;
+  m["template_means"] = static_cast<double>(trained.model.templates().means());
   m["combined_rejection"] = trained.model.recognition().combined_rejection;
   if (const double weight = trained.model.recognition().template_weight; weight > 0)
     for (const double quantile : {0.8, 0.9, 0.95, 0.99}) {

@@ -51,6 +51,9 @@ int main(int argc, char** argv) {
   app.add_option("--combined-rejection-quantile", settings.combined_rejection_quantile,
                  "with a template weight: reject above this quantile of the training "
                  "utterances' combined scores (0 = the two tests apart)");
+  app.add_option(
+      "--template-groups", settings.template_groups,
+      "training utterances sharing a template mean: word, accent, variant, gender, voice");
   app.add_option("--scores-csv", settings.scores_csv,
                  "write every utterance's word scores to this CSV");
   app.add_option("--som-cycles", settings.training.som_cycles, "SOM cycles");

@@ -30,6 +30,9 @@ struct EvaluationSettings {
   // Which training utterances of a word share a PB prototype: "word" (all, as in the thesis),
   // or those of one "accent", "variant" (m1..f4), "gender" (m or f) or "voice".
   std::string prototype_groups = "word";
+  // Which training utterances of a word share a template mean (TrajectoryTemplates::
+  // fit_groups), the same groups as `prototype_groups`; "word" is one mean per word.
+  std::string template_groups = "word";
   double snr_db = 10;
   int noise_clips = 20;
   // Evaluate this model instead of training one (its own features are used).

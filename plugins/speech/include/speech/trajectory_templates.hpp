@@ -23,8 +23,16 @@ class TrajectoryTemplates {
   // has none.
   static TrajectoryTemplates fit(const std::vector<std::vector<nn::Sequence>>& by_word,
                                  double quantile, double margin);
+  // Beyond one mean per word: `by_word_group[w][g]` holds the trajectories of word w from one
+  // group of training voices, and each group has its own mean; a trajectory's distance to a
+  // word is to the nearest of the word's means, its reach the quantile of the word's
+  // utterances' distances to their own group's mean.
+  static TrajectoryTemplates fit_groups(
+      const std::vector<std::vector<std::vector<nn::Sequence>>>& by_word_group, double quantile,
+      double margin);
 
   bool empty() const { return means_.empty(); }
+  size_t means() const { return means_.size(); }
   // Root mean square distance to the word's mean trajectory over its reach: above 1 is
   // further than the word's own utterances lie.
   double relative_distance(const nn::Sequence& trajectory, size_t word) const;
@@ -35,7 +43,8 @@ class TrajectoryTemplates {
 
  private:
   std::vector<nn::Sequence> means_;
-  std::vector<double> reach_;
+  std::vector<size_t> word_of_;  // the word of each mean (file version 5; before, one per word)
+  std::vector<double> reach_;    // per word
 };
 
 }  // namespace cubsim::speech
