@@ -44,3 +44,41 @@ string(JSON utterances GET ${report} metrics speech utterances)
 if(NOT blocks EQUAL 23 OR NOT utterances EQUAL 1)
   message(FATAL_ERROR "microphone published ${blocks} blocks, speech heard ${utterances} utterances")
 endif()
+
+# Beyond the thesis's rule: the trained model evaluated again with the word chosen by error plus
+# distance to one template mean per training accent (3 accents x 20 words), and rejected by the
+# combined threshold.
+run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+    --set speech_eval.model=${OUT}/eval/speech_words.speech-model
+    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+    --set speech_eval.template_margin=1.0 --set speech_eval.template_weight=1
+    --set speech_eval.template_groups=accent --set speech_eval.combined_rejection_quantile=0.99
+    --report ${OUT}/combined.json --output ${OUT}/combined)
+file(READ ${OUT}/combined.json report)
+foreach(key accuracy_without_rejection template_means combined_rejection)
+  string(JSON ${key} GET ${report} metrics speech_eval ${key})
+endforeach()
+if(NOT template_means EQUAL 60 OR accuracy_without_rejection LESS 0.15
+   OR NOT combined_rejection GREATER 0)
+  message(FATAL_ERROR "combined rule: ${template_means} means, accuracy "
+                      "${accuracy_without_rejection}, threshold ${combined_rejection}")
+endif()
+
+# More training material: the 20 words in 3 speeds and pitches of the training voice (the
+# first with the 10 unknown words as before), the held-out voice (variant m7) once: 3 x 20 + 10
+# + 30 files.
+run(${CORPUS_TOOL} --out ${OUT}/renditions --vocabulary words --accents en-gb --variants m1,m7
+    --renditions 3 --held-out-variants m7)
+file(GLOB files ${OUT}/renditions/*.wav)
+file(GLOB m1_ball ${OUT}/renditions/ball__en-gb+m1-*.wav)
+list(LENGTH files count)
+list(LENGTH m1_ball m1_count)
+if(NOT count EQUAL 100 OR NOT m1_count EQUAL 3)
+  message(FATAL_ERROR "renditions: ${count} files (expected 100), ${m1_count} of ball in m1")
+endif()
+execute_process(COMMAND ${CORPUS_TOOL} --out ${OUT}/renditions --vocabulary words --renditions 9
+                RESULT_VARIABLE status ERROR_VARIABLE err)
+string(FIND "${err}" "--renditions 9" named)
+if(status EQUAL 0 OR named EQUAL -1)
+  message(FATAL_ERROR "--renditions 9 was not refused by name: ${err}")
+endif()
