@@ -175,14 +175,14 @@ TEST(SpeechModel, ChoosesByErrorAndTemplateDistanceAndRejectsAboveTheTrainingQua
   const auto loaded = cubsim::speech::load_speech_model(path);
   EXPECT_EQ(loaded.recognition().template_weight, 1e6);
   EXPECT_EQ(loaded.recognition().combined_rejection, model.recognition().combined_rejection);
-  // A version-4 file (the same model without the two version-5 values) still loads, with the
+  // A version-4 file (the enactive model before the combined rule) still loads, with the
   // thesis's rule: the prediction error alone.
-  cubsim::StateWriter old(cubsim::speech::SpeechModel::kKind, 4);
-  model.save(old);
-  std::vector<uint8_t> bytes = old.bytes();
-  bytes.resize(bytes.size() - 2 * sizeof(double));
-  cubsim::nn::write_model_file(path, bytes);
-  EXPECT_EQ(cubsim::speech::load_speech_model(path).recognition().template_weight, 0.0);
+  const auto old =
+      cubsim::speech::load_speech_model(std::filesystem::path(CUBSIM_SOURCE_DIR) /
+                                        "tests/speech/data/enactive_commands_v4.speech-model");
+  EXPECT_EQ(old.recognition().template_weight, 0.0);
+  EXPECT_EQ(old.recognition().combined_rejection, 0.0);
+  EXPECT_EQ(old.labels().size(), 28u);
 }
 
 TEST(SpeechModel, RefusesBadSettingsAndForeignFilesNamingWhatIsWrong) {
