@@ -46,7 +46,6 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     cubsim::speech::prototype_group("en-gb+m1-s160-p50", s.prototype_groups);  // fails early
     s.template_weight = param("template_weight", s.template_weight);
     s.template_groups = param("template_groups", s.template_groups);
-    cubsim::speech::prototype_group("en-gb+m1-s160-p50", s.template_groups);
     s.combined_rejection_quantile =
         param("combined_rejection_quantile", s.combined_rejection_quantile);
     s.snr_db = param("snr_db", s.snr_db);

@@ -285,7 +285,8 @@ void set_combined_rejection(SpeechModel& model, FeatureExtractor& extractor,
   recognition.combined_rejection = 0;
   if (settings.template_weight == 0 || settings.combined_rejection_quantile <= 0) return;
   if (model.templates().empty())
-    throw std::invalid_argument("a template weight needs the template test (a template margin)");
+    throw std::invalid_argument(
+        "a template weight needs the template test: set a template margin above 0");
   std::vector<nn::Sequence> known;
   for (const Utterance& u : training)
     if (const auto patterns = extractor.temporal_patterns(u.samples))
@@ -329,7 +330,12 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   std::optional<SpeechModel> given;
   if (!settings.trained_model.empty()) given = load_speech_model(settings.trained_model);
   prototype_group("en-gb+m1-s160-p50", settings.prototype_groups);  // a bad setting fails first
-  prototype_group("en-gb+m1-s160-p50", settings.template_groups);
+  try {
+    prototype_group("en-gb+m1-s160-p50", settings.template_groups);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("template groups '" + settings.template_groups +
+                                "': use word, accent, variant, gender or voice");
+  }
   FeatureExtractor extractor(given ? given->features() : settings.features);
   auto trained = given
                      ? TrainedSpeech{*given, {}}
