@@ -30,12 +30,22 @@ struct EvaluationSettings {
   // Which training utterances of a word share a PB prototype: "word" (all, as in the thesis),
   // or those of one "accent", "variant" (m1..f4), "gender" (m or f) or "voice".
   std::string prototype_groups = "word";
+  // Which training utterances of a word share a template mean (TrajectoryTemplates::
+  // fit_groups), the same groups as `prototype_groups`; "word" is one mean per word.
+  std::string template_groups = "word";
   double snr_db = 10;
   int noise_clips = 20;
   // Evaluate this model instead of training one (its own features are used).
   std::filesystem::path trained_model;
   double recognition_feedback = -1;  // >= 0: recognise with this feedback instead of the model's
   double rejection_scale = 1.0;      // multiplies the model's rejection thresholds
+  double template_weight = -1;       // >= 0: RecognitionSettings::template_weight instead
+  // With a template weight: the combined rejection threshold is this quantile of the training
+  // utterances' combined scores (0: the two tests apart).
+  double combined_rejection_quantile = 0.95;
+  // When set, every utterance's word scores are written here (CSV: set, voice, label, right
+  // word, then error and template distance per word) to study decision rules afterwards.
+  std::filesystem::path scores_csv;
 };
 
 // The prototype group of a voice under `prototype_groups`; throws naming the setting when it is
