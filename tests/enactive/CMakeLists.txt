@@ -23,3 +23,12 @@ add_dependencies(enactive_run_tests cubsim physics_ode icub_control camera_osmes
 gtest_discover_tests(enactive_run_tests TEST_PREFIX "enactive." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 120 LABELS "enactive;integration"
                      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# The trainer refuses strides that do not pair with its recordings, naming both counts.
+add_test(NAME enactive.goal_selection_train_refuses_unpaired_strides
+  COMMAND goal_selection_train --speech-model ${CMAKE_SOURCE_DIR}/models/enactive_commands.speech-model
+          --objects ${CMAKE_SOURCE_DIR}/plugins/goal_selection/data/enactive_vision_objects.csv
+                    ${CMAKE_SOURCE_DIR}/plugins/goal_selection/data/enactive_vision_objects_random.csv
+          --stride 4 40 7 --model ${CMAKE_CURRENT_BINARY_DIR}/unpaired.model)
+set_tests_properties(enactive.goal_selection_train_refuses_unpaired_strides PROPERTIES
+  LABELS enactive PASS_REGULAR_EXPRESSION "one --stride for every --objects file.*2 files, 3 strides")

@@ -51,14 +51,16 @@ std::vector<GoalSample> one_per_command(const std::vector<GoalSample>& samples) 
 
 int main(int argc, char** argv) {
   CLI::App app("Trains the goal selection network (thesis Table 22)");
-  std::filesystem::path speech_model, objects, model, plot, curve;
+  std::filesystem::path speech_model, model, plot, curve;
+  std::vector<std::filesystem::path> objects;
   std::vector<std::string> colours{"red", "yellow", "green", "blue", "magenta"};
   GoalTraining settings;
-  int stride = 10;
+  std::vector<int> strides{10};
   uint64_t seed = 1;
   app.add_option("--speech-model", speech_model, "speech model of the commands vocabulary")
       ->required();
-  app.add_option("--objects", objects, "port_recorder CSV of /vision/objects on the scene")
+  app.add_option("--objects", objects,
+                 "port_recorder CSVs of /vision/objects (the fixed scene, random layouts, ...)")
       ->required();
   app.add_option("--model", model, "where to save the trained network")->required();
   app.add_option("--plot", plot, "RMSE curve (PNG)");
@@ -68,11 +70,24 @@ int main(int argc, char** argv) {
   app.add_option("--iterations", settings.iterations, "on-line training steps (50000)");
   app.add_option("--learning-rate", settings.learning_rate, "learning rate (0.07)");
   app.add_option("--momentum", settings.momentum, "momentum (0)");
-  app.add_option("--stride", stride, "take every n-th recorded frame of an object");
+  app.add_option("--stride", strides,
+                 "take every n-th recorded frame of an object: one for every CSV, or one per CSV");
   app.add_option("--seed", seed, "random seed");
   CLI11_PARSE(app, argc, argv);
   try {
-    const auto views = object_views(read_recorded_objects(objects), colours, stride);
+    if (strides.size() != 1 && strides.size() != objects.size())
+      throw std::runtime_error("give one --stride for every --objects file, or one per file (" +
+                               std::to_string(objects.size()) + " files, " +
+                               std::to_string(strides.size()) + " strides)");
+    auto views = object_views(read_recorded_objects(objects[0]), colours, strides[0]);
+    for (size_t i = 1; i < objects.size(); ++i) {
+      const auto more = object_views(read_recorded_objects(objects[i]), colours,
+                                     strides[strides.size() == 1 ? 0 : i]);
+      for (const auto& [name, seen] : more) {
+        auto& all = views[name];
+        all.insert(all.end(), seen.begin(), seen.end());
+      }
+    }
     const auto samples = goal_samples(learned_pbs(speech_model), views);
     cubsim::nn::Rng rng(seed);
     GoalNetwork network(rng);

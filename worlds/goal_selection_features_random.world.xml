@@ -1,0 +1,115 @@
+<?xml version="1.0"?>
+<!-- The vision features of the enactive objects in random layouts, for training goal selection:
+     the episodes of enactive_eval.world.xml (random layouts, random commands given as text, so
+     the gaze fixates and follows objects anywhere within reach), /vision/objects recorded to CSV
+     (OUT/vision_objects.csv with the run option output OUT). The fixed scene's home-gaze views
+     (goal_selection_features.world.xml) never show an object fixated at the image centre, which is
+     what goal selection sees in an episode. plugins/goal_selection/README.md says how the trainer
+     uses both. -->
+<world name="goal_selection_features_random" seed="7" gravity="0 0 -9.81" ground="true" duration="100000">
+  <!-- The grasping worlds' contact settings: the hand holds the objects it lifts. Only the head
+       and the right arm move here: the base, legs, torso and left arm are frozen (they cost the
+       solver nothing, and a still torso lets the reach land where it was learnt); at a 2 ms step
+       the table grasp lifts the cube as at 1 ms (docs/performance.md). -->
+  <physics plugin="physics_ode" step="0.002" substeps="1" solver="quickstep" iterations="80"
+           erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4"
+           freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_* icub/torso_* icub/l_shoulder_* icub/l_elbow icub/l_wrist_* icub/l_index_* icub/l_middle_* icub/l_ring_* icub/l_little_* icub/l_thumb_*"/>
+  <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
+  <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"
+         joints="neck_pitch=-0.663 neck_yaw=-0.314 eyes_tilt=-0.384 r_shoulder_pitch=-0.5236 r_shoulder_roll=0.5236 r_elbow=0.7854 l_shoulder_pitch=-0.5236 l_shoulder_roll=0.5236 l_elbow=0.7854 l_thumb_oppose=0.178"/>
+
+  <object name="table" shape="box" size="0.6 1.0 0.05" xyz="0.45 0 0.525" mass="0"
+          color="0.6 0.4 0.2 1" static="true"/>
+
+  <!-- Table 20: the seven objects. Cubes 4 cm, balls 3 cm in radius. -->
+  <object name="blue_ball" shape="sphere" radius="0.028" xyz="0.34 -0.03 0.578" mass="0.04"
+          color="0.1 0.2 0.9 1" mu="1.0"/>
+  <object name="red_ball" shape="sphere" radius="0.028" xyz="0.26 0.05 0.578" mass="0.04"
+          color="0.9 0.1 0.1 1" mu="1.0"/>
+  <object name="green_ball" shape="sphere" radius="0.028" xyz="0.36 0.06 0.578" mass="0.04"
+          color="0.1 0.8 0.2 1" mu="1.0"/>
+  <object name="blue_cube" shape="box" size="0.04 0.04 0.04" xyz="0.24 -0.09 0.57" mass="0.04"
+          color="0.1 0.2 0.9 1" mu="1.0"/>
+  <object name="red_cube" shape="box" size="0.04 0.04 0.04" xyz="0.29 -0.09 0.57" mass="0.04"
+          color="0.9 0.1 0.1 1" mu="1.0"/>
+  <object name="green_cube" shape="box" size="0.04 0.04 0.04" xyz="0.27 -0.03 0.57" mass="0.04"
+          color="0.1 0.8 0.2 1" mu="1.0"/>
+  <!-- The teddy bear (yellow, so that vision can track it): body, head and ears. -->
+  <object name="teddy_bear" xyz="0.42 0.03 0.58" mass="0.05" color="0.95 0.8 0.1 1" mu="1.0">
+    <geom shape="sphere" radius="0.028"/>
+    <geom shape="sphere" radius="0.02" xyz="0 0 0.042"/>
+    <geom shape="sphere" radius="0.008" xyz="0 0.015 0.058"/>
+    <geom shape="sphere" radius="0.008" xyz="0 -0.015 0.058"/>
+  </object>
+
+  <!-- The basket (magenta, its own colour class in vision), on the robot's right: a floor and four
+       walls, 14 cm square inside, 6 cm high. Its frame is the floor's centre. -->
+  <object name="basket" xyz="0.32 -0.21 0.555" mass="0" static="true" color="0.8 0.1 0.8 1">
+    <geom shape="box" size="0.16 0.16 0.01"/>
+    <geom shape="box" size="0.01 0.16 0.06" xyz="-0.075 0 0.025"/>
+    <geom shape="box" size="0.01 0.16 0.06" xyz="0.075 0 0.025"/>
+    <geom shape="box" size="0.14 0.01 0.06" xyz="0 0.075 0.025"/>
+    <geom shape="box" size="0.14 0.01 0.06" xyz="0 -0.075 0.025"/>
+  </object>
+
+  <plugins>
+    <plugin name="icub_control" rate="100">
+      <param name="home_head" value="-38 0 -18 -22 0 0"/>
+      <param name="command_clients" value="reaching grasping"/>
+    </plugin>
+    <plugin name="camera_osmesa" instance="camera" rate="20"/>
+    <!-- Voices held out of training: the West Midlands and Caribbean accents, and variants m7
+         and f4 of the others (docs/speech.md). -->
+    <plugin name="enactive_eval" rate="100">
+      <param name="command" value="random"/>
+      <param name="episodes" value="12"/>
+      <param name="layout" value="random"/>
+      <param name="say_at" value="1.0"/>
+      <!-- speech: the command said aloud in one of the voices below; text: the word and its
+           learned PB given straight to the robot (the motor side measured without speech). -->
+      <param name="hear" value="text"/>
+      <!-- The named object goes where the learnt reach and the grasp lift cubes (docs/reaching.md:
+           6 of 6 at x 0.19-0.23, y -0.09 to -0.03), the others at least 12 cm from it. -->
+      <param name="reach_region" value="0.19 0.23 -0.09 -0.03"/>
+      <param name="voices" value="en-gb-x-gbcwmd+m1 en-gb-x-gbcwmd+f2 en-gb-x-gbcwmd+m7 en-029+m3 en-029+f1 en-029+f4 en-gb+m7 en-us+f4 en-gb-scotland+m7 en-gb-x-rp+f4"/>
+    </plugin>
+    <plugin name="vision" rate="20">
+      <!-- Centres come from the blobs matched in both eyes; dense disparity would only add
+           depth edges, which this scene does not need (a third of the CPU; docs/vision.md). -->
+      <param name="dense_disparity" value="false"/>
+      <param name="colours" value="red yellow green blue magenta"/>
+      <param name="colour_red" value="345 12 0.5 1 0.15 1"/>
+      <param name="colour_yellow" value="45 70 0.5 1 0.15 1"/>
+      <param name="colour_green" value="90 160 0.45 1 0.12 1"/>
+      <param name="colour_blue" value="200 250 0.5 1 0.12 1"/>
+      <param name="colour_magenta" value="280 325 0.45 1 0.15 1"/>
+      <param name="attend" value="none"/>
+      <param name="gaze_home" value="-38 0 -18 -22 0 0"/>
+    </plugin>
+    <plugin name="speech" rate="100">
+      <param name="model" value="models/enactive_commands.speech-model"/>
+    </plugin>
+    <plugin name="goal_selection" rate="100">
+      <param name="model" value="models/goal_selection.model"/>
+    </plugin>
+    <plugin name="task_sequencer" rate="100">
+      <param name="colours" value="red yellow green blue magenta"/>
+      <param name="basket_colour" value="magenta"/>
+      <param name="table_top" value="-0.06"/>
+      <!-- In random layouts vision places the basket's centre at 0.31 -0.20 (median of its
+           sightings, six drop episodes, all within 2 mm; truth 0.32 -0.21): 1 cm near and 1 cm
+           left. The demo scene's correction (3 cm the other way) put the cube against the
+           basket's near wall here. -->
+      <param name="basket_offset" value="0.01 -0.01 0.15"/>
+    </plugin>
+    <plugin name="reaching" rate="100"/>
+    <!-- The grasp that lifts objects from the table at the reached hand point (models/README.md). -->
+    <plugin name="grasping" rate="100">
+      <param name="model" value="models/grasping_right_t4.model"/>
+    </plugin>
+    <plugin name="port_recorder" instance="recorder" rate="20">
+      <param name="ports" value="/vision/objects"/>
+      <param name="types" value="vector"/>
+    </plugin>
+  </plugins>
+</world>
