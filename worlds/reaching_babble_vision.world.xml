@@ -1,7 +1,10 @@
 <?xml version="1.0"?>
 <!-- Vision-based motor babbling of the right arm (thesis 6.3.1): after each posture the
-     hand point is found in both eye images by template matching and placed by stereo
-     triangulation; the simulator's truth is kept beside it for comparison only.
+     hand point is found in the left eye by template matching and its depth by stereo (the
+     hand's own patch found again in the right eye); the simulator's truth is kept beside it
+     for comparison only. The eyes converge by 10 degrees so that both see the babbled
+     workspace. The hand point is the grasp's (plugins/reaching/README.md), as in
+     reaching_babble.world.xml, so either model can drive the grasp.
      First cut the hand templates (once; they ship in models/reaching_hand_templates/):
        cubsim run worlds/reaching_babble_vision.world.xml --set babble.mode=templates \
          --set babble.postures=40 --set babble.template_dir=models/reaching_hand_templates
@@ -17,7 +20,7 @@
   <plugins>
     <plugin name="icub_control" rate="100">
       <param name="robot" value="icub"/>
-      <param name="home_head" value="-40 0 -30 -20 -10 0"/>
+      <param name="home_head" value="-40 0 -30 -20 0 10"/>
       <param name="command_clients" value="reaching grasping"/>
     </plugin>
     <!-- The eyes render at 50 Hz; babbling uses the first frame after the arm has settled. -->
@@ -27,9 +30,6 @@
       <param name="mode" value="vision"/>
       <param name="postures" value="5000"/>
       <param name="templates" value="models/reaching_hand_templates"/>
-      <!-- The hand templates (and models/reaching_right_vision.model) were cut and babbled
-           around the earlier hand point, 2.3 cm off the palm between the fingers' bases. -->
-      <param name="hand_point" value="0 0.035 -0.05"/>
     </plugin>
   </plugins>
 </world>

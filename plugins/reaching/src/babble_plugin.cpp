@@ -5,10 +5,12 @@
 // images by stereo template matching (mode vision) — and the sample (x, y, z) -> joints is
 // kept. Then the 3-10-5 network is trained (Table 15), saved to `model`, and the figures and
 // plots (Figures 41, 42) go to the report and the output folder.
+#include <chrono>
 #include <cmath>
 #include <cubsim/nn/model_file.hpp>
 #include <cubsim/plugin.hpp>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 
@@ -25,6 +27,15 @@
 namespace {
 
 using reaching::BabbleSample;
+
+// What `work` returns, its duration added to `seconds`.
+template <class Work>
+auto timed(double& seconds, Work work) {
+  const auto begin = std::chrono::steady_clock::now();
+  auto result = work();
+  seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return result;
+}
 
 class BabblePlugin : public cubsim::Plugin {
  public:
@@ -56,7 +67,7 @@ class BabblePlugin : public cubsim::Plugin {
     model_path_ = param<std::string>("model", "");
     train_ = param<bool>("train", true);
     resume_ = param<bool>("resume", true);
-    settings_.train_size = param<int>("train_size", postures_ / 2);
+    settings_.train_size = param<int>("train_size", 0);  // 0: half the samples kept
     settings_.iterations = param<int>("iterations", 50000);
     settings_.learning_rate = param<double>("learning_rate", 0.05);
     settings_.momentum = param<double>("momentum", 0.0);
@@ -69,6 +80,11 @@ class BabblePlugin : public cubsim::Plugin {
             "mode vision needs parameter 'templates' (hand template PNGs; cut them with mode "
             "templates, see plugins/reaching/README.md)");
       finder_ = std::make_unique<reaching::HandFinder>(vision);
+      if (param<bool>("compare_stereo", false)) {
+        reaching::HandFinderSettings earlier = vision;
+        earlier.method = reaching::StereoMethod::template_pairs;
+        earlier_finder_ = std::make_unique<reaching::HandFinder>(earlier);
+      }
     }
     template_dir_ = param<std::string>("template_dir", "");
     template_size_ = param<int>("template_size", 40);
@@ -102,7 +118,10 @@ class BabblePlugin : public cubsim::Plugin {
 
   void step(double t, double) override {
     if (finished_ || t < start_time_) return;
-    if (!progress_) progress_ = std::make_unique<reaching::Progress>("babbling", postures_);
+    if (!progress_) {
+      progress_ = std::make_unique<reaching::Progress>("babbling", postures_);
+      wall_start_ = std::chrono::steady_clock::now();
+    }
     auto state = state_.latest();
     if (!state) return;
     const auto arm = reaching::read_arm_state(arm_, state->payload);
@@ -154,6 +173,20 @@ class BabblePlugin : public cubsim::Plugin {
     s.scales = param<std::vector<double>>("template_scales", s.scales);
     s.min_score = param<double>("template_min_score", s.min_score);
     s.max_row_offset = param<double>("max_row_offset", s.max_row_offset);
+    s.method = reaching::stereo_method_named(param<std::string>("stereo", "patch_stereo"));
+    s.search_radius = param<double>("search_radius", s.search_radius);
+    s.min_stereo_score = param<double>("min_stereo_score", s.min_stereo_score);
+    s.max_left_right_error = param<double>("max_left_right_error", s.max_left_right_error);
+    const auto offset = param<std::vector<double>>("depth_offset", {});
+    if (offset.size() > 1 || (offset.size() == 1 && !(std::abs(offset[0]) < 0.5)))
+      throw std::runtime_error(
+          "parameter 'depth_offset' needs one value under 0.5 m (or none: the templates' own)");
+    if (!offset.empty()) s.depth_offset = offset[0];
+    if (s.search_radius < 0 || !(s.min_stereo_score > 0 && s.min_stereo_score < 1) ||
+        !(s.max_left_right_error > 0))
+      throw std::runtime_error(
+          "parameters search_radius must be >= 0, min_stereo_score within (0, 1) and "
+          "max_left_right_error positive");
     return s;
   }
 
@@ -190,8 +223,9 @@ class BabblePlugin : public cubsim::Plugin {
       const auto right = right_.latest();
       if (!left || !right || left->stamp < *settled_at_ || right->stamp < *settled_at_)
         return;  // wait for a frame rendered after the arm settled
-      seen = finder_->locate(left->payload, right->payload);
+      seen = timed(finder_seconds_, [&] { return finder_->locate(left->payload, right->payload); });
       if (seen) seen = reaching::world_to_root(root, *seen);
+      if (earlier_finder_) compare_earlier(left->payload, right->payload, root, truth);
     }
     if (seen)
       samples_.push_back({*seen, truth, joints});
@@ -200,18 +234,43 @@ class BabblePlugin : public cubsim::Plugin {
     next_posture(t);
   }
 
-  // Template mode: the left eye's view of the hand, centred on the hand point's projection.
+  // The earlier stereo method on the same images, for its time and its error beside the new one.
+  void compare_earlier(const cubsim::Image& left, const cubsim::Image& right,
+                       const reaching::HostPose& root, const Eigen::Vector3d& truth) {
+    const auto seen =
+        timed(earlier_finder_seconds_, [&] { return earlier_finder_->locate(left, right); });
+    ++compared_;
+    if (seen) earlier_errors_.push_back((reaching::world_to_root(root, *seen) - truth).norm());
+  }
+
+  // Template mode: the left eye's view of the hand, centred on the hand point's projection, and
+  // how far behind the surface stereo sees there the hand point lies (depth_offsets.csv).
   void cut_template(double t, const reaching::HostPose& root, const Eigen::Vector3d& truth) {
     const auto left = left_.latest();
-    if (!left || left->stamp < *settled_at_) return;
-    const auto pixel = reaching::project(left->payload, reaching::root_to_world(root, truth));
-    const std::string file =
-        template_dir_ + "/" + arm_.side + "_hand_" + std::to_string(templates_written_) + ".png";
-    if (pixel && reaching::save_template(left->payload, *pixel, template_size_, file))
+    const auto right = right_.latest();
+    if (!left || !right || left->stamp < *settled_at_ || right->stamp < *settled_at_) return;
+    const Eigen::Vector3d world = reaching::root_to_world(root, truth);
+    const auto pixel = reaching::project(left->payload, world);
+    const std::string name = arm_.side + "_hand_" + std::to_string(templates_written_) + ".png";
+    const auto offset = pixel ? reaching::measure_depth_offset(left->payload, right->payload,
+                                                               *pixel, template_size_, world)
+                              : std::nullopt;
+    if (offset && reaching::save_template(left->payload, *pixel, template_size_,
+                                          template_dir_ + "/" + name)) {
       ++templates_written_;
-    else
+      depth_offsets_.emplace_back(name, *offset);
+    } else {
       ++not_found_;
+    }
     next_posture(t);
+  }
+
+  void write_depth_offsets() const {
+    const std::string path = template_dir_ + "/depth_offsets.csv";
+    std::ofstream out(path);
+    out << "file,offset_m\n";
+    for (const auto& [file, offset] : depth_offsets_) out << file << "," << offset << "\n";
+    if (!out) throw std::runtime_error(path + ": cannot write the templates' depth offsets");
   }
 
   void finish_babbling(double t) {
@@ -222,6 +281,11 @@ class BabblePlugin : public cubsim::Plugin {
                 " s of simulated time");
     if (mode_ != "templates")
       reaching::write_samples_csv(host().output_dir() + "/" + samples_out_, samples_);
+    else
+      write_depth_offsets();
+    host().report(
+        "babbling_wall_seconds",
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count());
     report_vision_error();
     finish();
   }
@@ -233,6 +297,17 @@ class BabblePlugin : public cubsim::Plugin {
     std::sort(errors.begin(), errors.end());
     host().report("vision_error_median_m", errors[errors.size() / 2]);
     host().report("vision_error_p95_m", errors[errors.size() * 95 / 100]);
+    host().report("depth_offset_m", finder_->depth_offset());
+    const double looked = static_cast<double>(samples_.size() + static_cast<size_t>(not_found_));
+    host().report("stereo_ms_per_posture", 1000 * finder_seconds_ / looked);
+    if (!earlier_finder_ || compared_ == 0) return;
+    host().report("earlier_stereo_ms_per_posture", 1000 * earlier_finder_seconds_ / compared_);
+    host().report("stereo_speedup", earlier_finder_seconds_ / finder_seconds_);
+    host().report("earlier_hand_found", static_cast<double>(earlier_errors_.size()));
+    if (earlier_errors_.empty()) return;
+    std::sort(earlier_errors_.begin(), earlier_errors_.end());
+    host().report("earlier_vision_error_median_m", earlier_errors_[earlier_errors_.size() / 2]);
+    host().report("earlier_vision_error_p95_m", earlier_errors_[earlier_errors_.size() * 95 / 100]);
   }
 
   void finish() {
@@ -242,6 +317,7 @@ class BabblePlugin : public cubsim::Plugin {
   }
 
   void train_network() {
+    if (settings_.train_size <= 0) settings_.train_size = static_cast<int>(samples_.size() / 2);
     if (static_cast<int>(samples_.size()) <= settings_.train_size)
       throw std::runtime_error("only " + std::to_string(samples_.size()) +
                                " samples for train_size " + std::to_string(settings_.train_size) +
@@ -292,7 +368,12 @@ class BabblePlugin : public cubsim::Plugin {
   double ref_speed_ = 90, settle_time_ = 0.03, start_time_ = 2.5, move_timeout_ = 3;
   bool train_ = true, resume_ = true;
   reaching::TrainingSettings settings_;
-  std::unique_ptr<reaching::HandFinder> finder_;
+  std::unique_ptr<reaching::HandFinder> finder_, earlier_finder_;
+  double finder_seconds_ = 0, earlier_finder_seconds_ = 0;
+  int compared_ = 0;
+  std::vector<double> earlier_errors_;
+  std::vector<std::pair<std::string, double>> depth_offsets_;
+  std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
   cubsim::Output<cubsim::JointCommand> command_;
   cubsim::Input<cubsim::Vector> state_;
   cubsim::Input<cubsim::Image> left_, right_;
