@@ -1,8 +1,14 @@
 <?xml version="1.0"?>
-<!-- The reaching test with targets from vision: the same 62 random objects as
-     reaching_eval.world.xml, but each target is the object's centre as the vision plugin sees
-     it (stereo depth, root frame), while its gaze keeps the object in view.
-       cubsim run worlds/reaching_eval_vision.world.xml --output out/reaching_eval_vision -->
+<!-- The reaching test with vision throughout: the network learnt from vision-based babbling
+     (models/reaching_right_vision.model) and each target the object's centre as the vision
+     plugin sees it (stereo depth, root frame), while its gaze keeps the object in view; the
+     same 62 random objects as reaching_eval.world.xml.
+       cubsim run worlds/reaching_eval_vision.world.xml --output out/reaching_eval_vision
+     The ground-truth-babbled model with vision's targets: add
+       --set reaching.model=models/reaching_right.model
+       --set reaching_eval.model=models/reaching_right.model
+       --set reaching_eval.test_samples=models/reaching_right_test.csv
+       --set reaching_eval.babbling=ground_truth -->
 <world name="reaching_eval_vision" seed="11" gravity="0 0 -9.81" ground="true" duration="2000">
   <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="50"
            erp="0.2" cfm="1e-5" mu="0.8" bounce="0.0"/>
@@ -26,15 +32,15 @@
     </plugin>
     <plugin name="reaching" rate="100">
       <param name="arm" value="right"/>
-      <param name="model" value="models/reaching_right.model"/>
+      <param name="model" value="models/reaching_right_vision.model"/>
       <param name="ref_speed" value="60"/>
     </plugin>
     <plugin name="reaching_eval" rate="100">
       <param name="arm" value="right"/>
       <param name="trials" value="62"/>
-      <param name="model" value="models/reaching_right.model"/>
-      <param name="test_samples" value="models/reaching_right_test.csv"/>
-      <param name="babbling" value="ground_truth"/>
+      <param name="model" value="models/reaching_right_vision.model"/>
+      <param name="test_samples" value="models/reaching_right_vision_test.csv"/>
+      <param name="babbling" value="vision"/>
       <param name="target_source" value="vision"/>
       <param name="look_time" value="1.5"/>
     </plugin>

@@ -1,6 +1,9 @@
 # Broken parameters and model files stop the run with a message that names them.
 function(expect_refusal message)
-  execute_process(COMMAND ${CUBSIM} run worlds/reaching_eval.world.xml --steps 10 ${ARGN}
+  expect_refusal_in(worlds/reaching_eval.world.xml "${message}" ${ARGN})
+endfunction()
+function(expect_refusal_in world message)
+  execute_process(COMMAND ${CUBSIM} run ${world} --steps 10 ${ARGN}
                           --output ${OUT}
                   WORKING_DIRECTORY ${ROOT} RESULT_VARIABLE status OUTPUT_VARIABLE out
                   ERROR_VARIABLE err TIMEOUT 60)
@@ -23,3 +26,12 @@ expect_refusal("needs 5 values" --set "reaching.home=1 2 3")
 expect_refusal("use ground_truth or vision" --set reaching_eval.target_source=psychic)
 expect_refusal("lift_height" --set reaching_eval.grasp=true --set reaching_eval.lift_height=5)
 expect_refusal("hand_point" --set "reaching_eval.hand_point=1 2")
+set(babble worlds/reaching_babble_vision.world.xml)
+expect_refusal_in(${babble} "use patch_stereo or template_pairs" --set babble.stereo=sonar)
+expect_refusal_in(${babble} "depth_offset" --set babble.depth_offset=3)
+expect_refusal_in(${babble} "min_stereo_score" --set babble.min_stereo_score=1.5)
+expect_refusal_in(${babble} "train_size" --set babble.train_size=-4)
+file(MAKE_DIRECTORY ${OUT}/templates)
+file(COPY ${ROOT}/models/reaching_hand_templates/right_hand_0.png DESTINATION ${OUT}/templates)
+file(WRITE ${OUT}/templates/depth_offsets.csv "file,offset_m\nright_hand_0.png,far\n")
+expect_refusal_in(${babble} "depth_offsets.csv:2" --set babble.templates=${OUT}/templates)

@@ -68,6 +68,8 @@ class BabblePlugin : public cubsim::Plugin {
     train_ = param<bool>("train", true);
     resume_ = param<bool>("resume", true);
     settings_.train_size = param<int>("train_size", 0);  // 0: half the samples kept
+    if (settings_.train_size < 0)
+      throw std::runtime_error("parameter 'train_size' must be >= 0 (0: half the samples kept)");
     settings_.iterations = param<int>("iterations", 50000);
     settings_.learning_rate = param<double>("learning_rate", 0.05);
     settings_.momentum = param<double>("momentum", 0.0);
