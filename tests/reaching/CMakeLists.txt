@@ -29,3 +29,10 @@ if(TARGET cubsim AND TARGET reaching_babble AND TARGET icub_control)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_babble.cmake)
   set_tests_properties(reaching.babbling_world_records_and_trains PROPERTIES LABELS "reaching;integration")
 endif()
+if(TARGET cubsim AND TARGET reaching_babble AND TARGET icub_control AND TARGET camera_osmesa)
+  add_test(NAME reaching.vision_babbling_finds_the_hand
+           COMMAND ${CMAKE_COMMAND} -DCUBSIM=$<TARGET_FILE:cubsim> -DROOT=${CMAKE_SOURCE_DIR}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/babble_vision_run
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_babble_vision.cmake)
+  set_tests_properties(reaching.vision_babbling_finds_the_hand PROPERTIES LABELS "reaching;integration")
+endif()
