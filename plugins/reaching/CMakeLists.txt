@@ -9,6 +9,7 @@ add_library(cubsim_reaching_core STATIC
   src/babble_sample.cpp
   src/babbling_plan.cpp
   src/hand_finder.cpp
+  src/outlier_filter.cpp
   src/plots.cpp
   src/progress.cpp
   src/range.cpp

@@ -1,4 +1,5 @@
-add_executable(reaching_tests files_test.cpp hand_finder_test.cpp training_test.cpp)
+add_executable(reaching_tests files_test.cpp hand_finder_test.cpp outlier_filter_test.cpp
+                              training_test.cpp)
 target_link_libraries(reaching_tests PRIVATE cubsim_reaching_core GTest::gtest_main)
 gtest_discover_tests(reaching_tests PROPERTIES LABELS reaching)
 

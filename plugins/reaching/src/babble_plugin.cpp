@@ -19,6 +19,7 @@
 #include "reaching/frames.hpp"
 #include "reaching/hand_finder.hpp"
 #include "reaching/hand_point.hpp"
+#include "reaching/outlier_filter.hpp"
 #include "reaching/plots.hpp"
 #include "reaching/progress.hpp"
 #include "reaching/scene_limits.hpp"
@@ -75,6 +76,12 @@ class BabblePlugin : public cubsim::Plugin {
     settings_.momentum = param<double>("momentum", 0.0);
     settings_.hidden = param<int>("hidden", 10);
     settings_.seed = host().random_u64();
+    reject_outliers_ = param<bool>("reject_outliers", mode_ == "vision");
+    outlier_settings_.max_residual_ratio =
+        param<double>("outlier_ratio", outlier_settings_.max_residual_ratio);
+    if (!(outlier_settings_.max_residual_ratio > 1))
+      throw std::runtime_error(
+          "parameter 'outlier_ratio' must exceed 1 (times the median forward-model residual)");
     const reaching::HandFinderSettings vision = vision_settings();
     if (mode_ == "vision") {
       if (vision.template_files.empty())
@@ -142,7 +149,7 @@ class BabblePlugin : public cubsim::Plugin {
 
   void stop() override {
     host().report("postures", attempted_);
-    host().report("samples", static_cast<double>(samples_.size()));
+    host().report("samples", static_cast<double>(samples_seen_ ? *samples_seen_ : samples_.size()));
     host().report("timeouts", timeouts_);
     host().report("hand_not_found", not_found_);
     if (mode_ == "templates") host().report("templates_written", templates_written_);
@@ -288,17 +295,19 @@ class BabblePlugin : public cubsim::Plugin {
     host().report(
         "babbling_wall_seconds",
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count());
-    report_vision_error();
+    if (finder_) report_vision_error("");
     finish();
   }
 
-  void report_vision_error() {
-    if (!finder_ || samples_.empty()) return;
+  // Vision's hand point against the truth, over the samples (`prefix` names which).
+  void report_vision_error(const std::string& prefix) {
+    if (samples_.empty()) return;
     std::vector<double> errors;
     for (const BabbleSample& s : samples_) errors.push_back((s.measured - s.ground_truth).norm());
     std::sort(errors.begin(), errors.end());
-    host().report("vision_error_median_m", errors[errors.size() / 2]);
-    host().report("vision_error_p95_m", errors[errors.size() * 95 / 100]);
+    host().report(prefix + "vision_error_median_m", errors[errors.size() / 2]);
+    host().report(prefix + "vision_error_p95_m", errors[errors.size() * 95 / 100]);
+    if (!prefix.empty() || !finder_) return;
     host().report("depth_offset_m", finder_->depth_offset());
     const double looked = static_cast<double>(samples_.size() + static_cast<size_t>(not_found_));
     host().report("stereo_ms_per_posture", 1000 * finder_seconds_ / looked);
@@ -318,7 +327,21 @@ class BabblePlugin : public cubsim::Plugin {
     host().request_stop(false, "reaching babbling finished");
   }
 
+  // Vision's samples seen at the wrong place are dropped before training (outlier_filter.hpp).
+  void drop_inconsistent_samples() {
+    const auto filtered = reaching::reject_inconsistent(samples_, limits_, outlier_settings_);
+    host().report("outliers_rejected", static_cast<double>(filtered.rejected));
+    host().report("forward_residual_median_m", filtered.median_residual_m);
+    host().info("reaching_babble: " + std::to_string(filtered.rejected) + " of " +
+                std::to_string(samples_.size()) +
+                " samples disagree with the others' forward model and are dropped");
+    samples_ = filtered.kept;
+    if (finder_) report_vision_error("kept_");
+  }
+
   void train_network() {
+    samples_seen_ = samples_.size();
+    if (reject_outliers_) drop_inconsistent_samples();
     if (settings_.train_size <= 0) settings_.train_size = static_cast<int>(samples_.size() / 2);
     if (static_cast<int>(samples_.size()) <= settings_.train_size)
       throw std::runtime_error("only " + std::to_string(samples_.size()) +
@@ -370,6 +393,9 @@ class BabblePlugin : public cubsim::Plugin {
   double ref_speed_ = 90, settle_time_ = 0.03, start_time_ = 2.5, move_timeout_ = 3;
   bool train_ = true, resume_ = true;
   reaching::TrainingSettings settings_;
+  bool reject_outliers_ = false;
+  std::optional<size_t> samples_seen_;
+  reaching::OutlierFilterSettings outlier_settings_;
   std::unique_ptr<reaching::HandFinder> finder_, earlier_finder_;
   double finder_seconds_ = 0, earlier_finder_seconds_ = 0;
   int compared_ = 0;
