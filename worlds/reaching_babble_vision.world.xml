@@ -7,7 +7,7 @@
      reaching_babble.world.xml, so either model can drive the grasp.
      First cut the hand templates (once; they ship in models/reaching_hand_templates/):
        cubsim run worlds/reaching_babble_vision.world.xml --set babble.mode=templates \
-         --set babble.postures=40 --set babble.template_dir=models/reaching_hand_templates
+         --set babble.postures=100 --set babble.template_dir=models/reaching_hand_templates
      then babble and train:
        cubsim run worlds/reaching_babble_vision.world.xml --output out/babble_vision
      Writes babbling_vision.csv, reaching_rmse.png, reaching_joints.png, reaching_right.model. -->
