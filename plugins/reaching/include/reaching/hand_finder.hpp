@@ -51,8 +51,8 @@ struct HandFinderSettings {
 };
 
 struct HandMatch {
-  Eigen::Vector2d left_px, right_px;
-  double score = 0;
+  Eigen::Vector2d left_px, right_px;  // patch_stereo: right_px is left_px (only the left is kept)
+  double score = 0;                   // the left template match's
 };
 
 class HandFinder {
@@ -67,9 +67,6 @@ class HandFinder {
   std::optional<Eigen::Vector3d> locate(const cubsim::Image& left, const cubsim::Image& right);
   const std::optional<HandMatch>& last_match() const { return last_; }
   double depth_offset() const { return settings_.depth_offset; }
-  // Forget where the hand was (the next call searches the whole skin-coloured area).
-  void forget() { last_.reset(); }
-
   struct TemplateSet;
 
  private:
