@@ -96,10 +96,10 @@
       <param name="colours" value="red yellow green blue magenta"/>
       <param name="basket_colour" value="magenta"/>
       <param name="table_top" value="-0.06"/>
-      <!-- Vision places the basket's centre 3 cm too far and 3 cm to the right (measured on
-           this scene, median of its sightings: 0.35 -0.24, truth 0.32 -0.21): the centre is put
-           2/3 of the apparent radius behind the seen surface, much for a 16 cm object. -->
-      <param name="basket_offset" value="-0.03 0.03 0.15"/>
+      <!-- Vision places the basket's centre 1 cm near and 1 cm left (the median of its
+           sightings, 0.31 -0.20 against the truth 0.32 -0.21, here as in random layouts, since
+           the torso is frozen). The release is aimed at the centre: 0.319 -0.208. -->
+      <param name="basket_offset" value="0.01 -0.01 0.15"/>
     </plugin>
     <plugin name="reaching" rate="100"/>
     <!-- The grasp that lifts objects from the table at the reached hand point (models/README.md). -->
