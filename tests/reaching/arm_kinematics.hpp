@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <numbers>
 
+#include "reaching/babbling_plan.hpp"
+
 inline Eigen::Vector3d right_hand_point(const Eigen::VectorXd& degrees) {
   struct Link {
     Eigen::Vector3d origin, axis;
@@ -22,6 +24,14 @@ inline Eigen::Vector3d right_hand_point(const Eigen::VectorXd& degrees) {
   }
   t.translate(Eigen::Vector3d(0, 0, -0.1373));  // wrist; pitch and yaw at 0
   return t * Eigen::Vector3d(0, 0.035, -0.05);
+}
+
+// The five babbled joints' limits (degrees), as robots/icub.urdf gives them.
+inline reaching::Range right_arm_limits() {
+  reaching::Range r{Eigen::VectorXd(5), Eigen::VectorXd(5)};
+  r.low << -95, 0, -37, 15.5, -90;
+  r.high << 10, 160.8, 80, 106, 90;
+  return r;
 }
 
 #endif  // REACHING_TESTS_ARM_KINEMATICS_HPP

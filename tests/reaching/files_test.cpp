@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 
+#include "error_of.hpp"
 #include "reaching/arm.hpp"
 #include "reaching/babble_sample.hpp"
 #include "reaching/reaching_model.hpp"
@@ -31,15 +32,6 @@ ReachingModel small_model() {
   Range joints{Eigen::VectorXd::Constant(5, -90), Eigen::VectorXd::Constant(5, 90)};
   const Arm arm = make_arm("right");
   return ReachingModel(net, workspace, joints, {arm.motors.begin(), arm.motors.end()});
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(ReachingFiles, ModelRoundTripGivesTheSameJoints) {

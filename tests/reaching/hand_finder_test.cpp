@@ -10,6 +10,8 @@
 #include <fstream>
 #include <functional>
 
+#include "error_of.hpp"
+
 namespace {
 
 using namespace reaching;
@@ -79,15 +81,6 @@ HandFinderSettings settings_for(const fs::path& templates, StereoMethod method) 
   s.template_files = {templates.string()};
   s.method = method;
   return s;
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(ReachingHandFinder, PatchStereoPlacesTheHandPointBehindTheSurfaceItSees) {

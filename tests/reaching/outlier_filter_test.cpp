@@ -12,13 +12,6 @@ namespace {
 
 using namespace reaching;
 
-Range right_arm_limits() {
-  Range r{Eigen::VectorXd(5), Eigen::VectorXd(5)};
-  r.low << -95, 0, -37, 15.5, -90;
-  r.high << 10, 160.8, 80, 106, 90;
-  return r;
-}
-
 TEST(ReachingOutlierFilter, DropsMostSamplesSeenFarFromTheHandAndKeepsTheRest) {
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(0, 1);

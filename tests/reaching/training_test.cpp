@@ -14,13 +14,6 @@ namespace {
 
 using namespace reaching;
 
-Range right_arm_limits() {
-  Range r{Eigen::VectorXd(5), Eigen::VectorXd(5)};
-  r.low << -95, 0, -37, 15.5, -90;
-  r.high << 10, 160.8, 80, 106, 90;
-  return r;
-}
-
 std::vector<BabbleSample> babble(int count, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);

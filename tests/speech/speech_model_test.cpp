@@ -105,26 +105,38 @@ TEST(SpeechModel, KeepsOnePrototypePerWordAndGroupAndItsTemplatesWhenReloaded) {
   }
 }
 
-// The template test: a word's own sound lies within its reach, a sweep up and down again,
-// which is none of the three words, lies far outside the reach of whichever word is chosen.
-TEST(TrajectoryTemplates, RejectsATrajectoryUnlikeTheChosenWord) {
-  cubsim::speech::FeatureExtractor extractor({});
+// A tone sweeping from 300 Hz up to 2.5 kHz and down again over 0.5 s, none of the words.
+std::vector<float> up_and_down_sweep() {
+  std::vector<float> sound(8000, 0.0f);
+  double phase = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double hz = 300 + 2200 * (1 - std::abs(i - 2000) / 2000.0);
+    phase += 2 * std::numbers::pi * hz / 8000;
+    sound[static_cast<size_t>(2000 + i)] = static_cast<float>(0.4 * std::sin(phase));
+  }
+  return sound;
+}
+
+// A model of the three words trained briefly (100 epochs, 10 SOM cycles per word), with the
+// template test at its plain reach: what the recognition-rule tests start from.
+cubsim::speech::TrainedSpeech quick_model(cubsim::speech::FeatureExtractor& extractor) {
   cubsim::speech::TrainingSettings settings;
   settings.epochs = 100;
   settings.som_cycles = 10;
   settings.template_margin = 1.0;
   cubsim::nn::Rng rng(4);
-  const auto trained = cubsim::speech::train_speech_model(two_speaker_groups(extractor), kLabels,
-                                                          extractor.config(), settings, rng);
+  return cubsim::speech::train_speech_model(two_speaker_groups(extractor), kLabels,
+                                            extractor.config(), settings, rng);
+}
+
+// The template test: a word's own sound lies within its reach, a sweep up and down again,
+// which is none of the three words, lies far outside the reach of whichever word is chosen.
+TEST(TrajectoryTemplates, RejectsATrajectoryUnlikeTheChosenWord) {
+  cubsim::speech::FeatureExtractor extractor({});
+  const auto trained = quick_model(extractor);
   const auto own = trained.model.recognise(extractor.temporal_patterns(word("rise", 1.0)));
   EXPECT_LE(own.template_distance, 1.0) << own.label;
-  std::vector<float> up_and_down(8000, 0.0f);
-  double phase = 0;
-  for (int i = 0; i < 4000; ++i) {
-    const double hz = 300 + 2200 * (1 - std::abs(i - 2000) / 2000.0);
-    phase += 2 * std::numbers::pi * hz / 8000;
-    up_and_down[static_cast<size_t>(2000 + i)] = static_cast<float>(0.4 * std::sin(phase));
-  }
+  const std::vector<float> up_and_down = up_and_down_sweep();
   const auto other = trained.model.recognise(extractor.temporal_patterns(up_and_down));
   EXPECT_GT(other.template_distance, 1.0) << other.label;
   EXPECT_TRUE(other.rejected);
@@ -134,15 +146,8 @@ TEST(TrajectoryTemplates, RejectsATrajectoryUnlikeTheChosenWord) {
 // rejection threshold on that sum, a quantile of the training utterances' own sums.
 TEST(SpeechModel, ChoosesByErrorAndTemplateDistanceAndRejectsAboveTheTrainingQuantile) {
   cubsim::speech::FeatureExtractor extractor({});
-  cubsim::speech::TrainingSettings settings;
-  settings.epochs = 100;
-  settings.som_cycles = 10;
-  settings.template_margin = 1.0;
-  cubsim::nn::Rng rng(4);
   const auto training = two_speaker_groups(extractor);
-  auto model =
-      cubsim::speech::train_speech_model(training, kLabels, extractor.config(), settings, rng)
-          .model;
+  auto model = quick_model(extractor).model;
   std::vector<cubsim::nn::Sequence> known;
   for (const auto& u : training) known.push_back(model.som_trajectory(u.patterns));
   model.recognition().template_weight = 1e6;  // the template distance alone decides
@@ -161,13 +166,7 @@ TEST(SpeechModel, ChoosesByErrorAndTemplateDistanceAndRejectsAboveTheTrainingQua
   // Every training utterance lies within the threshold of quantile 1; a sweep up and down
   // again, none of the words, does not.
   for (const auto& u : training) EXPECT_FALSE(model.recognise_patterns(u.patterns).rejected);
-  std::vector<float> up_and_down(8000, 0.0f);
-  double phase = 0;
-  for (int i = 0; i < 4000; ++i) {
-    const double hz = 300 + 2200 * (1 - std::abs(i - 2000) / 2000.0);
-    phase += 2 * std::numbers::pi * hz / 8000;
-    up_and_down[static_cast<size_t>(2000 + i)] = static_cast<float>(0.4 * std::sin(phase));
-  }
+  const std::vector<float> up_and_down = up_and_down_sweep();
   EXPECT_TRUE(model.recognise(extractor.temporal_patterns(up_and_down)).rejected);
 
   const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_weighted.speech-model";
