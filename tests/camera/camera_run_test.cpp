@@ -28,6 +28,25 @@ TEST(EyeCameras, SameWorldAndSeedGiveByteIdenticalImages) {
   EXPECT_EQ(first.probe["right"]["digest"], second.probe["right"]["digest"]);
 }
 
+// A view nobody reads costs a render for nothing: the wide view is skipped unless recorded,
+// while the eyes the probe reads are rendered every frame.
+TEST(EyeCameras, ViewNobodyReadsIsRenderedOnlyWhenRecorded) {
+  const std::string wide = "--set 'camera.wide_pose=1.6 -1.2 1.4 0 0.35 2.5' ";
+  const auto unread = run_world(kWorld, "wide_unread", wide);
+  ASSERT_EQ(unread.exit_code, 0) << unread.output;
+  ASSERT_TRUE(unread.probe.is_object() && unread.camera.is_object()) << unread.output;
+  EXPECT_GT(unread.probe["left"]["pixels"].get<int>(), 4);
+  EXPECT_GE(unread.camera["frames"].get<double>(), 5);  // the probe ends the run at 0.3 s
+  EXPECT_EQ(unread.camera["unread_views_skipped"], unread.camera["frames"]);
+
+  const auto frames = std::filesystem::path(SCRATCH_DIR) / "wide_recorded_frames";
+  std::filesystem::remove_all(frames);
+  const auto recorded = run_world(kWorld, "wide_recorded", wide + "--record " + frames.string());
+  ASSERT_EQ(recorded.exit_code, 0) << recorded.output;
+  EXPECT_EQ(recorded.camera["unread_views_skipped"].get<double>(), 0);
+  EXPECT_FALSE(std::filesystem::is_empty(frames / "icub_cam_wide"));
+}
+
 TEST(EyeCameras, UnknownEyeSensorIsAClearError) {
   const auto run = run_world(kWorld, "unknown_sensor", "--set camera.left_sensor=third_eye");
   EXPECT_NE(run.exit_code, 0);

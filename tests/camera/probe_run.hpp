@@ -17,7 +17,8 @@ namespace camera_test {
 struct RunResult {
   int exit_code = -1;
   std::string output;
-  nlohmann::json probe;  // metrics.probe of the report, or null
+  nlohmann::json probe;   // metrics.probe of the report, or null
+  nlohmann::json camera;  // metrics.camera, or null
 };
 
 inline RunResult run_world(const std::string& world, const std::string& name,
@@ -42,6 +43,8 @@ inline RunResult run_world(const std::string& world, const std::string& name,
     const auto json = nlohmann::json::parse(in, nullptr, false);
     if (json.contains("metrics") && json["metrics"].contains("probe"))
       result.probe = json["metrics"]["probe"];
+    if (json.contains("metrics") && json["metrics"].contains("camera"))
+      result.camera = json["metrics"]["camera"];
   }
   return result;
 }
