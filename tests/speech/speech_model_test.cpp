@@ -184,6 +184,75 @@ TEST(SpeechModel, ChoosesByErrorAndTemplateDistanceAndRejectsAboveTheTrainingQua
   EXPECT_EQ(old.labels().size(), 28u);
 }
 
+// Beyond the thesis: the time-warped distance pairs a trajectory with the same one said a step
+// later (a slower voice) at no cost, where the position-by-position distance does not; band 0
+// is the position-by-position distance itself.
+TEST(TrajectoryTemplates, TimeWarpedDistanceToleratesAVoiceAStepLater) {
+  cubsim::nn::Sequence word(20, 2), later(20, 2);
+  for (int t = 0; t < 20; ++t) {
+    word(t, 0) = 0.1 + 0.04 * t, word(t, 1) = 0.5 + 0.3 * std::sin(t / 3.0);
+    const int s = std::max(t - 1, 0);
+    later(t, 0) = 0.1 + 0.04 * s, later(t, 1) = 0.5 + 0.3 * std::sin(s / 3.0);
+  }
+  using cubsim::speech::trajectory_distance;
+  const double rms = std::sqrt((word - later).squaredNorm() / 40.0);
+  EXPECT_NEAR(trajectory_distance(word, later, 0), rms, 1e-12);
+  EXPECT_GT(rms, 0.02);
+  // One step off the diagonal: only the last point, repeated, is paired with itself twice.
+  EXPECT_LT(trajectory_distance(word, later, 1), 0.5 * rms);
+  EXPECT_LE(trajectory_distance(word, later, 3), trajectory_distance(word, later, 1));
+  EXPECT_EQ(trajectory_distance(word, word, 2), 0.0);
+  EXPECT_TRUE(std::isinf(trajectory_distance(word, cubsim::nn::Sequence(20, 3), 2)));
+
+  // Templates with the warped distance and three neighbours keep them when reloaded, and a
+  // word's reach is measured leaving each group's own mean out.
+  std::vector<std::vector<std::vector<cubsim::nn::Sequence>>> groups(2);
+  for (int g = 0; g < 4; ++g) {
+    groups[0].push_back({word.array() + 0.03 * g});
+    groups[1].push_back({(1.0 - word.array()) + 0.03 * g});
+  }
+  const auto templates = cubsim::speech::TrajectoryTemplates::fit_groups(groups, 1.0, 1.0, {2, 3});
+  EXPECT_EQ(templates.means(), 8u);
+  EXPECT_LT(templates.relative_distance(later, 0), 1.0);
+  EXPECT_GT(templates.relative_distance(later, 1), 3.0);
+  cubsim::StateWriter out(cubsim::speech::SpeechModel::kKind,
+                          cubsim::speech::SpeechModel::kVersion);
+  templates.save(out);
+  cubsim::StateReader in(out.bytes(), cubsim::speech::SpeechModel::kKind, 1,
+                         cubsim::speech::SpeechModel::kVersion);
+  const auto loaded = cubsim::speech::TrajectoryTemplates::load(in);
+  EXPECT_EQ(loaded.metric().band, 2);
+  EXPECT_EQ(loaded.metric().neighbours, 3);
+  EXPECT_DOUBLE_EQ(loaded.relative_distance(later, 0), templates.relative_distance(later, 0));
+  EXPECT_THROW(cubsim::speech::TrajectoryTemplates::fit_groups(groups, 1.0, 1.0, {-1, 1}),
+               std::invalid_argument);
+}
+
+// Beyond the thesis: an utterance whose best word is not clearly ahead of the runner-up is
+// rejected; the confidence threshold is kept in the model file and refused outside [0, 1).
+TEST(SpeechModel, RejectsWhenTheBestWordIsNotClearlyAheadAndKeepsTheThreshold) {
+  cubsim::speech::FeatureExtractor extractor({});
+  auto model = quick_model(extractor).model;
+  const auto patterns = extractor.temporal_patterns(word("rise", 1.0));
+  const auto heard = model.recognise(patterns);
+  ASSERT_FALSE(heard.rejected);
+  ASSERT_GT(heard.confidence, 0.0);
+  model.recognition().confidence_rejection = std::min(0.999, heard.confidence + 1e-6);
+  EXPECT_TRUE(model.recognise(patterns).rejected);
+  model.recognition().confidence_rejection = heard.confidence * 0.5;
+  EXPECT_FALSE(model.recognise(patterns).rejected);
+  const auto path =
+      std::filesystem::temp_directory_path() / "cubsim_speech_confidence.speech-model";
+  cubsim::nn::save_model(path, model);
+  EXPECT_DOUBLE_EQ(cubsim::speech::load_speech_model(path).recognition().confidence_rejection,
+                   heard.confidence * 0.5);
+  auto settings = model.recognition();
+  settings.confidence_rejection = 1.0;
+  EXPECT_THROW(cubsim::speech::SpeechModel(model.features(), model.som(), model.rnnpb(),
+                                           model.labels(), model.word_pbs(), settings),
+               std::invalid_argument);
+}
+
 TEST(SpeechModel, RefusesBadSettingsAndForeignFilesNamingWhatIsWrong) {
   cubsim::speech::FeatureConfig config;
   config.pre_emphasis = 1.5;

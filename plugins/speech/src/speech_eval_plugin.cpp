@@ -48,6 +48,12 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.template_groups = param("template_groups", s.template_groups);
     s.combined_rejection_quantile =
         param("combined_rejection_quantile", s.combined_rejection_quantile);
+    s.template_metric.band = param("template_band", s.template_metric.band);
+    s.template_metric.neighbours = param("template_neighbours", s.template_metric.neighbours);
+    s.validation.accents = param("validation_accents", s.validation.accents);
+    s.validation.variants = param("validation_variants", s.validation.variants);
+    s.validation.unknown_rejection =
+        param("validation_unknown_rejection", s.validation.unknown_rejection);
     s.snr_db = param("snr_db", s.snr_db);
     s.trained_model = param<std::string>("model", "");
     seed_ = host().random_u64();

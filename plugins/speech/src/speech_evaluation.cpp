@@ -26,6 +26,8 @@ struct Utterance {
 
 struct CorpusSplit {
   std::vector<Utterance> training, test_known, test_unknown;
+  // With validation voices: `training` is `fit` and `validation_known` together.
+  std::vector<Utterance> fit, validation_known, validation_unknown;
   std::set<std::string> training_voices, test_voices;
 };
 
@@ -35,16 +37,27 @@ CorpusSplit split_corpus(const std::filesystem::path& corpus, const Vocabulary& 
   for (const CorpusEntry& entry : list_corpus(corpus)) {
     const bool known = contains(vocabulary.labels, entry.label);
     const bool held_out = settings.split.held_out(entry.voice);
-    if (!known && !held_out) continue;  // unknown words are only ever heard in testing
+    const CorpusVoice voice = parse_voice(entry.voice);
+    const bool validation = !held_out && (contains(settings.validation.accents, voice.accent) ||
+                                          contains(settings.validation.variants, voice.variant));
+    // Unknown words are only ever heard in validation and testing.
+    if (!known && !held_out && !validation) continue;
     Utterance u{entry, audio::read_clip_at(entry.path, settings.features.sample_rate).samples};
     if (held_out) {
       split.test_voices.insert(entry.voice);
       (known ? split.test_known : split.test_unknown).push_back(std::move(u));
+    } else if (!known) {
+      split.validation_unknown.push_back(std::move(u));
     } else {
       split.training_voices.insert(entry.voice);
+      (validation ? split.validation_known : split.fit).push_back(u);
       split.training.push_back(std::move(u));
     }
   }
+  if (settings.validation.enabled() && (split.fit.empty() || split.validation_known.empty()))
+    throw std::runtime_error(corpus.string() +
+                             ": the validation accents and variants leave no fitting or "
+                             "no validation voice among the training voices; name others");
   if (split.training.empty() || split.test_known.empty())
     throw std::runtime_error(corpus.string() + ": needs utterances of the '" + vocabulary.name +
                              "' vocabulary in both training and held-out voices");
@@ -209,16 +222,18 @@ long noise_rejections(const SpeechModel& model, FeatureExtractor& extractor, int
 }
 
 struct TrajectoryBounds {
-  double nearest_trajectory = 0, nearest_word_mean = 0;
+  double nearest_trajectory = 0, nearest_word_mean = 0, nearest_accent_mean = 0, nearest_three = 0;
 };
 
-// How much of the word the SOM trajectories carry at all, whatever the RNNPB makes of them:
-// the share of held-out utterances whose nearest training trajectory (Euclidean, all 20
-// steps) is of the same word, and whose nearest word-mean trajectory is (what one prototype
-// per word, as one PB per word, can reach without a learned metric).
+// How much of the word the SOM trajectories carry at all, whatever the RNNPB makes of them,
+// under trajectory_distance with this band: the share of held-out utterances whose nearest
+// training trajectory is of the same word, whose nearest word-mean trajectory is (what one
+// prototype per word, as one PB per word, can reach without a learned metric), whose nearest
+// accent mean of a word is, and whose word with the smallest mean distance to its three
+// nearest training trajectories is.
 TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& extractor,
                                    const std::vector<Utterance>& training,
-                                   const std::vector<Utterance>& test) {
+                                   const std::vector<Utterance>& test, int band) {
   const auto trajectories = [&](const std::vector<Utterance>& utterances) {
     std::vector<nn::Sequence> out;
     for (const Utterance& u : utterances) {
@@ -228,31 +243,49 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
     return out;
   };
   const std::vector<nn::Sequence> known = trajectories(training), heard = trajectories(test);
-  std::map<std::string, std::pair<nn::Sequence, int>> means;
+  const auto& labels = model.labels();
+  std::map<std::pair<size_t, std::string>, std::pair<nn::Sequence, int>> sums;
+  std::vector<size_t> word_of(known.size());
   for (size_t k = 0; k < known.size(); ++k) {
-    auto& [sum, count] = means[training[k].entry.label];
-    sum = count ? Eigen::MatrixXd(sum + known[k]) : known[k];
-    ++count;
+    word_of[k] = word_index(model, training[k].entry.label);
+    for (const std::string& group : {std::string(), parse_voice(training[k].entry.voice).accent}) {
+      auto& [sum, count] = sums[{word_of[k], group}];
+      sum = count ? Eigen::MatrixXd(sum + known[k]) : known[k];
+      ++count;
+    }
   }
-  long correct = 0, mean_correct = 0;
+  const auto nearest_word = [&](const std::vector<std::pair<double, size_t>>& candidates) {
+    const auto best = std::min_element(candidates.begin(), candidates.end());
+    return best == candidates.end() ? labels.size() : best->second;
+  };
+  long correct = 0, mean_correct = 0, accent_correct = 0, three_correct = 0;
   for (size_t t = 0; t < heard.size(); ++t) {
-    double nearest = std::numeric_limits<double>::infinity();
-    const std::string* label = nullptr;
-    for (size_t k = 0; k < known.size(); ++k)
-      if (heard[t].size() == known[k].size())
-        if (const double d = (heard[t] - known[k]).squaredNorm(); d < nearest)
-          nearest = d, label = &training[k].entry.label;
-    correct += label && *label == test[t].entry.label;
-    nearest = std::numeric_limits<double>::infinity();
-    label = nullptr;
-    for (const auto& [word, mean] : means)
-      if (heard[t].size() == mean.first.size())
-        if (const double d = (heard[t] - mean.first / mean.second).squaredNorm(); d < nearest)
-          nearest = d, label = &word;
-    mean_correct += label && *label == test[t].entry.label;
+    const size_t right = word_index(model, test[t].entry.label);
+    std::vector<std::vector<double>> per_word(labels.size());
+    std::vector<std::pair<double, size_t>> nearest, means, accents, three;
+    for (size_t k = 0; k < known.size(); ++k) {
+      const double d = trajectory_distance(heard[t], known[k], band);
+      nearest.push_back({d, word_of[k]});
+      per_word[word_of[k]].push_back(d);
+    }
+    for (size_t w = 0; w < labels.size(); ++w) {
+      auto& d = per_word[w];
+      const size_t k = std::min<size_t>(3, d.size());
+      std::partial_sort(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(k), d.end());
+      double sum = 0;
+      for (size_t i = 0; i < k; ++i) sum += d[i];
+      if (k) three.push_back({sum / double(k), w});
+    }
+    for (const auto& [key, mean] : sums)
+      (key.second.empty() ? means : accents)
+          .push_back({trajectory_distance(heard[t], mean.first / mean.second, band), key.first});
+    correct += nearest_word(nearest) == right;
+    mean_correct += nearest_word(means) == right;
+    accent_correct += nearest_word(accents) == right;
+    three_correct += nearest_word(three) == right;
   }
-  return {fraction(correct, static_cast<long>(heard.size())),
-          fraction(mean_correct, static_cast<long>(heard.size()))};
+  const auto share = [&](long n) { return fraction(n, static_cast<long>(heard.size())); };
+  return {share(correct), share(mean_correct), share(accent_correct), share(three_correct)};
 }
 
 // The template test for a model trained without it (or with one mean per word), from the
@@ -272,7 +305,110 @@ TrajectoryTemplates fit_templates(const SpeechModel& model, FeatureExtractor& ex
   for (size_t w = 0; w < labels.size(); ++w)
     for (auto& [group, trajectories] : by_word[w]) groups[w].push_back(std::move(trajectories));
   return TrajectoryTemplates::fit_groups(groups, settings.training.template_quantile,
-                                         settings.training.template_margin);
+                                         settings.training.template_margin,
+                                         settings.template_metric);
+}
+
+// The word an utterance's scores choose under a template weight, its score and confidence.
+struct Choice {
+  size_t word = 0;
+  double score = 0, confidence = 0;
+};
+
+Choice choose(const std::vector<WordScore>& scores, double weight) {
+  Choice c;
+  double second = std::numeric_limits<double>::infinity();
+  c.score = std::numeric_limits<double>::infinity();
+  for (size_t w = 0; w < scores.size(); ++w) {
+    const double score = scores[w].combined(weight);
+    if (score < c.score)
+      second = c.score, c.score = score, c.word = w;
+    else
+      second = std::min(second, score);
+  }
+  c.confidence = 1.0 - c.score / (second + 1e-12);
+  return c;
+}
+
+struct RuleChoice {
+  double template_weight = 0, combined_rejection = 0, confidence_rejection = 0;
+  double accuracy = 0, rejected_unknown = 0, accuracy_without_rejection = 0;
+};
+
+// Every validation utterance's word scores (utterances without speech are rejected anyway).
+struct ValidationScores {
+  std::vector<std::pair<size_t, std::vector<WordScore>>> known;  // right word, scores
+  std::vector<std::vector<WordScore>> unknown;
+  long known_count = 0, unknown_count = 0;
+};
+
+ValidationScores validation_scores(const SpeechModel& model, FeatureExtractor& extractor,
+                                   const CorpusSplit& split) {
+  ValidationScores v;
+  v.known_count = static_cast<long>(split.validation_known.size());
+  v.unknown_count = static_cast<long>(split.validation_unknown.size());
+  for (const Utterance& u : split.validation_known)
+    if (const auto patterns = extractor.temporal_patterns(u.samples))
+      v.known.push_back(
+          {word_index(model, u.entry.label), model.word_scores(model.som_trajectory(*patterns))});
+  for (const Utterance& u : split.validation_unknown)
+    if (const auto patterns = extractor.temporal_patterns(u.samples))
+      v.unknown.push_back(model.word_scores(model.som_trajectory(*patterns)));
+  return v;
+}
+
+// The template weight, combined threshold and confidence threshold that recognise the most
+// validation utterances of known words while rejecting at least the wanted share of unknown
+// ones (ValidationSettings::unknown_rejection).
+RuleChoice choose_rule_on_validation(const ValidationScores& v,
+                                     const ValidationSettings& settings) {
+  RuleChoice best;
+  bool best_reaches = false;
+  best.accuracy = best.rejected_unknown = -1;
+  for (const double weight : settings.template_weights) {
+    std::vector<std::pair<bool, Choice>> known;
+    std::vector<Choice> unknown;
+    long right_without_rejection = 0;
+    std::vector<double> known_scores;
+    for (const auto& [right, scores] : v.known) {
+      const Choice c = choose(scores, weight);
+      known.push_back({c.word == right, c});
+      right_without_rejection += c.word == right;
+      known_scores.push_back(c.score);
+    }
+    for (const auto& scores : v.unknown) unknown.push_back(choose(scores, weight));
+    std::sort(known_scores.begin(), known_scores.end());
+    std::vector<double> thresholds = {std::numeric_limits<double>::max()};
+    for (int q = 40; q <= 100 && !known_scores.empty(); ++q)
+      thresholds.push_back(
+          known_scores[static_cast<size_t>(q / 100.0 * double(known_scores.size() - 1))]);
+    for (const double threshold : thresholds)
+      for (int step = 0; step <= 80; ++step) {
+        const double confidence = 0.005 * step;
+        const auto accepted = [&](const Choice& c) {
+          return c.score <= threshold && (confidence == 0 || c.confidence >= confidence);
+        };
+        long right = 0, rejected = 0;
+        for (const auto& [correct, c] : known) right += correct && accepted(c);
+        for (const Choice& c : unknown) rejected += !accepted(c);
+        // Unknown utterances without speech are rejected too.
+        rejected += v.unknown_count - static_cast<long>(unknown.size());
+        const double accuracy = fraction(right, v.known_count);
+        const double rejected_unknown = fraction(rejected, v.unknown_count);
+        const bool reaches = rejected_unknown >= settings.unknown_rejection;
+        const bool better =
+            reaches != best_reaches ? reaches
+            : reaches               ? accuracy > best.accuracy ||
+                            (accuracy == best.accuracy && rejected_unknown > best.rejected_unknown)
+                      : rejected_unknown > best.rejected_unknown ||
+                            (rejected_unknown == best.rejected_unknown && accuracy > best.accuracy);
+        if (!better) continue;
+        best_reaches = reaches;
+        best = {weight,   threshold,        confidence,
+                accuracy, rejected_unknown, fraction(right_without_rejection, v.known_count)};
+      }
+  }
+  return best;
 }
 
 // Chooses the word by prediction error and template distance (RecognitionSettings::
@@ -352,11 +488,29 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     r.rejection_error *= settings.rejection_scale;
     for (double& t : r.word_rejection_error) t *= settings.rejection_scale;
   }
-  if ((given || settings.template_groups != "word") && settings.training.template_margin > 0)
+  const bool validating = settings.validation.enabled();
+  const bool default_metric =
+      settings.template_metric.band == 0 && settings.template_metric.neighbours == 1;
+  if ((given || validating || settings.template_groups != "word" || !default_metric) &&
+      settings.training.template_margin > 0)
     trained.model.templates() =
-        fit_templates(trained.model, extractor, split.training, vocabulary.labels, settings);
-  if (settings.template_weight >= 0)
+        fit_templates(trained.model, extractor, validating ? split.fit : split.training,
+                      vocabulary.labels, settings);
+  RuleChoice chosen;
+  if (validating) {
+    if (trained.model.templates().empty())
+      throw std::invalid_argument(
+          "choosing the rule on validation voices needs the template test: set a template "
+          "margin above 0");
+    chosen = choose_rule_on_validation(validation_scores(trained.model, extractor, split),
+                                       settings.validation);
+    auto& r = trained.model.recognition();
+    r.template_weight = chosen.template_weight;
+    r.combined_rejection = chosen.combined_rejection;
+    r.confidence_rejection = chosen.confidence_rejection;
+  } else if (settings.template_weight >= 0) {
     set_combined_rejection(trained.model, extractor, split.training, settings);
+  }
   if (!model_out.empty()) nn::save_model(model_out, trained.model);
   const int rate = settings.features.sample_rate;
   const Scores known = score(trained.model, extractor, split.test_known, rate, 0, nullptr);
@@ -378,10 +532,15 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["test_voices"] = static_cast<double>(split.test_voices.size());
   m["accuracy"] = fraction(known.correct, known.count);
   m["accuracy_training_voices"] = fraction(trained_voices.correct, trained_voices.count);
-  const TrajectoryBounds bounds =
-      trajectory_bounds(trained.model, extractor, split.training, split.test_known);
-  m["accuracy_nearest_training_trajectory"] = bounds.nearest_trajectory;
-  m["accuracy_nearest_word_mean_trajectory"] = bounds.nearest_word_mean;
+  for (const int band : settings.bound_bands) {
+    const TrajectoryBounds bounds =
+        trajectory_bounds(trained.model, extractor, split.training, split.test_known, band);
+    const std::string suffix = band ? "_dtw_band" + std::to_string(band) : "";
+    m["accuracy_nearest_training_trajectory" + suffix] = bounds.nearest_trajectory;
+    m["accuracy_nearest_word_mean_trajectory" + suffix] = bounds.nearest_word_mean;
+    m["accuracy_nearest_accent_mean_trajectory" + suffix] = bounds.nearest_accent_mean;
+    m["accuracy_nearest_three_trajectories" + suffix] = bounds.nearest_three;
+  }
   m["accuracy_without_rejection"] = fraction(known.nearest_correct, known.count);
   m["accuracy_nearest_inferred_pb"] = fraction(known.nearest_pb_correct, known.count);
   m["rejected_known_fraction"] = fraction(known.rejected, known.count);
@@ -408,6 +567,24 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
       m[key] = rejected;
     }
   m["template_weight"] = trained.model.recognition().template_weight;
+  m["confidence_rejection"] = trained.model.recognition().confidence_rejection;
+  m["template_band"] = trained.model.templates().metric().band;
+  m["template_neighbours"] = trained.model.templates().metric().neighbours;
+  if (validating) {
+    // The same bound among the training voices: validation utterances against the fitting
+    // voices' trajectories, to choose a front end without looking at the held-out voices.
+    const TrajectoryBounds bounds =
+        trajectory_bounds(trained.model, extractor, split.fit, split.validation_known, 0);
+    m["validation_accuracy_nearest_training_trajectory"] = bounds.nearest_trajectory;
+    m["validation_accuracy_nearest_three_trajectories"] = bounds.nearest_three;
+    m["validation_accuracy_nearest_accent_mean_trajectory"] = bounds.nearest_accent_mean;
+    m["validation_accuracy"] = chosen.accuracy;
+    m["validation_rejected_unknown_fraction"] = chosen.rejected_unknown;
+    m["validation_accuracy_without_rejection"] = chosen.accuracy_without_rejection;
+    m["validation_utterances"] =
+        static_cast<double>(split.validation_known.size() + split.validation_unknown.size());
+    m["fit_utterances"] = static_cast<double>(split.fit.size());
+  }
   m["template_means"] = static_cast<double>(trained.model.templates().means());
   m["combined_rejection"] = trained.model.recognition().combined_rejection;
   if (const double weight = trained.model.recognition().template_weight; weight > 0)

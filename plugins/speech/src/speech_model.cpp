@@ -35,6 +35,8 @@ SpeechModel::SpeechModel(FeatureConfig features, nn::SelfOrganisingMap som, nn::
   if (!(recognition_.template_weight >= 0) || !(recognition_.combined_rejection >= 0))
     throw std::invalid_argument(
         "a speech model's template weight and combined rejection must be 0 or more");
+  if (!(recognition_.confidence_rejection >= 0 && recognition_.confidence_rejection < 1))
+    throw std::invalid_argument("a speech model's confidence rejection must be in [0, 1)");
 }
 
 nn::Sequence SpeechModel::som_trajectory(const Eigen::MatrixXd& patterns) const {
@@ -114,15 +116,17 @@ Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) con
       nearest = d, result.nearest_pb_label = labels_[p.word];
   result.prediction_error = scores[word].error * rejection_threshold(word);
   result.template_distance = scores[word].template_distance;
-  if (weight > 0 && recognition_.combined_rejection > 0) {
+  if (recognition_.combined_rejection > 0) {
     result.rejected_by_error = scores[word].combined(weight) > recognition_.combined_rejection;
     result.rejected = result.rejected_by_error;
   } else {
     result.rejected_by_error = scores[word].error > 1.0;
     result.rejected = result.rejected_by_error || result.template_distance > 1.0;
   }
-  result.confidence =
-      result.rejected ? 0.0 : 1.0 - scores[word].combined(weight) / (second + 1e-12);
+  const double confidence = 1.0 - scores[word].combined(weight) / (second + 1e-12);
+  if (recognition_.confidence_rejection > 0 && confidence < recognition_.confidence_rejection)
+    result.rejected = true;
+  result.confidence = result.rejected ? 0.0 : confidence;
   return result;
 }
 
@@ -160,6 +164,7 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(static_cast<int32_t>(features_.analysis_window));
   out.put(recognition_.template_weight);
   out.put(recognition_.combined_rejection);
+  out.put(recognition_.confidence_rejection);
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -212,6 +217,9 @@ SpeechModel SpeechModel::load(StateReader& in) {
     recognition.template_weight = in.get<double>();
     recognition.combined_rejection = in.get<double>();
   }
+  if (in.version() >= 6) recognition.confidence_rejection = in.get<double>();
+  if (!(recognition.confidence_rejection >= 0 && recognition.confidence_rejection < 1))
+    throw std::runtime_error("implausible confidence rejection in a speech model");
   if (!(recognition.template_weight >= 0 && recognition.template_weight < 1e7) ||
       !(recognition.combined_rejection >= 0))
     throw std::runtime_error("implausible template weight or combined rejection in a speech model");

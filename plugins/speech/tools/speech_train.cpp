@@ -54,6 +54,25 @@ int main(int argc, char** argv) {
   app.add_option(
       "--template-groups", settings.template_groups,
       "training utterances sharing a template mean: word, accent, variant, gender, voice");
+  app.add_option("--template-band", settings.template_metric.band,
+                 "template distance time-warped within this many steps (0 = position by position)");
+  app.add_option("--template-neighbours", settings.template_metric.neighbours,
+                 "template distance: mean over the word's this many nearest means");
+  app.add_option("--validation-accents", settings.validation.accents,
+                 "training voices of these accents choose the rule, as --validation-variants")
+      ->delimiter(',');
+  app.add_option("--validation-variants", settings.validation.variants,
+                 "training voices of these variants choose the rule (weight, thresholds); "
+                 "templates are fitted on the others")
+      ->delimiter(',');
+  app.add_option("--validation-unknown-rejection", settings.validation.unknown_rejection,
+                 "share of the validation voices' unknown words the chosen rule must reject");
+  app.add_option("--validation-template-weights", settings.validation.template_weights,
+                 "template weights tried on the validation voices")
+      ->delimiter(',');
+  app.add_option("--bound-bands", settings.bound_bands,
+                 "bands of the time-warped distance the trajectories' bounds are measured with")
+      ->delimiter(',');
   app.add_option("--scores-csv", settings.scores_csv,
                  "write every utterance's word scores to this CSV");
   app.add_option("--som-cycles", settings.training.som_cycles, "SOM cycles");

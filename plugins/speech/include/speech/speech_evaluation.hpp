@@ -23,6 +23,24 @@ struct VoiceSplit {
   bool held_out(const std::string& voice) const;
 };
 
+// Beyond the thesis: the recognition rule (template weight, combined and confidence
+// rejection) chosen on validation voices, training voices whose utterances the trajectory
+// templates are not fitted on, so that the held-out voices are looked at only once, after
+// choosing. The RNNPB is trained on them (or was, for a given model); see docs/speech.md.
+struct ValidationSettings {
+  // A training voice is a validation voice when its accent or its variant is listed (as the
+  // held-out voices are chosen); both empty: no validation, the rule is set from the training
+  // voices' own scores (combined_rejection_quantile).
+  std::vector<std::string> accents, variants;
+  bool enabled() const { return !accents.empty() || !variants.empty(); }
+  // The rule chosen is the most accurate on the validation voices' known words among those
+  // rejecting at least this share of their unknown words (or, when none does, the one that
+  // rejects the most).
+  double unknown_rejection = 0.90;
+  // Template weights tried (1e6: the template distance alone, 0: the prediction error alone).
+  std::vector<double> template_weights = {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 1e6};
+};
+
 struct EvaluationSettings {
   VoiceSplit split;
   TrainingSettings training;
@@ -33,6 +51,10 @@ struct EvaluationSettings {
   // Which training utterances of a word share a template mean (TrajectoryTemplates::
   // fit_groups), the same groups as `prototype_groups`; "word" is one mean per word.
   std::string template_groups = "word";
+  TemplateMetric template_metric;
+  // The bands (trajectory_distance) under which the trajectories' bounds are measured.
+  std::vector<int> bound_bands = {0};
+  ValidationSettings validation;
   double snr_db = 10;
   int noise_clips = 20;
   // Evaluate this model instead of training one (its own features are used).

@@ -57,6 +57,12 @@ struct RecognitionSettings {
   // above this (a quantile of the training utterances' own), instead of by the two tests
   // apart; 0 keeps the two tests.
   double combined_rejection = 0.0;
+  // Beyond the thesis (file version 6): an utterance is also rejected when the chosen word's
+  // combined score is not clearly below the runner-up's, when 1 - best / second-best (the
+  // published confidence) is below this; 0 leaves the test out. Unseen voices lie further from
+  // every word than training voices do, so an absolute threshold set on training voices rejects
+  // their known words; how much better the best word fits than the next one varies less.
+  double confidence_rejection = 0.0;
 };
 
 // How well one word explains a trajectory: its best prototype's prediction error over the
@@ -79,8 +85,9 @@ class SpeechModel {
  public:
   static constexpr const char* kKind = "speech.model";
   // Version 3 added the prototypes, the pre-emphasis and the templates, version 4 the analysis
-  // window, version 5 the template weight; older files (from version 2) still load.
-  static constexpr uint32_t kVersion = 5;
+  // window, version 5 the template weight, version 6 the templates' time-warped distance and
+  // the confidence rejection; older files (from version 2) still load.
+  static constexpr uint32_t kVersion = 6;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.

@@ -15,6 +15,20 @@
 
 namespace cubsim::speech {
 
+// Root mean square distance between two trajectories, their steps paired along the cheapest
+// monotone alignment that stays within `band` steps of the diagonal (dynamic time warping, a
+// step off the diagonal repeats a point, so its distance counts again); band 0 pairs them
+// position by position. Voices speak at different rates, and a word said faster reaches each
+// sound a step or two earlier. Infinity for trajectories of different widths or lengths
+// further apart than the band.
+double trajectory_distance(const nn::Sequence& a, const nn::Sequence& b, int band);
+
+// How a trajectory's distance to a word is measured (beyond the thesis).
+struct TemplateMetric {
+  int band = 0;        // trajectory_distance's band
+  int neighbours = 1;  // the mean of the distances to the word's `neighbours` nearest means
+};
+
 class TrajectoryTemplates {
  public:
   TrajectoryTemplates() = default;  // no templates: the test passes everything
@@ -27,9 +41,11 @@ class TrajectoryTemplates {
   // group of training voices, and each group has its own mean; a trajectory's distance to a
   // word is to the nearest of the word's means, its reach the quantile of the word's
   // utterances' distances to their own group's mean.
+  // With several groups, an utterance's distance for the reach leaves its own group's mean out
+  // (what a voice of an unheard group meets); with one group it is to the word's mean.
   static TrajectoryTemplates fit_groups(
       const std::vector<std::vector<std::vector<nn::Sequence>>>& by_word_group, double quantile,
-      double margin);
+      double margin, TemplateMetric metric = {});
 
   bool empty() const { return means_.empty(); }
   size_t means() const { return means_.size(); }
@@ -37,6 +53,7 @@ class TrajectoryTemplates {
   // further than the word's own utterances lie.
   double relative_distance(const nn::Sequence& trajectory, size_t word) const;
   void scale_reach(double factor);
+  const TemplateMetric& metric() const { return metric_; }
 
   void save(StateWriter& out) const;
   static TrajectoryTemplates load(StateReader& in);
@@ -45,6 +62,7 @@ class TrajectoryTemplates {
   std::vector<nn::Sequence> means_;
   std::vector<size_t> word_of_;  // the word of each mean (file version 5; before, one per word)
   std::vector<double> reach_;    // per word
+  TemplateMetric metric_;        // file version 6; before, position by position, one mean
 };
 
 }  // namespace cubsim::speech
