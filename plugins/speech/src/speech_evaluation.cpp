@@ -102,7 +102,27 @@ struct Scores {
   std::vector<std::vector<WordScore>> word_scores;
   std::vector<size_t> right_word;
   std::vector<std::string> voice;
+  // Per utterance, to report a list of voices apart.
+  std::vector<std::string> utterance_voice;
+  std::vector<bool> utterance_right, utterance_nearest_right;
 };
+
+// Accuracy and accuracy without rejection over the utterances of the listed voices (a voice
+// "ACCENT+VARIANT" stands for all its speeds and pitches).
+std::pair<double, double> listed_voices_accuracy(const Scores& s,
+                                                 const std::vector<std::string>& voices) {
+  long count = 0, right = 0, nearest = 0;
+  for (size_t u = 0; u < s.utterance_voice.size(); ++u) {
+    const std::string& voice = s.utterance_voice[u];
+    if (std::none_of(voices.begin(), voices.end(), [&](const std::string& v) {
+          return voice == v || voice.rfind(v + "-", 0) == 0;
+        }))
+      continue;
+    ++count, right += s.utterance_right[u], nearest += s.utterance_nearest_right[u];
+  }
+  return {count ? double(right) / double(count) : 0.0,
+          count ? double(nearest) / double(count) : 0.0};
+}
 
 size_t word_index(const SpeechModel& model, const std::string& label) {
   const auto& labels = model.labels();
@@ -132,6 +152,9 @@ Scores score(const SpeechModel& model, FeatureExtractor& extractor,
     s.nearest_correct += r.label == u.entry.label;
     s.nearest_pb_correct += r.nearest_pb_label == u.entry.label;
     s.correct += !r.rejected && r.label == u.entry.label;
+    s.utterance_voice.push_back(u.entry.voice);
+    s.utterance_right.push_back(!r.rejected && r.label == u.entry.label);
+    s.utterance_nearest_right.push_back(r.label == u.entry.label);
     s.template_distance.push_back(r.template_distance);
     s.rejected_unless_templates.push_back(r.rejected_by_error);
     s.right_unless_templates.push_back(!r.rejected_by_error && r.label == u.entry.label);
@@ -508,6 +531,11 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     r.template_weight = chosen.template_weight;
     r.combined_rejection = chosen.combined_rejection;
     r.confidence_rejection = chosen.confidence_rejection;
+    // The rule's figures are relative to each word's reach, which is refitted with the
+    // templates, so they carry over to templates of all the training voices.
+    if (settings.validation.refit_on_all_training_voices)
+      trained.model.templates() =
+          fit_templates(trained.model, extractor, split.training, vocabulary.labels, settings);
   } else if (settings.template_weight >= 0) {
     set_combined_rejection(trained.model, extractor, split.training, settings);
   }
@@ -531,6 +559,11 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["training_voices"] = static_cast<double>(split.training_voices.size());
   m["test_voices"] = static_cast<double>(split.test_voices.size());
   m["accuracy"] = fraction(known.correct, known.count);
+  if (!settings.listed_voices.empty()) {
+    const auto [accuracy, without] = listed_voices_accuracy(known, settings.listed_voices);
+    m["accuracy_listed_voices"] = accuracy;
+    m["accuracy_listed_voices_without_rejection"] = without;
+  }
   m["accuracy_training_voices"] = fraction(trained_voices.correct, trained_voices.count);
   for (const int band : settings.bound_bands) {
     const TrajectoryBounds bounds =

@@ -67,11 +67,17 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   app.add_option("--validation-unknown-rejection", settings.validation.unknown_rejection,
                  "share of the validation voices' unknown words the chosen rule must reject");
+  app.add_option("--validation-refit", settings.validation.refit_on_all_training_voices,
+                 "after choosing the rule, fit the templates on all training voices (1) or keep "
+                 "them of the fitting voices (0)");
   app.add_option("--validation-template-weights", settings.validation.template_weights,
                  "template weights tried on the validation voices")
       ->delimiter(',');
   app.add_option("--bound-bands", settings.bound_bands,
                  "bands of the time-warped distance the trajectories' bounds are measured with")
+      ->delimiter(',');
+  app.add_option("--listed-voices", settings.listed_voices,
+                 "held-out voices (ACCENT+VARIANT) whose accuracy is also reported apart")
       ->delimiter(',');
   app.add_option("--scores-csv", settings.scores_csv,
                  "write every utterance's word scores to this CSV");

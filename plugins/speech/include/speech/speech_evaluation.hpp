@@ -37,6 +37,9 @@ struct ValidationSettings {
   // rejecting at least this share of their unknown words (or, when none does, the one that
   // rejects the most).
   double unknown_rejection = 0.90;
+  // Once the rule is chosen, the templates are fitted again on all the training voices
+  // (fitting and validation), as the RNNPB was trained on them.
+  bool refit_on_all_training_voices = true;
   // Template weights tried (1e6: the template distance alone, 0: the prediction error alone).
   std::vector<double> template_weights = {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 1e6};
 };
@@ -54,6 +57,9 @@ struct EvaluationSettings {
   TemplateMetric template_metric;
   // The bands (trajectory_distance) under which the trajectories' bounds are measured.
   std::vector<int> bound_bands = {0};
+  // Held-out voices whose accuracy is also reported apart (accuracy_listed_voices), e.g. the
+  // enactive evaluation's; "ACCENT+VARIANT" stands for all its speeds and pitches.
+  std::vector<std::string> listed_voices;
   ValidationSettings validation;
   double snr_db = 10;
   int noise_clips = 20;
