@@ -64,6 +64,37 @@ if(NOT template_means EQUAL 60 OR accuracy_without_rejection LESS 0.15
                       "${accuracy_without_rejection}, threshold ${combined_rejection}")
 endif()
 
+# The rule chosen on validation voices (variant f2 of the 3 training accents), the templates the
+# time-warped distance to the 3 nearest training voices, refitted on all 6 training voices
+# (6 x 20 trajectories); the chosen rule rejects at least 0.9 of the validation voices' unknown
+# words, and a split leaving no voice to fit on is refused naming the validation setting.
+run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+    --set speech_eval.model=${OUT}/eval/speech_words.speech-model
+    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+    --set speech_eval.template_margin=1.0 --set speech_eval.template_groups=voice
+    --set speech_eval.template_neighbours=3 --set speech_eval.template_band=1
+    --set speech_eval.validation_variants=f2
+    --report ${OUT}/validated.json --output ${OUT}/validated)
+file(READ ${OUT}/validated.json report)
+foreach(key validation_accuracy validation_rejected_unknown_fraction template_means template_band
+            accuracy_without_rejection)
+  string(JSON ${key} GET ${report} metrics speech_eval ${key})
+endforeach()
+if(NOT template_means EQUAL 120 OR NOT template_band EQUAL 1 OR validation_accuracy LESS 0.1
+   OR validation_rejected_unknown_fraction LESS 0.9 OR accuracy_without_rejection LESS 0.15)
+  message(FATAL_ERROR "validated rule: ${template_means} means, band ${template_band}, "
+                      "validation ${validation_accuracy} / ${validation_rejected_unknown_fraction}, "
+                      "held out ${accuracy_without_rejection}")
+endif()
+execute_process(COMMAND ${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+                --set speech_eval.model=${OUT}/eval/speech_words.speech-model
+                --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+                --set speech_eval.template_margin=1.0 --set speech_eval.validation_variants=m1,f2
+                --output ${OUT}/no_fit RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(status EQUAL 0 OR NOT "${out}${err}" MATCHES "validation")
+  message(FATAL_ERROR "a validation split without fitting voices was taken:\n${out}\n${err}")
+endif()
+
 # More training material: the 20 words in 3 speeds and pitches of the training voice (the
 # first with the 10 unknown words as before), the held-out voice (variant m7) once: 3 x 20 + 10
 # + 30 files.
