@@ -178,8 +178,9 @@ void BodySet::add_geoms(const cubsim_body& b, int32_t index, BodyRecord& record,
     if (geom == nullptr)
       throw std::invalid_argument("physics_ode: body '" + record.name +
                                   "' has a geom of unknown shape " + std::to_string(g.shape));
-    tags_.push_back(
-        {index, record.model, g.mu, g.bounce, static_cast<uint32_t>(tags_.size()), self_side_});
+    const bool round = g.shape == CUBSIM_SHAPE_SPHERE || g.shape == CUBSIM_SHAPE_CYLINDER;
+    tags_.push_back({index, record.model, g.mu, g.bounce, static_cast<uint32_t>(tags_.size()),
+                     self_side_, !record.is_object, record.is_object && round});
     dGeomSetData(geom, &tags_.back());
     const Frame local = frame_of(g.pose);
     if (record.body == nullptr) {

@@ -14,12 +14,14 @@ namespace cubsim::ode {
 
 // Attached to every ODE geom (dGeomGetData): whose it is and its surface.
 struct GeomTag {
-  int32_t body = -1;      // scene body index; -1 for the ground plane
-  int32_t model = -1;     // index of the body's robot or object; -1 for the ground
-  double mu = -1;         // < 0: the world's default
-  double bounce = -1;     // < 0: the world's default
-  uint32_t order = 0;     // creation order: contacts are sorted by it, for reproducibility
-  uint8_t self_side = 0;  // bit 1: matches self_collide's first list, bit 2: its second
+  int32_t body = -1;        // scene body index; -1 for the ground plane
+  int32_t model = -1;       // index of the body's robot or object; -1 for the ground
+  double mu = -1;           // < 0: the world's default
+  double bounce = -1;       // < 0: the world's default
+  uint32_t order = 0;       // creation order: contacts are sorted by it, for reproducibility
+  uint8_t self_side = 0;    // bit 1: matches self_collide's first list, bit 2: its second
+  bool robot_link = false;  // a robot's link rather than a world object or the ground
+  bool rolls = false;       // a world object's sphere or cylinder: it has rolling resistance
 };
 
 struct BodyRecord {

@@ -21,6 +21,11 @@ Eigen::Vector3d point_velocity(dBodyID body, const dReal* point) {
   return vector_of(v);
 }
 
+Eigen::Vector3d angular_velocity(dBodyID body) {
+  if (body == nullptr) return Eigen::Vector3d::Zero();
+  return vector_of(dBodyGetAngularVel(body));
+}
+
 }  // namespace
 
 ContactStage::ContactStage(const Settings& settings, const double gravity[3],
@@ -100,7 +105,30 @@ dSurfaceParameters ContactStage::surface(const GeomTag& a, const GeomTag& b) con
     s.mode |= dContactSoftCFM;
     s.soft_cfm = settings_.soft_cfm;
   }
+  if (has_rolling_resistance(a, b)) add_rolling_resistance(s);
   return s;
+}
+
+// A rolling shape of a world object against anything but a robot: a ball on the table rolls
+// to a stop, while the hand's contacts (grasping) stay as they were, and boxes, which do not
+// roll, pay no extra solver rows.
+bool ContactStage::has_rolling_resistance(const GeomTag& a, const GeomTag& b) const {
+  if (settings_.rolling_friction <= 0 && settings_.spinning_friction <= 0) return false;
+  return (a.rolls || b.rolls) && !a.robot_link && !b.robot_link;
+}
+
+// ODE's rolling friction: three angular rows on the bodies' relative angular velocity, about
+// the two friction directions (rolling) and the normal (spinning), each bounded by its
+// coefficient times the contact's normal force (dContactApprox1 includes the _N bit that makes
+// them proportional). dContactAxisDep, which gives spinning its own coefficient, is the same
+// bit as dContactMu2, so mu2 repeats mu. ODE counts a row for every coefficient >= 0 but fills
+// only those > 0: an unused one is given as -1, which it counts as none.
+void ContactStage::add_rolling_resistance(dSurfaceParameters& s) const {
+  const auto row = [](double coefficient) { return coefficient > 0 ? coefficient : -1.0; };
+  s.mode |= dContactRolling | dContactAxisDep;
+  s.mu2 = s.mu;
+  s.rho = s.rho2 = row(settings_.rolling_friction);
+  s.rhoN = row(settings_.spinning_friction);
 }
 
 // The pyramid's first edge along the sliding direction makes kinetic friction isotropic;
@@ -112,6 +140,8 @@ void ContactStage::set_friction_direction(dContact& contact) const {
       point_velocity(dGeomGetBody(g.g1), g.pos) - point_velocity(dGeomGetBody(g.g2), g.pos);
   Eigen::Vector3d direction = relative - relative.dot(normal) * normal;
   if (direction.norm() < 1e-4) direction = gravity_ - gravity_.dot(normal) * normal;
+  if (direction.norm() < 1e-9 && (contact.surface.mode & dContactRolling))
+    direction = rolling_axis(g, normal);
   if (direction.norm() < 1e-9) {
     dVector3 p, q;
     dPlaneSpace(g.normal, p, q);
@@ -119,6 +149,18 @@ void ContactStage::set_friction_direction(dContact& contact) const {
   }
   direction.normalize();
   for (int i = 0; i < 3; ++i) contact.fdir1[i] = direction[i];
+}
+
+// Rolling on a level surface: the first friction direction along the axis the bodies roll
+// about, so that the rolling rows' box limits bound the torque along that axis by exactly
+// rolling_friction x normal force, whichever way the ball rolls (a box on the diagonal of two
+// fixed directions would allow sqrt 2 times more).
+Eigen::Vector3d ContactStage::rolling_axis(const dContactGeom& g,
+                                           const Eigen::Vector3d& normal) const {
+  const Eigen::Vector3d spin =
+      angular_velocity(dGeomGetBody(g.g1)) - angular_velocity(dGeomGetBody(g.g2));
+  const Eigen::Vector3d axis = spin - spin.dot(normal) * normal;
+  return axis.norm() < 1e-6 ? Eigen::Vector3d::Zero() : axis;
 }
 
 void ContactStage::create_joints(dWorldID world, dJointGroupID group) {

@@ -3,7 +3,9 @@
 // contact once the step has solved it.
 //
 // Surface rules: mu is the smaller of the two geoms' mu (the slipperier surface wins),
-// bounce the larger of the two; a geom's value < 0 means the world's default.
+// bounce the larger of the two; a geom's value < 0 means the world's default. Rolling
+// resistance (rolling_friction, spinning_friction) acts on world objects' spheres and
+// cylinders against anything but a robot's links.
 #pragma once
 
 #include <set>
@@ -41,7 +43,10 @@ class ContactStage {
   bool self_pair(const GeomTag& a, const GeomTag& b) const;
   void collide_pair(dGeomID g1, dGeomID g2);
   dSurfaceParameters surface(const GeomTag& a, const GeomTag& b) const;
+  bool has_rolling_resistance(const GeomTag& a, const GeomTag& b) const;
+  void add_rolling_resistance(dSurfaceParameters& s) const;
   void set_friction_direction(dContact& contact) const;
+  Eigen::Vector3d rolling_axis(const dContactGeom& g, const Eigen::Vector3d& normal) const;
 
   Settings settings_;
   Eigen::Vector3d gravity_;

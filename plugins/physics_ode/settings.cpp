@@ -58,6 +58,14 @@ Settings read_settings(Plugin& plugin) {
   require(s.surface_layer >= 0, "parameter 'surface_layer' must be >= 0 metres");
   s.soft_cfm = plugin.param("soft_cfm", s.soft_cfm);
   require(s.soft_cfm >= 0, "parameter 'soft_cfm' must be >= 0");
+  s.rolling_friction = plugin.param("rolling_friction", s.rolling_friction);
+  require(s.rolling_friction >= 0 && s.rolling_friction < 1,
+          "parameter 'rolling_friction' must be a length in [0, 1) metres (e.g. 0.002 for a "
+          "ball on a table; 0 = off)");
+  s.spinning_friction = plugin.param("spinning_friction", s.rolling_friction);
+  require(s.spinning_friction >= 0 && s.spinning_friction < 1,
+          "parameter 'spinning_friction' must be a length in [0, 1) metres (default: "
+          "rolling_friction)");
   s.max_contacts = plugin.param("max_contacts", s.max_contacts);
   require(s.max_contacts >= 1 && s.max_contacts <= 64, "parameter 'max_contacts' must be 1 to 64");
   s.max_speed = plugin.param("max_speed", s.max_speed);

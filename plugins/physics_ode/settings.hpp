@@ -25,8 +25,13 @@ struct Settings {
   double bounce = 0.0;
   double surface_layer = 0.001;  // m of allowed penetration
   double soft_cfm = 0.0;         // contact softness; 0 = rigid contacts
-  int max_contacts = 8;          // per geom pair
-  double max_speed = 100.0;      // m/s; faster means the simulation blew up
+  // Rolling resistance of world objects' spheres and cylinders (m): a contact resists their
+  // rolling with a torque of at most rolling_friction x the normal force, their spinning about
+  // the normal with spinning_friction x the normal force. 0 = off (ODE's default: they roll on).
+  double rolling_friction = 0.0;
+  double spinning_friction = 0.0;
+  int max_contacts = 8;      // per geom pair
+  double max_speed = 100.0;  // m/s; faster means the simulation blew up
   PidGains position_gains;
   bool self_collision = false;      // links of one robot collide with each other
   bool hold_initial = false;        // joints start in position mode at their initial position

@@ -12,6 +12,7 @@ add_executable(physics_ode_tests
   ports_test.cpp
   freeze_test.cpp
   self_collide_test.cpp
+  rolling_test.cpp
 
 
 

@@ -66,10 +66,13 @@ TEST(Contact, BoxOnInclineSticksWhenMuExceedsTangent) {
   EXPECT_LT(std::abs(slid), 1e-3) << "slid " << slid << " m in 2 s";
 }
 
-TEST(Contact, BoxOnInclineSlidesWithCoulombAcceleration) {
+// Boxes do not roll: rolling resistance on leaves their sliding as it was.
+class CoulombSliding : public testing::TestWithParam<const char*> {};
+
+TEST_P(CoulombSliding, BoxOnInclineSlidesWithCoulombAcceleration) {
   const double mu = 0.3;
   Incline incline(mu);
-  PhysicsHarness harness;
+  PhysicsHarness harness({{"rolling_friction", GetParam()}});
   harness.build(incline.builder.scene());
   harness.step(100);
   const Pose p0 = harness.body_pose(incline.cube);
@@ -84,6 +87,8 @@ TEST(Contact, BoxOnInclineSlidesWithCoulombAcceleration) {
   EXPECT_GT(s2, 0.1);
   EXPECT_NEAR(measured / expected, 1.0, 0.03) << "a = " << measured << ", expected " << expected;
 }
+
+INSTANTIATE_TEST_SUITE_P(Contact, CoulombSliding, testing::Values("0", "0.002"));
 
 TEST(Contact, ObjectsLandOnATableAndTheGround) {
   SceneBuilder builder;

@@ -96,6 +96,8 @@ TEST(Ports, EveryDocumentedParameterIsRead) {
                           {"bounce", "0.2"},
                           {"surface_layer", "0.0005"},
                           {"soft_cfm", "1e-4"},
+                          {"rolling_friction", "0.002"},
+                          {"spinning_friction", "0.001"},
                           {"max_contacts", "4"},
                           {"max_speed", "50"},
                           {"position_gains", "10 0.5 0.01"},
