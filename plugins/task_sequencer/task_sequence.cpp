@@ -217,7 +217,9 @@ void TaskSequence::reach(const Position& target, double time, Actions& out) {
 
 // The skin cannot tell (a cube held between the thumb and the fingers' sides touches no
 // sensor), but the eyes can: an object of the named colour still lying on the table where the
-// hand took it was not lifted.
+// hand took it was not lifted. A ball that the closing or lifting hand pushed away lies further
+// off: it counts wherever it lies when its shape is beyond doubt, so that the next attempt goes
+// to where it now is.
 bool TaskSequence::left_behind() const {
   if (!s_.table_top) return false;
   const int colour =
@@ -228,9 +230,19 @@ bool TaskSequence::left_behind() const {
     const bool on_table = o.root[2] < *s_.table_top + s_.lowest_centre + 0.03;
     const double apart =
         std::hypot(o.root[0] - (*object_position_)[0], o.root[1] - (*object_position_)[1]);
-    if (on_table && apart < s_.left_behind_m) return true;
+    if (on_table && (apart < s_.left_behind_m || unmistakable(o))) return true;
   }
   return false;
+}
+
+// Whether a seen object of the named colour can only be the named object, wherever it lies:
+// the bear is the only yellow object; a ball rounder than any cube was ever seen, a cube less
+// round than any ball (cubes 0.75-0.89, spheres 0.87-0.97 on the enactive scene).
+bool TaskSequence::unmistakable(const SeenObject& o) const {
+  const std::string& shape = command_->object.shape;
+  if (shape == "ball") return o.roundness > cubsim::enactive::kMostCubeRoundness;
+  if (shape == "cube") return o.roundness < cubsim::enactive::kLeastBallRoundness;
+  return true;
 }
 
 bool TaskSequence::on_the_table(const Position& basket) const {

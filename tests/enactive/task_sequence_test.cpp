@@ -321,3 +321,44 @@ TEST(TaskSequence, AGraspLostAsItIsLiftedIsTriedAgainFromTheStartThenGivenUp) {
   EXPECT_EQ(std::count(n.begin(), n.end(), "retry"), 1);
   EXPECT_EQ(std::count(n.begin(), n.end(), "attend"), 2);
 }
+
+TEST(TaskSequence, AnObjectPushedAwayIsTriedAgainWhereItLiesButAnotherOfItsColourIsNotIt) {
+  SequencerSettings settings;
+  settings.table_top = -0.06;
+  const auto lift_then_see = [&](double roundness) {
+    Rig rig{TaskSequence{settings}, 0, {}};
+    Perception heard;
+    heard.objects = scene();
+    heard.heard = "drop blue cube into basket";
+    rig.tick(heard);
+    rig.ticks(60, {}, 0.55);
+    Perception decided;
+    decided.goal = GoalDecision{Goal::Drop, 1};
+    const Actions reach = rig.tick(decided);
+    const auto arrive = [&](const Position& target) {
+      Perception p;
+      p.reaching = ReachingStatus{false, true, target, rig.t + 0.01};
+      rig.tick(p);
+    };
+    EXPECT_TRUE(reach.reach_target);
+    if (!reach.reach_target) return rig.sequence.phase();
+    arrive(*reach.reach_target);
+    Perception closed;
+    closed.grasping = GraspingStatus{2, true, true, rig.t + 0.01};
+    const Actions lift = rig.tick(closed);
+    EXPECT_TRUE(lift.reach_target);
+    if (!lift.reach_target) return rig.sequence.phase();
+    arrive(*lift.reach_target);
+    // The hand is up; on the table lies one blue object, 20 cm from where the cube was taken
+    // (further than left_behind), of the given roundness.
+    SeenObject seen = scene()[1];
+    seen.root = {0.27, -0.28, -0.04};
+    seen.roundness = roundness;
+    Perception after;
+    after.objects = std::vector<SeenObject>{seen};
+    rig.ticks(60, after);
+    return rig.sequence.phase();
+  };
+  EXPECT_EQ(lift_then_see(0.78), Phase::Release);     // as square as only a cube is: pushed
+  EXPECT_EQ(lift_then_see(0.95), Phase::FindBasket);  // the blue ball: the cube is in the hand
+}
