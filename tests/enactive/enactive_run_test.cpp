@@ -94,6 +94,25 @@ TEST(EnactiveRun, CommandsGivenAsTextAreCarriedOutInRandomLayouts) {
   EXPECT_EQ(m["wrong_object_rate"], 0.0) << m.dump();
 }
 
+// The robot's own verdict agrees with the truth: a ball that the hand pushes away instead of
+// lifting (the grasp does not hold balls from the table, docs/enactive.md) is seen left on the
+// table, so the sequence does not end "completed" with the hand empty over the basket.
+TEST(EnactiveRun, ADropEndsCompletedOnlyWhenTheObjectIsInTheBasket) {
+  const auto dir = scratch("ball");
+  const auto out = run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR +
+                              "/enactive_eval.world.xml --set enactive_eval.episodes=1 "
+                              "--set enactive_eval.hear=text --set task_sequencer.grasp_attempts=1 "
+                              "--set \"enactive_eval.command=drop red ball into basket\" "
+                              "--report " +
+                              (dir / "r.json").string() + " --output " + (dir / "out").string());
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  const auto r = read_json(dir / "r.json");
+  const auto& m = r["metrics"];
+  ASSERT_EQ(m["enactive_eval"]["episodes"], 1);
+  const bool in_basket = m["enactive_eval"]["success_rate"].get<double>() == 1.0;
+  EXPECT_EQ(m["task_sequencer"]["outcome"] == "completed", in_basket) << m["task_sequencer"].dump();
+}
+
 TEST(EnactiveRun, BadEvaluationAndSearchSettingsStopTheRunNamingThem) {
   const std::string world = std::string("run ") + CUBSIM_WORLDS_DIR + "/enactive_eval.world.xml ";
   const auto hear = run_cubsim(world + "--duration 0.01 --set enactive_eval.hear=shout");
