@@ -56,6 +56,8 @@
                                    0.0035 0.0035  -0.0035 0.0035  0.0035 -0.0035
                                    -0.0035 -0.0035  0 0.0025"/>
       <param name="carry_client" value="experiment"/>
+      <!-- The teddy bear lies on its back across the palm, its body against it (as trained). -->
+      <param name="lying_objects" value="teddy"/>
     </plugin>
   </plugins>
 </world>

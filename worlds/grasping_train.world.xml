@@ -1,9 +1,13 @@
 <?xml version="1.0"?>
-<!-- Grasping training (thesis section 6.3.2): the iCub holds its right arm palm down over free
-     space; attempt after attempt an object is put under the palm, the grasping network closes the
-     fingers, gravity is let act and the reward (ticks held, up to 250) trains the network by
-     associative reward-penalty. Writes attempts.csv, reward_per_attempt.png (Figure 48) and
-     objects_used_grabbed_lost.png (Figure 49); saves models/grasping_right.model. -->
+<!-- Grasping training (thesis section 6.3.2): attempt after attempt an object is put under the
+     iCub's right palm, the grasping network closes the fingers, gravity is let act and the reward
+     (ticks held, up to 250) trains the network by associative reward-penalty. The box, ball and
+     teddy bear (lying on its back across the palm) and, in every other round, the cube are held
+     under the palm-down hand over free space; in the other rounds the arm takes the pose the
+     reach leaves on a cube on a table and the cube stands on a table top under the palm: one
+     network for the grasp in the hand and the grasp after a reach. Writes attempts.csv,
+     reward_per_attempt.png (Figure 48) and objects_used_grabbed_lost.png (Figure 49); saves
+     models/grasping_right.model. -->
 <world name="grasping_train" seed="2" gravity="0 0 -9.81" ground="true" duration="600">
   <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
            erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4"/>
@@ -33,6 +37,11 @@
     <geom shape="sphere" radius="0.008" xyz="-0.011 0.004 -0.02"/>
   </object>
 
+  <!-- The table top the cube stands on in its table attempts: held under it while the hand
+       closes, parked here when gravity is let act. -->
+  <object name="table_top" shape="box" size="0.2 0.2 0.02" xyz="0.6 0.5 0.01" mass="5"
+          color="0.6 0.4 0.2 1"/>
+
   <plugins>
     <plugin name="icub_control" rate="100">
       <param name="robot" value="icub"/>
@@ -54,6 +63,21 @@
       <param name="offsets" value="0 0  0.006 0  -0.006 0  0 0.006  0 -0.006
                                    0.003 0.003  -0.003 -0.003  0.003 -0.003  -0.003 0.003
                                    0 -0.0025"/>
+      <param name="lying_objects" value="teddy"/>
+      <!-- In rounds 1, 3, 5, ... the cube stands on the table top where the reach puts it: the
+           arm as reaching leaves it on a cube on the table (the median of the reaches in
+           worlds/reaching_grasp.world.xml, palm tilted 23 degrees from facing down), the cube's
+           centre 2.5 cm further towards the fingertips and 2.7 cm out from the palm, within the
+           reach's 7 mm error. -->
+      <param name="support" value="table_top"/>
+      <param name="support_objects" value="cube"/>
+      <param name="support_every" value="2"/>
+      <param name="support_arm" value="-12.4 37.5 28.5 67.7 43.9 -0.2 0"/>
+      <param name="arm_client" value="experiment"/>
+      <param name="support_gap" value="0.009"/>
+      <param name="support_offsets" value="0.004 0.025  0.010 0.025  -0.002 0.025  0.004 0.031
+                                           0.004 0.019  0.008 0.029  0 0.021  0.008 0.021
+                                           0 0.029  0.004 0.027"/>
     </plugin>
   </plugins>
 </world>

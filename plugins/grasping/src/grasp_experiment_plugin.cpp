@@ -29,13 +29,24 @@ namespace grasping {
 
 namespace {
 
-enum class Phase { Waiting, Placing, Closing, Holding, Carrying, Releasing, Settling, Finished };
+enum class Phase {
+  Waiting,
+  Posing,
+  Placing,
+  Closing,
+  Holding,
+  Carrying,
+  Releasing,
+  Settling,
+  Finished
+};
 
 struct TestObject {
   std::string name;
   int32_t body = -1;
   double top = 0;
   double bottom = 0;
+  Eigen::Quaterniond turn = Eigen::Quaterniond::Identity();  // its turn under the palm
   cubsim::Pose parking{};
 };
 
@@ -76,8 +87,10 @@ class GraspExperiment : public cubsim::Plugin {
     read_offsets(
         param<std::vector<double>>("offsets", {0, 0, 0.005, 0, -0.005, 0, 0, 0.005, 0, -0.005}));
     read_objects(param<std::vector<std::string>>("objects", {"cube"}));
+    read_lying(param<std::vector<std::string>>("lying_objects", {}));
     read_support(param<std::string>("support", ""));
     read_support_schedule();
+    read_support_arm();
     check_settings();
 
     hand_body_ = host().find_body(robot_ + "/" + (hand_ == "right" ? "r_hand" : "l_hand"));
@@ -88,9 +101,9 @@ class GraspExperiment : public cubsim::Plugin {
     command_ = output<cubsim::Text>("/" + grasping + "/command");
     reward_ = output<cubsim::Vector>("/" + grasping + "/reward");
     status_ = input<cubsim::Vector>("/" + grasping + "/status");
-    if (!carry_client_.empty()) {
-      arm_command_ = output<cubsim::JointCommand>("/" + robot_ + "/" + hand_ + "_arm/command/" +
-                                                  carry_client_);
+    if (!arm_client_.empty()) {
+      arm_command_ =
+          output<cubsim::JointCommand>("/" + robot_ + "/" + hand_ + "_arm/command/" + arm_client_);
       arm_state_ = input<cubsim::Vector>("/" + robot_ + "/" + hand_ + "_arm/state");
     }
     build_schedule();
@@ -104,6 +117,9 @@ class GraspExperiment : public cubsim::Plugin {
     switch (phase_) {
       case Phase::Waiting:
         if (now >= start_delay_ && hand_is(0)) begin_attempt(now);
+        break;
+      case Phase::Posing:
+        if (now - phase_start_ >= posing_time_) enter(Phase::Placing, now);
         break;
       case Phase::Placing:
         if (!supported_now_)
@@ -192,6 +208,46 @@ class GraspExperiment : public cubsim::Plugin {
       std::copy(std::begin(body.pose), std::end(body.pose), o.parking.begin());
       objects_.push_back(o);
     }
+  }
+
+  // Objects held under the palm lying on their back across it (not on the support, where every
+  // object stands upright): a teddy bear held by its head would hang its body below the hand.
+  void read_lying(const std::vector<std::string>& names) {
+    for (const std::string& name : names) {
+      const auto found = std::find_if(objects_.begin(), objects_.end(),
+                                      [&](const TestObject& o) { return o.name == name; });
+      if (found == objects_.end())
+        throw std::invalid_argument("parameter 'lying_objects': '" + name +
+                                    "' is not one of the 'objects'");
+      found->turn = lying_on_back();
+      const cubsim_body& body = host().scene().bodies[found->body];
+      found->top = extent_along(body, found->turn.conjugate() * Eigen::Vector3d::UnitZ());
+    }
+  }
+
+  // One training run may mix the grasp under the palm-down hand with the grasp of an object on
+  // a table in the pose the reach leaves (`support_arm`, the arm's first 7 motors in degrees):
+  // the arm is moved there, on the `arm_client` command port, for every table-top attempt,
+  // and back to its start pose for the others.
+  void read_support_arm() {
+    support_arm_ = param<std::vector<double>>("support_arm", {});
+    posing_speed_ = param<double>("posing_speed", 60.0);
+    arm_client_ = param<std::string>("arm_client", carry_client_);
+    if (!carry_client_.empty() && arm_client_ != carry_client_)
+      throw std::invalid_argument(
+          "parameters 'arm_client' and 'carry_client' must name the same "
+          "icub_control command client");
+    if (support_arm_.empty()) return;
+    if (support_arm_.size() != kArmJoints)
+      throw std::invalid_argument(
+          "parameter 'support_arm' needs 7 numbers: the arm's shoulder pitch, roll, yaw, elbow, "
+          "wrist prosup, pitch and yaw in degrees for the table-top attempts");
+    if (!support_ || arm_client_.empty())
+      throw std::invalid_argument(
+          "parameter 'support_arm' needs a 'support' (the table top) and an 'arm_client' (the "
+          "icub_control command client that moves the arm)");
+    if (!(posing_speed_ > 0))
+      throw std::invalid_argument("parameter 'posing_speed' must be > 0 (deg/s)");
   }
 
   // The table-top case: the object stands on `name`, a movable slab held under it while the hand
@@ -305,7 +361,44 @@ class GraspExperiment : public cubsim::Plugin {
     placed_on_support_ = false;
     supported_now_ = on_support(next_);
     current_.on_support = supported_now_;
-    enter(Phase::Placing, now);
+    enter(pose_arm() ? Phase::Posing : Phase::Placing, now);
+  }
+
+  // Moves the arm to the attempt's pose (with `support_arm`); false when it is there already.
+  bool pose_arm() {
+    if (support_arm_.empty()) return false;
+    if (start_arm_.empty()) start_arm_ = arm_positions();
+    const std::vector<double>& wanted = supported_now_ ? support_arm_ : start_arm_;
+    if (posed_on_support_ == supported_now_) return false;
+    const std::vector<double> now = arm_positions();
+    double largest = 0;
+    for (size_t i = 0; i < kArmJoints; ++i)
+      largest = std::max(largest, std::abs(wanted[i] - now[i]));
+    cubsim::JointCommand c;
+    c.names = arm_joint_names();
+    c.values = wanted;
+    c.modes.assign(c.names.size(), CUBSIM_JOINT_MODE_POSITION);
+    c.ref_speed.assign(c.names.size(), posing_speed_);
+    arm_command_.publish(c);
+    posed_on_support_ = supported_now_;
+    // The move's time at the mean speed, and time for the arm to settle.
+    posing_time_ = largest / posing_speed_ + 0.5;
+    return true;
+  }
+
+  std::vector<std::string> arm_joint_names() const {
+    const std::string s = hand_ == "right" ? "r_" : "l_";
+    return {s + "shoulder_pitch", s + "shoulder_roll", s + "shoulder_yaw", s + "elbow",
+            s + "wrist_prosup",   s + "wrist_pitch",   s + "wrist_yaw"};
+  }
+
+  std::vector<double> arm_positions() {
+    const auto state = arm_state_.latest();
+    if (!state) throw std::runtime_error("grasp_experiment: no arm state to pose the arm");
+    const std::map<std::string, double> arm = named_values(state->payload);
+    std::vector<double> out;
+    for (const std::string& n : arm_joint_names()) out.push_back(arm.at(n + ".position"));
+    return out;
   }
 
   const TestObject& current_object() const {
@@ -315,8 +408,8 @@ class GraspExperiment : public cubsim::Plugin {
   void place_current() {
     const TestObject& o = current_object();
     const Eigen::Vector2d offset = offsets_[static_cast<size_t>(schedule_[next_].second)];
-    host().place_body(o.body,
-                      pose_under_palm(host().body_pose(hand_body_), palm_, o.top, gap_, offset));
+    host().place_body(
+        o.body, pose_under_palm(host().body_pose(hand_body_), palm_, o.top, gap_, offset, o.turn));
     placed_in_hand_ = object_in_hand();
   }
 
@@ -509,7 +602,7 @@ class GraspExperiment : public cubsim::Plugin {
     }
   }
 
-  std::string robot_, hand_, carry_client_;
+  std::string robot_, hand_, carry_client_, arm_client_;
   bool training_ = true, stop_when_done_ = true, progress_ = false;
   int attempts_wanted_ = 50, repeats_ = 2, hold_steps_ = 250;
   double gap_ = 0.002, drop_distance_ = 0.04, place_time_ = 0.3, start_delay_ = 3,
@@ -544,6 +637,10 @@ class GraspExperiment : public cubsim::Plugin {
   std::vector<bool> supported_;  // per object: stands on the support in its table rounds
   std::vector<Eigen::Vector2d> support_offsets_;
   bool supported_now_ = false;
+  static constexpr size_t kArmJoints = 7;
+  std::vector<double> support_arm_, start_arm_;  // the arm's poses: table-top attempts, others
+  double posing_speed_ = 60, posing_time_ = 0;
+  bool posed_on_support_ = false;
   cubsim::Pose support_pose_{};
   AttemptLog log_;
   std::chrono::steady_clock::time_point wall_start_;

@@ -16,27 +16,23 @@ Eigen::Vector3d position_of(const cubsim::Pose& pose) {
   return {pose[0], pose[1], pose[2]};
 }
 
-// How far a geom reaches from its body's origin along the body's +z (sign = 1) or -z (-1).
-double reach_along_z(const cubsim_geom& g, double sign);
-
-double half_extent_along_z(const cubsim_geom& g) {
+// How far a geom reaches from its body's origin along `direction` (a unit vector, body frame).
+double reach_along(const cubsim_geom& g, const Eigen::Vector3d& direction) {
   const Eigen::Quaterniond q(g.pose[3], g.pose[4], g.pose[5], g.pose[6]);
-  const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
+  // The direction in the geom's own frame.
+  const Eigen::Vector3d d = q.normalized().conjugate() * direction;
+  const double centre = direction.dot(Eigen::Vector3d(g.pose[0], g.pose[1], g.pose[2]));
   switch (g.shape) {
     case CUBSIM_SHAPE_SPHERE:
-      return g.dims[0];
+      return centre + g.dims[0];
     case CUBSIM_SHAPE_CYLINDER:  // radius across its axis, half its length along it
-      return std::abs(r(2, 2)) * g.dims[1] / 2 +
-             std::sqrt(std::max(0.0, 1 - r(2, 2) * r(2, 2))) * g.dims[0];
+      return centre + std::abs(d.z()) * g.dims[1] / 2 +
+             std::sqrt(std::max(0.0, 1 - d.z() * d.z())) * g.dims[0];
     default:
-      return (std::abs(r(2, 0)) * g.dims[0] + std::abs(r(2, 1)) * g.dims[1] +
-              std::abs(r(2, 2)) * g.dims[2]) /
-             2;
+      return centre + (std::abs(d.x()) * g.dims[0] + std::abs(d.y()) * g.dims[1] +
+                       std::abs(d.z()) * g.dims[2]) /
+                          2;
   }
-}
-
-double reach_along_z(const cubsim_geom& g, double sign) {
-  return sign * g.pose[2] + half_extent_along_z(g);
 }
 
 }  // namespace
@@ -46,28 +42,32 @@ PalmFrame icub_palm(bool right_hand) {
   return {{0.015, side * 0.012, -0.05}, {0.0, side, 0.0}, {-1.0, 0.0, 0.0}, {0.0, 0.0, -1.0}};
 }
 
-double top_height(const cubsim_body& body) {
-  double top = 0;
+Eigen::Quaterniond lying_on_back() {
+  Eigen::Matrix3d axes;  // columns: the object's x, y, z in the upright placement's frame
+  axes << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  return Eigen::Quaterniond(axes);
+}
+
+double extent_along(const cubsim_body& body, const Eigen::Vector3d& direction) {
+  double extent = 0;
   for (uint32_t i = 0; i < body.geom_count; ++i) {
     const cubsim_geom& g = body.geoms[i];
-    if (!g.collides) continue;
-    top = std::max(top, reach_along_z(g, 1.0));
+    if (g.collides) extent = std::max(extent, reach_along(g, direction));
   }
-  return top;
+  return extent;
+}
+
+double top_height(const cubsim_body& body) {
+  return extent_along(body, Eigen::Vector3d::UnitZ());
 }
 
 double bottom_depth(const cubsim_body& body) {
-  double bottom = 0;
-  for (uint32_t i = 0; i < body.geom_count; ++i) {
-    const cubsim_geom& g = body.geoms[i];
-    if (!g.collides) continue;
-    bottom = std::max(bottom, reach_along_z(g, -1.0));
-  }
-  return bottom;
+  return extent_along(body, -Eigen::Vector3d::UnitZ());
 }
 
 cubsim::Pose pose_under_palm(const cubsim::Pose& hand, const PalmFrame& palm, double top,
-                             double gap, const Eigen::Vector2d& offset) {
+                             double gap, const Eigen::Vector2d& offset,
+                             const Eigen::Quaterniond& turn) {
   const Eigen::Quaterniond hand_rotation = rotation_of(hand);
   const Eigen::Vector3d local =
       palm.centre + palm.normal * (top + gap) + palm.across * offset[0] + palm.along * offset[1];
@@ -77,7 +77,7 @@ cubsim::Pose pose_under_palm(const cubsim::Pose& hand, const PalmFrame& palm, do
   axes.col(2) = -palm.normal;
   axes.col(0) = palm.across;
   axes.col(1) = axes.col(2).cross(axes.col(0));
-  const Eigen::Quaterniond q = (hand_rotation * Eigen::Quaterniond(axes)).normalized();
+  const Eigen::Quaterniond q = (hand_rotation * Eigen::Quaterniond(axes) * turn).normalized();
   return {centre.x(), centre.y(), centre.z(), q.w(), q.x(), q.y(), q.z()};
 }
 

@@ -21,17 +21,28 @@ struct PalmFrame {
 // nearer the middle of the palm the thumb misses the object and most grasps slip).
 PalmFrame icub_palm(bool right_hand);
 
-// The distance from an object's origin to its highest point along its local +z, from the
-// object's collision geoms in the scene.
+// The turn (object frame to the upright placement's frame) that lays an object on its back
+// across the palm: its back (-y) to the palm, its head (+z) towards the little finger. A teddy
+// bear held upright by its head hangs its body 5 cm below the palm; lying, its body touches it.
+Eigen::Quaterniond lying_on_back();
+
+// How far an object reaches from its origin along `direction` (a unit vector in its frame), from
+// its collision geoms in the scene.
+double extent_along(const cubsim_body& body, const Eigen::Vector3d& direction);
+
+// The distance from an object's origin to its highest point along its local +z.
 double top_height(const cubsim_body& body);
 
 // The distance from an object's origin down to its lowest point along its local -z.
 double bottom_depth(const cubsim_body& body);
 
 // The world pose of an object whose top lies `gap` below the palm surface, its centre moved by
-// `offset` (metres along the palm's width and towards the fingertips).
+// `offset` (metres along the palm's width and towards the fingertips); `turn` (identity:
+// upright, +z at the palm, x across it) turns the object in that place. `top` is the object's
+// reach towards the palm in that turn.
 cubsim::Pose pose_under_palm(const cubsim::Pose& hand, const PalmFrame& palm, double top,
-                             double gap, const Eigen::Vector2d& offset);
+                             double gap, const Eigen::Vector2d& offset,
+                             const Eigen::Quaterniond& turn = Eigen::Quaterniond::Identity());
 
 // Where an object stands upright on a horizontal table top under the palm: its centre below
 // the place pose_under_palm gives, turned about the vertical to the palm's width, its top `gap`
