@@ -40,3 +40,15 @@ expect_refused("no table-top round" "'support_every' must be >= 1"
                --set grasping_eval_table.support_every=0)
 expect_refused("table-top offsets outside the hand" "beyond 3 cm across or 4 cm along"
                --set "grasping_eval_table.support_offsets=0 0.05")
+set(world grasping_eval.world.xml)
+expect_refused("lying object not tested" "'lying_objects': 'unicorn' is not one of"
+               --set grasping_eval.lying_objects=unicorn)
+set(world grasping_train.world.xml)
+expect_refused("table pose of the wrong length" "'support_arm' needs 7 numbers"
+               --set "grasping_train.support_arm=1 2 3")
+expect_refused("table pose without an arm client" "needs a 'support' .* and an 'arm_client'"
+               --set grasping_train.arm_client=)
+expect_refused("arm and carry clients differ" "must name the same"
+               --set grasping_train.carry_client=experiment --set grasping_train.arm_client=reaching)
+expect_refused("table pose at no speed" "'posing_speed' must be > 0"
+               --set grasping_train.posing_speed=0)
