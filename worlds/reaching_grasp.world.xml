@@ -9,7 +9,8 @@
      same way with reaching_eval.object=ball or teddy. -->
 <world name="reaching_grasp" seed="12" gravity="0 0 -9.81" ground="true" duration="600">
   <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
-           erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4"/>
+           erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4"
+           rolling_friction="0.002"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
   <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"
          joints="neck_pitch=-0.6 eyes_tilt=-0.3 r_shoulder_pitch=-0.5236 r_shoulder_roll=0.5236 r_elbow=0.7854 l_shoulder_pitch=-0.5236 l_shoulder_roll=0.5236 l_elbow=0.7854"/>
