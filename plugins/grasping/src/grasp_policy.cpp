@@ -73,8 +73,11 @@ void GraspPolicy::update(double success, const LearningSettings& settings) {
   std::vector<Eigen::MatrixXd> total;
   for (const Step& s : episode_) {
     const nn::MlpTrace trace = core.trace(s.input);
-    const Eigen::VectorXd delta = nn::arp_continuous_delta(trace.output(), s.action, s.exploration,
-                                                           success, settings.penalty_factor);
+    // The step is measured against the initial exploration sd, not the step's own: A_R-P's
+    // (action - mean) / sd has unit size whatever the sd, so with a shrunken sd ten passes
+    // would carry the mean past the action taken and a holding closure would wander off.
+    const Eigen::VectorXd delta = nn::arp_continuous_delta(
+        trace.output(), s.action, settings.exploration, success, settings.penalty_factor);
     const nn::MlpGradients g = core.backward(trace, delta);
     if (total.empty())
       total = g.weights;
