@@ -53,6 +53,9 @@
       <param name="hand" value="right"/>
       <param name="model" value="models/grasping_right.model"/>
       <param name="learn" value="true"/>
+      <!-- Penalties a fifth of the default: drops at positions the closure does not yet hold
+           would otherwise push it off the objects it holds (docs/grasping.md). -->
+      <param name="penalty_factor" value="0.01"/>
     </plugin>
     <plugin name="grasp_experiment" instance="grasping_train" rate="100">
       <param name="mode" value="train"/>
