@@ -104,7 +104,7 @@
     <plugin name="reaching" rate="100"/>
     <!-- The grasp that lifts objects from the table at the reached hand point (models/README.md). -->
     <plugin name="grasping" rate="100">
-      <param name="model" value="models/grasping_right_t4.model"/>
+      <param name="model" value="models/grasping_right.model"/>
     </plugin>
   </plugins>
 </world>

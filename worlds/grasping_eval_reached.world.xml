@@ -43,7 +43,7 @@
     </plugin>
     <plugin name="grasping" rate="100">
       <param name="hand" value="right"/>
-      <param name="model" value="models/grasping_right_table.model"/>
+      <param name="model" value="models/grasping_right.model"/>
       <param name="learn" value="false"/>
     </plugin>
     <plugin name="grasp_experiment" instance="grasping_eval_reached" rate="100">
