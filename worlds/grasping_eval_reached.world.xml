@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
 <!-- Grasping evaluation in the pose the reach delivers: as grasping_eval.world.xml (ten positions
      per object, held 250 ticks = success, then the carry test), with the arm where reaching
-     leaves it on a cube on the table (palm tilted 23 degrees, the pose grasping_train trains
-     in) instead of palm straight down. Reports under metrics.grasping_eval_reached:
+     leaves it on a cube on the table (palm tilted 23 degrees, the pose of grasping_train's table
+     attempts) instead of palm straight down. Reports under metrics.grasping_eval_reached:
      attempts_trained and, per object, success_rate, carry_success_rate, mean_held_steps. -->
 <world name="grasping_eval_reached" seed="1" gravity="0 0 -9.81" ground="true" duration="900">
   <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
@@ -56,6 +56,7 @@
                                    0.0035 0.0035  -0.0035 0.0035  0.0035 -0.0035
                                    -0.0035 -0.0035  0 0.0025"/>
       <param name="carry_client" value="experiment"/>
+      <param name="lying_objects" value="teddy"/>
     </plugin>
   </plugins>
 </world>

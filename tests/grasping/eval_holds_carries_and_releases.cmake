@@ -1,11 +1,11 @@
-# The shipped model (models/grasping_right.model), without exploration, at one of the
-# evaluation's positions (5 mm across the palm): the cube and the ball stay 250 ticks and while
-# the arm moves at 30 deg/s, and every release lets go (the object falls out of the hand); the
-# teddy bear is grasped too but may slip. The full evaluation (ten positions, docs/grasping.md)
-# measured cube 1.0, ball 1.0 and teddy bear 0.4.
+# The shipped model (models/grasping_right.model), without exploration, at the evaluation's
+# centre position: the cube, the ball and the teddy bear (lying across the palm) stay 250 ticks,
+# the cube and the ball also while the arm moves at 30 deg/s, and every release lets go (the
+# object falls out of the hand). The full evaluation (ten positions, docs/grasping.md) measured
+# the success rates given there.
 include(${CMAKE_CURRENT_LIST_DIR}/run_grasping.cmake)
 run_grasping_world(grasping_eval.world.xml --set "grasping_eval.objects=cube ball teddy"
-                   --set grasping_eval.repeats=1 --set "grasping_eval.offsets=0.005 0")
+                   --set grasping_eval.repeats=1 --set "grasping_eval.offsets=0 0")
 string(JSON trained GET ${report} metrics grasping_eval attempts_trained)
 expect_at_least("attempts_trained" ${trained} 1)
 foreach(object cube ball teddy)
@@ -31,7 +31,7 @@ list(LENGTH rows attempts)
 if(NOT attempts EQUAL 3)
   message(FATAL_ERROR "the evaluation logged ${attempts} attempts, not 3")
 endif()
-expect_at_least("grasps held of 3" ${held} 2)
+expect_at_least("grasps held of 3" ${held} 3)
 expect_at_least("cube and ball grasps carried of 2" ${cube_and_ball_carried} 2)
 foreach(file attempts.csv reward_per_attempt.png objects_used_grabbed_lost.png)
   if(NOT EXISTS ${OUT}/${file})
