@@ -13,6 +13,7 @@
        the table grasp lifts the cube as at 1 ms (docs/performance.md). -->
   <physics plugin="physics_ode" step="0.002" substeps="1" solver="quickstep" iterations="80"
            erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4" rolling_friction="0.002"
+           auto_disable="true"
            freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_* icub/torso_* icub/l_shoulder_* icub/l_elbow icub/l_wrist_* icub/l_index_* icub/l_middle_* icub/l_ring_* icub/l_little_* icub/l_thumb_*"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
   <robot name="icub" urdf="../robots/icub.urdf" xyz="0 0 0.61" rpy="0 0 0" base="fixed"

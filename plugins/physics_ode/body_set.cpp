@@ -124,12 +124,12 @@ BodySet::BodySet(const cubsim_scene& scene, const std::vector<bool>& static_body
     const char* name = scene.bodies[i].name;
     self_side_ = static_cast<uint8_t>((matches(settings.self_collide_a, name) ? 1 : 0) |
                                       (matches(settings.self_collide_b, name) ? 2 : 0));
-    add_body(scene.bodies[i], static_cast<int32_t>(i), static_body[i], world, host);
+    add_body(scene.bodies[i], static_cast<int32_t>(i), static_body[i], settings, world, host);
   }
 }
 
-void BodySet::add_body(const cubsim_body& b, int32_t index, bool is_static, OdeWorld& world,
-                       Host& host) {
+void BodySet::add_body(const cubsim_body& b, int32_t index, bool is_static,
+                       const Settings& settings, OdeWorld& world, Host& host) {
   BodyRecord record;
   record.name = text(b.name);
   record.is_object = record.name == text(b.model) && record.name == text(b.link);
@@ -156,9 +156,23 @@ void BodySet::add_body(const cubsim_body& b, int32_t index, bool is_static, OdeW
     dBodySetQuaternion(record.body, q);
     const dMass mass = mass_of(b, host);
     dBodySetMass(record.body, &mass);
+    if (record.is_object && settings.auto_disable) let_rest(record.body, settings);
   }
   add_geoms(b, index, record, world.space(), host);
   bodies_.push_back(std::move(record));
+}
+
+// Only world objects come to rest: a robot link held by its motors would stop answering
+// commands. ODE wakes a resting body when a joint or contact links it to a moving one.
+void BodySet::let_rest(dBodyID body, const Settings& settings) const {
+  dBodySetAutoDisableFlag(body, 1);
+  dBodySetAutoDisableLinearThreshold(body, settings.auto_disable_linear);
+  dBodySetAutoDisableAngularThreshold(body, settings.auto_disable_angular);
+  dBodySetAutoDisableAverageSamplesCount(body, 1);
+  dBodySetAutoDisableSteps(
+      body, std::max(1, static_cast<int>(std::ceil(settings.auto_disable_time * settings.substeps /
+                                                   settings.step))));
+  dBodySetAutoDisableTime(body, 0);
 }
 
 void BodySet::add_geoms(const cubsim_body& b, int32_t index, BodyRecord& record, dSpaceID space,
@@ -240,6 +254,7 @@ void BodySet::set_frame(int32_t index, const Frame& frame) {
   dBodySetQuaternion(r.body, q);
   dBodySetLinearVel(r.body, 0, 0, 0);
   dBodySetAngularVel(r.body, 0, 0, 0);
+  dBodyEnable(r.body);  // placed in the air, it must fall
 }
 
 void BodySet::velocity(int32_t index, double linear[3], double angular[3]) const {
@@ -351,6 +366,9 @@ void BodySet::load(StateReader& in) {
     dBodySetQuaternion(r.body, q);
     dBodySetLinearVel(r.body, v[0], v[1], v[2]);
     dBodySetAngularVel(r.body, w[0], w[1], w[2]);
+    // The state holds no rest counters (ODE keeps them private): a loaded body starts awake
+    // and comes to rest again auto_disable_time later.
+    dBodyEnable(r.body);
   }
 }
 

@@ -67,11 +67,13 @@ class BodySet {
   void load(StateReader& in);
 
  private:
-  void add_body(const cubsim_body& body, int32_t index, bool is_static, OdeWorld& world,
-                Host& host);
+  void add_body(const cubsim_body& body, int32_t index, bool is_static, const Settings& settings,
+                OdeWorld& world, Host& host);
   void add_geoms(const cubsim_body& body, int32_t index, BodyRecord& record, dSpaceID space,
                  Host& host);
   const BodyRecord& checked(int32_t index) const;
+
+  void let_rest(dBodyID body, const Settings& settings) const;
 
   uint8_t self_side_ = 0;  // of the body being added
   std::vector<BodyRecord> bodies_;

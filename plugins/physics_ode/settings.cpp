@@ -66,6 +66,13 @@ Settings read_settings(Plugin& plugin) {
   require(s.spinning_friction >= 0 && s.spinning_friction < 1,
           "parameter 'spinning_friction' must be a length in [0, 1) metres (default: "
           "rolling_friction)");
+  s.auto_disable = plugin.param("auto_disable", s.auto_disable);
+  s.auto_disable_linear = plugin.param("auto_disable_linear", s.auto_disable_linear);
+  require(s.auto_disable_linear > 0, "parameter 'auto_disable_linear' must be > 0 m/s");
+  s.auto_disable_angular = plugin.param("auto_disable_angular", s.auto_disable_angular);
+  require(s.auto_disable_angular > 0, "parameter 'auto_disable_angular' must be > 0 rad/s");
+  s.auto_disable_time = plugin.param("auto_disable_time", s.auto_disable_time);
+  require(s.auto_disable_time > 0, "parameter 'auto_disable_time' must be > 0 seconds");
   s.max_contacts = plugin.param("max_contacts", s.max_contacts);
   require(s.max_contacts >= 1 && s.max_contacts <= 64, "parameter 'max_contacts' must be 1 to 64");
   s.max_speed = plugin.param("max_speed", s.max_speed);

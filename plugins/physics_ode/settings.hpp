@@ -30,8 +30,14 @@ struct Settings {
   // the normal with spinning_friction x the normal force. 0 = off (ODE's default: they roll on).
   double rolling_friction = 0.0;
   double spinning_friction = 0.0;
-  int max_contacts = 8;      // per geom pair
-  double max_speed = 100.0;  // m/s; faster means the simulation blew up
+  // Objects at rest (ODE's auto-disable): a world object slower than both thresholds for
+  // auto_disable_time is no longer integrated until something touches or moves it.
+  bool auto_disable = false;
+  double auto_disable_linear = 0.005;  // m/s
+  double auto_disable_angular = 0.05;  // rad/s
+  double auto_disable_time = 0.2;      // s
+  int max_contacts = 8;                // per geom pair
+  double max_speed = 100.0;            // m/s; faster means the simulation blew up
   PidGains position_gains;
   bool self_collision = false;      // links of one robot collide with each other
   bool hold_initial = false;        // joints start in position mode at their initial position

@@ -13,6 +13,7 @@ add_executable(physics_ode_tests
   freeze_test.cpp
   self_collide_test.cpp
   rolling_test.cpp
+  rest_test.cpp
 
 
 
