@@ -158,7 +158,7 @@ void BodySet::add_body(const cubsim_body& b, int32_t index, bool is_static,
     dBodySetMass(record.body, &mass);
     if (record.is_object && settings.auto_disable) let_rest(record.body, settings);
   }
-  add_geoms(b, index, record, world.space(), host);
+  add_geoms(b, index, record, record.body ? world.space() : world.static_space(), host);
   bodies_.push_back(std::move(record));
 }
 

@@ -39,9 +39,13 @@ ContactStage::ContactStage(const Settings& settings, const double gravity[3],
     joined_.emplace(std::minmax(scene.joints[j].parent, scene.joints[j].child));
 }
 
-void ContactStage::collide(dSpaceID space) {
+void ContactStage::collide(dSpaceID moving, dSpaceID fixed) {
   contacts_.clear();
-  dSpaceCollide(space, this, &ContactStage::near_callback);
+  dSpaceCollide(moving, this, &ContactStage::near_callback);
+  if (dSpaceGetNumGeoms(fixed) > 0)
+    for (int i = 0; i < dSpaceGetNumGeoms(moving); ++i)
+      dSpaceCollide2(dSpaceGetGeom(moving, i), reinterpret_cast<dGeomID>(fixed), this,
+                     &ContactStage::near_callback);
   // ODE reorders a space's geoms as they move, so the pairs arrive in an order that depends on
   // the history; the solver's result depends on the order of its rows.
   // Each pair collides once per step, so (pair, point) is a total order: std::sort needs no

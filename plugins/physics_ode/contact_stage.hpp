@@ -28,8 +28,9 @@ class ContactStage {
  public:
   ContactStage(const Settings& settings, const double gravity[3], const cubsim_scene& scene);
 
-  // Finds the contacts of this configuration (dSpaceCollide) without creating joints.
-  void collide(dSpaceID space);
+  // Finds the contacts of this configuration without creating joints: the moving geoms with
+  // each other and with the static ones.
+  void collide(dSpaceID moving, dSpaceID fixed);
   // Turns them into contact joints for the next step.
   void create_joints(dWorldID world, dJointGroupID group);
   // After the step: the normal force of each contact and the total on each body.

@@ -11,6 +11,7 @@ OdeWorld::OdeWorld(const Settings& settings, const double gravity[3])
   dAllocateODEDataForThread(dAllocateMaskAll);
   world_ = dWorldCreate();
   space_ = dHashSpaceCreate(nullptr);
+  static_space_ = dHashSpaceCreate(nullptr);
   contacts_ = dJointGroupCreate(0);
   dWorldSetGravity(world_, gravity[0], gravity[1], gravity[2]);
   dWorldSetERP(world_, settings.erp);
@@ -22,6 +23,7 @@ OdeWorld::OdeWorld(const Settings& settings, const double gravity[3])
 
 OdeWorld::~OdeWorld() {
   dJointGroupDestroy(contacts_);
+  dSpaceDestroy(static_space_);
   dSpaceDestroy(space_);
   dWorldDestroy(world_);
   dCloseODE();

@@ -1,5 +1,9 @@
-// One ODE world, its collision space and its contact joint group, with the library's
+// One ODE world, its collision spaces and its contact joint group, with the library's
 // reference-counted initialisation so that several backends can live in one process.
+//
+// Two spaces: the moving geoms, collided with each other, and the static ones (tables, the
+// ground, frozen links), collided only with the moving geoms — static pairs never touch, and
+// the frozen robot's many overlapping links made them most of the broad phase's pairs.
 #pragma once
 
 #include <ode/ode.h>
@@ -16,7 +20,8 @@ class OdeWorld {
   OdeWorld& operator=(const OdeWorld&) = delete;
 
   dWorldID world() const { return world_; }
-  dSpaceID space() const { return space_; }
+  dSpaceID space() const { return space_; }  // the moving geoms
+  dSpaceID static_space() const { return static_space_; }
   dJointGroupID contact_group() const { return contacts_; }
 
   // One solver step of dt seconds.
@@ -32,6 +37,7 @@ class OdeWorld {
   bool quickstep_;
   dWorldID world_ = nullptr;
   dSpaceID space_ = nullptr;
+  dSpaceID static_space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   unsigned long random_seed_ = 0;
 };

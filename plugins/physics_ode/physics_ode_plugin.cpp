@@ -54,7 +54,7 @@ class PhysicsOde final : public PhysicsPlugin {
     controllers_ = std::make_unique<JointControllers>(*joints_, settings_.position_gains,
                                                       settings_.hold_initial, host());
     model_ports_ = std::make_unique<ModelPorts>(*this, scene, *joints_);
-    if (scene.ground_plane) bodies_->add_ground_plane(world_->space());
+    if (scene.ground_plane) bodies_->add_ground_plane(world_->static_space());
     poses_message_.names.clear();
     for (size_t i = 0; i < bodies_->size(); ++i) poses_message_.names.push_back((*bodies_)[i].name);
   }
@@ -72,7 +72,7 @@ class PhysicsOde final : public PhysicsPlugin {
     const double h = dt / settings_.substeps;
     for (int s = 0; s < settings_.substeps; ++s) {
       controllers_->apply(h);
-      timed(collide_time_s_, [&] { contacts_->collide(world_->space()); });
+      timed(collide_time_s_, [&] { contacts_->collide(world_->space(), world_->static_space()); });
       contacts_->create_joints(world_->world(), world_->contact_group());
       timed(step_time_s_, [&] { world_->step(h); });
       joints_->measure_efforts();
