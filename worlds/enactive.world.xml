@@ -10,7 +10,8 @@
   <!-- The grasping worlds' contact settings: the hand holds the objects it lifts. Only the head
        and the right arm move here: the base, legs, torso and left arm are frozen (they cost the
        solver nothing, and a still torso lets the reach land where it was learnt); at a 2 ms step
-       the table grasp lifts the cube as at 1 ms (docs/performance.md). -->
+       the table grasp lifts the cube as at 1 ms (docs/performance.md). A nudged ball rolls to a
+       stop (rolling_friction), and objects at rest leave the solver until touched (auto_disable). -->
   <physics plugin="physics_ode" step="0.002" substeps="1" solver="quickstep" iterations="80"
            erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4" rolling_friction="0.002"
            auto_disable="true"
