@@ -18,6 +18,7 @@ OdeWorld::OdeWorld(const Settings& settings, const double gravity[3])
   dWorldSetCFM(world_, settings.cfm);
   dWorldSetContactSurfaceLayer(world_, settings.surface_layer);
   dWorldSetQuickStepNumIterations(world_, settings.iterations);
+  dWorldSetQuickStepW(world_, settings.sor_w);
   dWorldSetAutoDisableFlag(world_, 0);
 }
 

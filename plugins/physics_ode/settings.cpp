@@ -46,6 +46,10 @@ Settings read_settings(Plugin& plugin) {
   s.quickstep = read_solver(plugin);
   s.iterations = plugin.param("iterations", s.iterations);
   require(s.iterations >= 1, "parameter 'iterations' must be >= 1");
+  s.sor_w = plugin.param("sor_w", s.sor_w);
+  require(
+      s.sor_w > 0 && s.sor_w < 2,
+      "parameter 'sor_w' (QuickStep's over-relaxation) must be in (0, 2); ODE's default is 1.3");
   s.erp = plugin.param("erp", s.erp);
   require(s.erp >= 0 && s.erp <= 1, "parameter 'erp' must be in [0, 1]");
   s.cfm = plugin.param("cfm", s.cfm);

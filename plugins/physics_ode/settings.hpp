@@ -19,6 +19,8 @@ struct Settings {
   int substeps = 1;
   bool quickstep = true;  // false: dWorldStep, the full (slow, exact) solver
   int iterations = 50;    // QuickStep iterations
+  // QuickStep's successive over-relaxation factor; 1.3 is ODE's own default.
+  double sor_w = 1.3;
   double erp = 0.2;
   double cfm = 1e-5;
   double mu = 0.8;  // default Coulomb friction coefficient

@@ -143,3 +143,34 @@ TEST(Reproducibility, StateOfAnotherSceneIsRefused) {
 }
 
 }  // namespace cubsim::test
+
+namespace cubsim::test {
+
+// sor_w is QuickStep's over-relaxation: ODE's own 1.3 given explicitly is today's behaviour to
+// the bit, and another value reaches the solver (the trajectory changes).
+TEST(Reproducibility, OverRelaxationDefaultIsOdesAndOtherValuesReachTheSolver) {
+  auto trajectory = [](std::initializer_list<std::pair<const std::string, std::string>> params) {
+    SceneBuilder scene = busy_scene();
+    PhysicsHarness harness(params);
+    harness.build(scene.scene());
+    command_sweep(harness);
+    return record(harness, 600);
+  };
+  const auto unset = trajectory({});
+  EXPECT_EQ(trajectory({{"sor_w", "1.3"}}), unset);
+  EXPECT_NE(trajectory({{"sor_w", "1.0"}}), unset);
+}
+
+TEST(Reproducibility, OverRelaxationOutsideTheOpenIntervalIsRefusedByName) {
+  for (const char* value : {"0", "2", "-1"}) {
+    PhysicsHarness harness({{"sor_w", value}});
+    try {
+      harness.configure();
+      ADD_FAILURE() << "sor_w = " << value << " was accepted";
+    } catch (const std::runtime_error& error) {
+      EXPECT_NE(std::string(error.what()).find("sor_w"), std::string::npos) << error.what();
+    }
+  }
+}
+
+}  // namespace cubsim::test
