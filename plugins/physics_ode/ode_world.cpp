@@ -11,17 +11,20 @@ OdeWorld::OdeWorld(const Settings& settings, const double gravity[3])
   dAllocateODEDataForThread(dAllocateMaskAll);
   world_ = dWorldCreate();
   space_ = dHashSpaceCreate(nullptr);
+  static_space_ = dHashSpaceCreate(nullptr);
   contacts_ = dJointGroupCreate(0);
   dWorldSetGravity(world_, gravity[0], gravity[1], gravity[2]);
   dWorldSetERP(world_, settings.erp);
   dWorldSetCFM(world_, settings.cfm);
   dWorldSetContactSurfaceLayer(world_, settings.surface_layer);
   dWorldSetQuickStepNumIterations(world_, settings.iterations);
+  dWorldSetQuickStepW(world_, settings.sor_w);
   dWorldSetAutoDisableFlag(world_, 0);
 }
 
 OdeWorld::~OdeWorld() {
   dJointGroupDestroy(contacts_);
+  dSpaceDestroy(static_space_);
   dSpaceDestroy(space_);
   dWorldDestroy(world_);
   dCloseODE();
