@@ -9,11 +9,11 @@
 <world name="enactive" seed="1" gravity="0 0 -9.81" ground="true" duration="60">
   <!-- The grasping worlds' contact settings: the hand holds the objects it lifts. Only the head
        and the right arm move here: the base, legs, torso and left arm are frozen (they cost the
-       solver nothing, and a still torso lets the reach land where it was learnt); at a 2 ms step
-       the table grasp lifts the cube as at 1 ms (docs/performance.md). A nudged ball rolls to a
+       solver nothing, and a still torso lets the reach land where it was learnt); the step is 1 ms:
+       at 2 ms the table grasp still lifts cubes but lets balls go (1 of 10; docs/performance.md). A nudged ball rolls to a
        stop (rolling_friction). Objects at rest stay in the solver: with auto_disable the hand's
        closing on a resting ball differs (docs/performance.md). -->
-  <physics plugin="physics_ode" step="0.002" substeps="1" solver="quickstep" iterations="80"
+  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
            erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4" rolling_friction="0.002"
            freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_* icub/torso_* icub/l_shoulder_* icub/l_elbow icub/l_wrist_* icub/l_index_* icub/l_middle_* icub/l_ring_* icub/l_little_* icub/l_thumb_*"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>

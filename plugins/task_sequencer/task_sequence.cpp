@@ -219,20 +219,26 @@ void TaskSequence::reach(const Position& target, double time, Actions& out) {
 // sensor), but the eyes can: an object of the named colour still lying on the table where the
 // hand took it was not lifted. A ball that the closing or lifting hand pushed away lies further
 // off: it counts wherever it lies when its shape is beyond doubt, so that the next attempt goes
-// to where it now is.
+// to where it now is. Nothing at the basket counts: that is the object in the hand above it,
+// low and round as a ball on the table looks, or already in it.
 bool TaskSequence::left_behind() const {
   if (!s_.table_top) return false;
   const int colour =
       static_cast<int>(std::find(s_.colours.begin(), s_.colours.end(), command_->object.colour) -
                        s_.colours.begin());
   for (const SeenObject& o : objects_) {
-    if (o.colour != colour || o.depth <= 0) continue;
+    if (o.colour != colour || o.depth <= 0 || at_the_basket(o)) continue;
     const bool on_table = o.root[2] < *s_.table_top + s_.lowest_centre + 0.03;
     const double apart =
         std::hypot(o.root[0] - (*object_position_)[0], o.root[1] - (*object_position_)[1]);
     if (on_table && (apart < s_.left_behind_m || unmistakable(o))) return true;
   }
   return false;
+}
+
+bool TaskSequence::at_the_basket(const SeenObject& o) const {
+  return basket_position_ && std::hypot(o.root[0] - (*basket_position_)[0],
+                                        o.root[1] - (*basket_position_)[1]) < s_.left_behind_m;
 }
 
 // Whether a seen object of the named colour can only be the named object, wherever it lies:

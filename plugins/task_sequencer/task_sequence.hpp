@@ -168,6 +168,7 @@ class TaskSequence {
   bool reached(const Perception& in) const;
   bool on_the_table(const Position& basket) const;
   bool left_behind() const;
+  bool at_the_basket(const SeenObject& o) const;
   bool unmistakable(const SeenObject& o) const;
   void reach(const Position& target, double time, Actions& out);
   void fail(const std::string& why, double time, Actions& out);
