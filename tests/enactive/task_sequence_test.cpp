@@ -47,6 +47,12 @@ struct Rig {
   void ticks(int n, const Perception& in, std::optional<double> fixated_x = std::nullopt) {
     for (int i = 0; i < n; ++i) tick(in, fixated_x);
   }
+  // One tick in which reaching reports the arm at `target`.
+  Actions arrive(const Position& target) {
+    Perception p;
+    p.reaching = ReachingStatus{false, true, target, t + 0.01};
+    return tick(p);
+  }
 };
 
 std::vector<std::string> names(const TaskSequence& s) {
@@ -96,12 +102,7 @@ TEST(TaskSequence, DropRunsEveryPhaseInOrderAndTargetsTheCubeThenAboveTheBasket)
   EXPECT_NEAR((*reach.reach_target)[0], 0.27, 1e-9);
   EXPECT_NEAR((*reach.reach_target)[1], -0.08, 1e-9);
 
-  const auto arrive = [&](const Position& target) {
-    Perception p;
-    p.reaching = ReachingStatus{false, true, target, rig.t + 0.01};
-    return rig.tick(p);
-  };
-  const Actions grasp = arrive(*reach.reach_target);
+  const Actions grasp = rig.arrive(*reach.reach_target);
   ASSERT_TRUE(grasp.grasp);
   EXPECT_EQ(*grasp.grasp, "grasp");
   Perception closed;
@@ -109,7 +110,7 @@ TEST(TaskSequence, DropRunsEveryPhaseInOrderAndTargetsTheCubeThenAboveTheBasket)
   const Actions lift = rig.tick(closed);
   ASSERT_TRUE(lift.reach_target);
   EXPECT_NEAR((*lift.reach_target)[2], -0.04 + 0.10, 1e-9);
-  arrive(*lift.reach_target);
+  rig.arrive(*lift.reach_target);
   Actions look;  // the object is checked to have left the table first
   for (int i = 0; i < 60 && !look.attend; ++i) look = rig.tick({});
   ASSERT_TRUE(look.attend);
@@ -119,7 +120,7 @@ TEST(TaskSequence, DropRunsEveryPhaseInOrderAndTargetsTheCubeThenAboveTheBasket)
   ASSERT_TRUE(above.reach_target);
   EXPECT_NEAR((*above.reach_target)[1], -0.27, 1e-9);
   EXPECT_NEAR((*above.reach_target)[2], -0.05 + 0.15, 1e-9);
-  const Actions release = arrive(*above.reach_target);
+  const Actions release = rig.arrive(*above.reach_target);
   ASSERT_TRUE(release.grasp);
   EXPECT_EQ(*release.grasp, "release");
   Perception open;
@@ -127,7 +128,7 @@ TEST(TaskSequence, DropRunsEveryPhaseInOrderAndTargetsTheCubeThenAboveTheBasket)
   const Actions home = rig.tick(open);
   ASSERT_TRUE(home.reach_target);
   EXPECT_EQ(*home.reach_target, (Position{0, 0, 0}));
-  arrive({0, 0, 0});
+  rig.arrive({0, 0, 0});
   EXPECT_EQ(rig.sequence.phase(), Phase::Done);
   EXPECT_EQ(names(rig.sequence),
             (std::vector<std::string>{"attend", "select_goal", "reach", "grasp", "lift",
@@ -280,11 +281,6 @@ TEST(TaskSequence, AGraspLostAsItIsLiftedIsTriedAgainFromTheStartThenGivenUp) {
   heard.objects = scene();
   heard.heard = "drop blue cube into basket";
   rig.tick(heard);
-  const auto arrive = [&](const Position& target) {
-    Perception p;
-    p.reaching = ReachingStatus{false, true, target, rig.t + 0.01};
-    return rig.tick(p);
-  };
   const auto grasp_and_lose_it = [&] {
     rig.ticks(60, {}, 0.55);
     Perception decided;
@@ -292,13 +288,13 @@ TEST(TaskSequence, AGraspLostAsItIsLiftedIsTriedAgainFromTheStartThenGivenUp) {
     const Actions reach = rig.tick(decided);
     EXPECT_TRUE(reach.reach_target);
     if (!reach.reach_target) return;
-    arrive(*reach.reach_target);
+    rig.arrive(*reach.reach_target);
     Perception closed;
     closed.grasping = GraspingStatus{2, true, true, rig.t + 0.01};
     const Actions lift = rig.tick(closed);
     EXPECT_TRUE(lift.reach_target);
     if (!lift.reach_target) return;
-    arrive(*lift.reach_target);
+    rig.arrive(*lift.reach_target);
     Perception left;  // the hand is up, the cube still on the table where it was
     left.objects = scene();
     rig.ticks(60, left);
@@ -311,7 +307,7 @@ TEST(TaskSequence, AGraspLostAsItIsLiftedIsTriedAgainFromTheStartThenGivenUp) {
   open.grasping = GraspingStatus{0, true, false, rig.t + 0.01};
   rig.tick(open);
   ASSERT_EQ(rig.sequence.phase(), Phase::Home);
-  arrive({0, 0, 0});
+  rig.arrive({0, 0, 0});
   EXPECT_EQ(rig.sequence.phase(), Phase::Attend);  // the same command again
   grasp_and_lose_it();
   EXPECT_EQ(rig.sequence.phase(), Phase::Failed);
@@ -335,20 +331,15 @@ TEST(TaskSequence, AnObjectPushedAwayIsTriedAgainWhereItLiesButAnotherOfItsColou
     Perception decided;
     decided.goal = GoalDecision{Goal::Drop, 1};
     const Actions reach = rig.tick(decided);
-    const auto arrive = [&](const Position& target) {
-      Perception p;
-      p.reaching = ReachingStatus{false, true, target, rig.t + 0.01};
-      rig.tick(p);
-    };
     EXPECT_TRUE(reach.reach_target);
     if (!reach.reach_target) return rig.sequence.phase();
-    arrive(*reach.reach_target);
+    rig.arrive(*reach.reach_target);
     Perception closed;
     closed.grasping = GraspingStatus{2, true, true, rig.t + 0.01};
     const Actions lift = rig.tick(closed);
     EXPECT_TRUE(lift.reach_target);
     if (!lift.reach_target) return rig.sequence.phase();
-    arrive(*lift.reach_target);
+    rig.arrive(*lift.reach_target);
     // The hand is up; on the table lies one blue object, 20 cm from where the cube was taken
     // (further than left_behind), of the given roundness.
     SeenObject seen = scene()[1];

@@ -75,16 +75,10 @@ TEST_P(CoulombSliding, BoxOnInclineSlidesWithCoulombAcceleration) {
   PhysicsHarness harness({{"rolling_friction", GetParam()}});
   harness.build(incline.builder.scene());
   harness.step(100);
-  const Pose p0 = harness.body_pose(incline.cube);
-  harness.step(500);
-  const Pose p1 = harness.body_pose(incline.cube);
-  harness.step(500);
-  const Pose p2 = harness.body_pose(incline.cube);
-  // Equal intervals T: s2 - 2 s1 + s0 = a T^2 for constant acceleration.
-  const double s1 = Incline::down_slope(p0, p1), s2 = Incline::down_slope(p0, p2);
-  const double measured = (s2 - 2 * s1) / (0.5 * 0.5);
+  const Travel travel = measured_travel(harness, incline.cube, 500, Incline::down_slope);
+  const double measured = travel.acceleration;
   const double expected = 9.81 * (std::sin(kTilt) - mu * std::cos(kTilt));
-  EXPECT_GT(s2, 0.1);
+  EXPECT_GT(travel.distance, 0.1);
   EXPECT_NEAR(measured / expected, 1.0, 0.03) << "a = " << measured << ", expected " << expected;
 }
 

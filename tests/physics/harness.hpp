@@ -97,4 +97,21 @@ class PhysicsHarness {
   std::mt19937_64 random_{1};
 };
 
+// A body's constant acceleration along a path (`along(from, to)`: the distance travelled from one
+// pose to the other), from its poses at three instants `steps` apart: s2 - 2 s1 = a T^2.
+struct Travel {
+  double acceleration;
+  double distance;  // from the first pose to the last
+};
+template <typename Along>
+Travel measured_travel(PhysicsHarness& harness, int32_t body, int steps, Along along) {
+  const Pose p0 = harness.body_pose(body);
+  harness.step(steps);
+  const Pose p1 = harness.body_pose(body);
+  harness.step(steps);
+  const double s1 = along(p0, p1), s2 = along(p0, harness.body_pose(body));
+  const double interval = steps * harness.dt();
+  return {(s2 - 2 * s1) / (interval * interval), s2};
+}
+
 }  // namespace cubsim::test

@@ -155,13 +155,8 @@ TEST(Rolling, RollingDownASteeperSlopeIsSlowedByRhoOverR) {
   PhysicsHarness harness({{"rolling_friction", std::to_string(rho)}});
   harness.build(slope.builder.scene());
   harness.step(100);
-  const Pose p0 = harness.body_pose(slope.ball);
-  harness.step(500);
-  const Pose p1 = harness.body_pose(slope.ball);
-  harness.step(500);
-  const Pose p2 = harness.body_pose(slope.ball);
-  const double s1 = BallOnSlope::down_slope(p0, p1), s2 = BallOnSlope::down_slope(p0, p2);
-  const double measured = (s2 - 2 * s1) / (0.5 * 0.5);
+  const double measured =
+      measured_travel(harness, slope.ball, 500, BallOnSlope::down_slope).acceleration;
   const double expected = 5.0 / 7.0 * kG * (std::sin(kTilt) - rho / kRadius * std::cos(kTilt));
   EXPECT_NEAR(measured / expected, 1.0, 0.03) << "a = " << measured << ", expected " << expected;
 }
