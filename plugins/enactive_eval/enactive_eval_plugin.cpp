@@ -43,6 +43,11 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     commands_ = split_commands(param<std::string>("command", "drop blue cube into basket"));
     episodes_ = param<int>("episodes", static_cast<int>(commands_.size()));
     if (episodes_ < 1) throw std::runtime_error("enactive_eval: episodes must be at least 1");
+    first_episode_ = param<int>("first_episode", 0);
+    if (first_episode_ < 0)
+      throw std::runtime_error(
+          "enactive_eval: first_episode must be 0 or more (the episode of the seed's sequence "
+          "to start at)");
     const std::string layout = param<std::string>("layout", "fixed");
     if (layout != "fixed" && layout != "random")
       throw std::runtime_error("enactive_eval: layout '" + layout +
@@ -129,6 +134,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     cpu_start_ = std::clock();
     for (size_t i = 0; i < object_bodies_.size(); ++i)
       rest_poses_.push_back(host().body_pose(body_index(object_bodies_[i])));
+    skip_to_first_episode();
   }
 
   void step(double t, double) override {
@@ -147,7 +153,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
         if (!speak_) {
           if (seq_.heard > heard_before_)
             begin_episode(commands_[episode_ % commands_.size()], "microphone", t);
-        } else if (t - stage_start_ >= settle_s_ && t >= (episode_ == 0 ? say_at_ : 0)) {
+        } else if (t - stage_start_ >= settle_s_ && t >= (episode_ == first_episode_ ? say_at_ : 0)) {
           if (random_layout_ && displaced() && relayouts_ < 3) {  // knocked while laid out
             ++relayouts_;
             host().warn("enactive_eval: t=" + seconds(t) + " s episode " +
@@ -191,7 +197,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     if (!speak_)  // scheduled commands the robot never took count as failures
       for (int i = static_cast<int>(records_.size()); i < episodes_; ++i) {
         EpisodeRecord missed;
-        missed.index = i;
+        missed.index = first_episode_ + i;
         missed.command = commands_[static_cast<size_t>(i) % commands_.size()].text;
         missed.voice = "microphone";
         missed.phase = seq_.phase;
@@ -257,20 +263,36 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
             j.value("failure", ""), j.value("commands_heard", 0L), j.value("complete", false)};
   }
 
-  // The named object goes first, into reach_region: the arm's learnt reach on the table is a
-  // strip near its edge, narrower than the region the other objects share.
-  void lay_out(size_t named) {
+  // Replaying episode k of a seed alone: the draws of the episodes before it (command, layout,
+  // voice) are made and thrown away, so that episode k gets the same command, places and voice
+  // as in the full run. A re-layout (logged: an object moved as the scene settled) in an earlier
+  // episode drew more, and its later episodes then differ.
+  void skip_to_first_episode() {
+    for (episode_ = 0; episode_ < first_episode_; ++episode_) {
+      next_command_ = draw_command();
+      if (random_layout_) draw_layout();
+      if (voice_) host().random_u64();
+    }
+  }
+
+  std::vector<Spot> draw_layout() {
     std::vector<Spot> clear;
     if (basket_body_ >= 0) {
       const auto basket = host().body_pose(basket_body_);
       clear.push_back({basket[0], basket[1]});
     }
+    return random_layout(
+        object_bodies_.size(), region_, min_distance_, clear, basket_clearance_,
+        [this] { return host().random_uniform(); }, reach_region_, reach_clearance_);
+  }
+
+  // The named object goes first, into reach_region: the arm's learnt reach on the table is a
+  // strip near its edge, narrower than the region the other objects share.
+  void lay_out(size_t named) {
     std::vector<size_t> order{named};
     for (size_t i = 0; i < object_bodies_.size(); ++i)
       if (i != named) order.push_back(i);
-    const auto spots = random_layout(
-        object_bodies_.size(), region_, min_distance_, clear, basket_clearance_,
-        [this] { return host().random_uniform(); }, reach_region_, reach_clearance_);
+    const auto spots = draw_layout();
     placed_named_ = spots.front();
     for (size_t k = 0; k < spots.size(); ++k)
       host().place_body(body_index(object_bodies_[order[k]]),
@@ -424,7 +446,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
       heard_before_ = std::max(heard_before_ + 1, seq_.heard - 1);
       if (seq_.heard > heard_before_) {  // already heard: it begins now
         ++episode_;
-        if (episode_ < episodes_)
+        if (episode_ < first_episode_ + episodes_)
           begin_episode(commands_[static_cast<size_t>(episode_) % commands_.size()], "microphone",
                         t);
         return;
@@ -462,7 +484,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
 
   void next_episode(double t) {
     ++episode_;
-    if (episode_ < episodes_) return enter(speak_ ? Stage::Layout : Stage::Settle, t);
+    if (episode_ < first_episode_ + episodes_)
+      return enter(speak_ ? Stage::Layout : Stage::Settle, t);
     enter(Stage::Finished, t);
     host().request_stop(false, "enactive_eval: " + std::to_string(episodes_) + " episode(s) done");
   }
@@ -480,7 +503,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
   }
 
   std::vector<Command> commands_;
-  int episodes_ = 1, episode_ = 0;
+  int episodes_ = 1, episode_ = 0, first_episode_ = 0;
   bool random_layout_ = false, speak_ = true;
   double say_at_ = 2, episode_timeout_ = 60, fixation_px_ = 20, settle_s_ = 0.6;
   double min_distance_ = 0.085, basket_clearance_ = 0.16;
