@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 
 #include "enactive/commands.hpp"
@@ -134,7 +135,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     cpu_start_ = std::clock();
     for (size_t i = 0; i < object_bodies_.size(); ++i)
       rest_poses_.push_back(host().body_pose(body_index(object_bodies_[i])));
-    skip_to_first_episode();
+    draw_seed_ = host().random_u64();
+    episode_ = first_episode_;
   }
 
   void step(double t, double) override {
@@ -142,6 +144,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     if (auto m = phase_.take_new()) read_phase(m->payload.text);
     switch (stage_) {
       case Stage::Layout:
+        begin_draws();
         next_command_ = draw_command();
         if (random_layout_)
           lay_out(named_body(next_command_));
@@ -153,7 +156,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
         if (!speak_) {
           if (seq_.heard > heard_before_)
             begin_episode(commands_[episode_ % commands_.size()], "microphone", t);
-        } else if (t - stage_start_ >= settle_s_ && t >= (episode_ == first_episode_ ? say_at_ : 0)) {
+        } else if (t - stage_start_ >= settle_s_ &&
+                   t >= (episode_ == first_episode_ ? say_at_ : 0)) {
           if (random_layout_ && displaced() && relayouts_ < 3) {  // knocked while laid out
             ++relayouts_;
             host().warn("enactive_eval: t=" + seconds(t) + " s episode " +
@@ -263,17 +267,14 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
             j.value("failure", ""), j.value("commands_heard", 0L), j.value("complete", false)};
   }
 
-  // Replaying episode k of a seed alone: the draws of the episodes before it (command, layout,
-  // voice) are made and thrown away, so that episode k gets the same command, places and voice
-  // as in the full run. A re-layout (logged: an object moved as the scene settled) in an earlier
-  // episode drew more, and its later episodes then differ.
-  void skip_to_first_episode() {
-    for (episode_ = 0; episode_ < first_episode_; ++episode_) {
-      next_command_ = draw_command();
-      if (random_layout_) draw_layout();
-      if (voice_) host().random_u64();
-    }
+  // Each episode draws its command, layout and voice from its own stream, seeded from the run's
+  // seed and the episode's number: episode k of a seed is the same whether the run starts at 0
+  // or at k (first_episode), and a re-layout in one episode does not change the next ones.
+  void begin_draws() {
+    episode_random_.seed(draw_seed_ ^
+                         (0x9E3779B97F4A7C15ULL * static_cast<uint64_t>(episode_ + 1)));
   }
+  double draw_uniform() { return static_cast<double>(episode_random_() >> 11) * 0x1.0p-53; }
 
   std::vector<Spot> draw_layout() {
     std::vector<Spot> clear;
@@ -283,7 +284,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
     }
     return random_layout(
         object_bodies_.size(), region_, min_distance_, clear, basket_clearance_,
-        [this] { return host().random_uniform(); }, reach_region_, reach_clearance_);
+        [this] { return draw_uniform(); }, reach_region_, reach_clearance_);
   }
 
   // The named object goes first, into reach_region: the arm's learnt reach on the table is a
@@ -322,7 +323,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
 
   Command draw_command() {
     const auto& all = cubsim::enactive::all_commands();
-    return commands_.empty() ? all[static_cast<size_t>(host().random_u64() % all.size())]
+    return commands_.empty() ? all[static_cast<size_t>(episode_random_() % all.size())]
                              : commands_[static_cast<size_t>(episode_) % commands_.size()];
   }
 
@@ -337,7 +338,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
                   ": gives \"" + command.text + "\" as text");
       return begin_episode(command, "text", t);
     }
-    const std::string voice = voices_[static_cast<size_t>(host().random_u64() % voices_.size())];
+    const std::string voice = voices_[static_cast<size_t>(episode_random_() % voices_.size())];
     voice_->say(command.text, voice, static_cast<int64_t>(t * voice_->sample_rate()));
     host().info("enactive_eval: t=" + seconds(t) + " s episode " + std::to_string(episode_) +
                 ": says \"" + command.text + "\" (voice " + voice + ")");
@@ -504,6 +505,8 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
 
   std::vector<Command> commands_;
   int episodes_ = 1, episode_ = 0, first_episode_ = 0;
+  uint64_t draw_seed_ = 0;
+  std::mt19937_64 episode_random_;
   bool random_layout_ = false, speak_ = true;
   double say_at_ = 2, episode_timeout_ = 60, fixation_px_ = 20, settle_s_ = 0.6;
   double min_distance_ = 0.085, basket_clearance_ = 0.16;

@@ -374,7 +374,9 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
         return retry("the object was left on the table (seen on the way to the basket)", t, out);
       const bool fixated_basket = fixated(in, std::nullopt, out);
       std::erase_if(fixated_positions_, [&](const Position& p) { return !on_the_table(p); });
-      if ((fixated_basket && !fixated_positions_.empty()) ||
+      const bool remembered = s_.basket_sightings > 0 &&
+                              basket_seen_.size() >= static_cast<size_t>(s_.basket_sightings);
+      if (remembered || (fixated_basket && !fixated_positions_.empty()) ||
           (t - phase_start_ >= s_.basket_search_s && !basket_seen_.empty())) {
         std::vector<Position> seen = basket_seen_;
         seen.insert(seen.end(), fixated_positions_.begin(), fixated_positions_.end());

@@ -106,6 +106,11 @@ struct SequencerSettings {
   // sightings, from the home gaze on) and of its fixation; after this long looking for the basket
   // without fixating it (the arm and the object in hand hide part of it), of the former alone.
   double basket_search_s = 4;
+  // The basket does not move: with this many sightings on the table already (the home gaze sees
+  // it before any command) its place is known when the lift ends, and the hand goes there at
+  // once. A held ball or bear slips out of a hand kept still (measured: 2.5-3.5 s into the
+  // 4-s basket search), so the carry must not wait for a fixation. 0: always look first.
+  int basket_sightings = 20;
   double target_match_m = 0.002;  // a reaching status belongs to our target within this
   // A grasp that closes on nothing (no skin contact), or leaves the object on the table (vision
   // sees one of its colour on the table within left_behind_m of where it was: twice in the

@@ -75,6 +75,11 @@ class TaskSequencerPlugin : public cubsim::Plugin {
     s.fixation_s = param<double>("fixation_s", s.fixation_s);
     s.phase_timeout_s = param<double>("phase_timeout", s.phase_timeout_s);
     s.basket_search_s = param<double>("basket_search", s.basket_search_s);
+    s.basket_sightings = param<int>("basket_sightings", s.basket_sightings);
+    if (s.basket_sightings < 0 || s.basket_sightings > 400)
+      throw std::runtime_error(
+          "task_sequencer: basket_sightings must be 0 (always look for the basket first) to 400 "
+          "(the sightings kept)");
     if (s.fixation_px <= 0 || s.fixation_s < 0 || s.phase_timeout_s <= 0)
       throw std::runtime_error(
           "task_sequencer: fixation_px and phase_timeout must be > 0, fixation_s >= 0");

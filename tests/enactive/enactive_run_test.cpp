@@ -127,4 +127,11 @@ TEST(EnactiveRun, BadEvaluationAndSearchSettingsStopTheRunNamingThem) {
       run_cubsim(world + "--duration 0.01 --set \"task_sequencer.search_postures=-38 0 -18\"");
   EXPECT_NE(postures.exit_code, 0);
   EXPECT_NE(postures.output.find("search_postures"), std::string::npos) << postures.output;
+  const auto first = run_cubsim(world + "--duration 0.01 --set enactive_eval.first_episode=-3");
+  EXPECT_NE(first.exit_code, 0);
+  EXPECT_NE(first.output.find("first_episode"), std::string::npos) << first.output;
+  const auto sightings =
+      run_cubsim(world + "--duration 0.01 --set task_sequencer.basket_sightings=-1");
+  EXPECT_NE(sightings.exit_code, 0);
+  EXPECT_NE(sightings.output.find("basket_sightings"), std::string::npos) << sightings.output;
 }

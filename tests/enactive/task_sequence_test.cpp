@@ -115,7 +115,7 @@ TEST(TaskSequence, DropRunsEveryPhaseInOrderAndTargetsTheCubeThenAboveTheBasket)
   for (int i = 0; i < 60 && !look.attend; ++i) look = rig.tick({});
   ASSERT_TRUE(look.attend);
   EXPECT_EQ(*look.attend, "magenta");
-  Actions above;
+  Actions above = look;  // the basket was seen often enough on the way: no search
   for (int i = 0; i < 80 && !above.reach_target; ++i) above = rig.tick({}, 0.75);
   ASSERT_TRUE(above.reach_target);
   EXPECT_NEAR((*above.reach_target)[1], -0.27, 1e-9);
@@ -194,6 +194,7 @@ TEST(TaskSequence, AReachTargetBelowTheTableIsRaisedToTheLowestObjectCentre) {
 TEST(TaskSequence, ABasketSeenHighAboveTheTableIsTheHandInFrontOfItAndIsIgnored) {
   SequencerSettings settings;
   settings.table_top = -0.06;
+  settings.basket_sightings = 0;  // always look for it: the sightings while it is hidden count
   Rig rig;
   rig.sequence = TaskSequence{settings};
   Perception heard;
@@ -351,5 +352,55 @@ TEST(TaskSequence, AnObjectPushedAwayIsTriedAgainWhereItLiesButAnotherOfItsColou
     return rig.sequence.phase();
   };
   EXPECT_EQ(lift_then_see(0.78), Phase::Release);     // as square as only a cube is: pushed
-  EXPECT_EQ(lift_then_see(0.95), Phase::FindBasket);  // the blue ball: the cube is in the hand
+  // The blue ball: the cube is in the hand, carried to the basket seen before the command.
+  EXPECT_EQ(lift_then_see(0.95), Phase::ReachBasket);
+}
+
+// A held ball slips out of a hand kept still: once the basket has been seen on the table often
+// enough, the hand goes to it as soon as the lift is checked, without a fixation; with fewer
+// sightings it looks for the basket first.
+TEST(TaskSequence, AHeldObjectIsCarriedToTheRememberedBasketWithoutWaiting) {
+  for (const int seen_before : {25, 5}) {
+    SequencerSettings settings;
+    settings.table_top = -0.06;
+    Rig rig;
+    rig.sequence = TaskSequence{settings};
+    Perception home_view;
+    home_view.objects = scene();
+    rig.ticks(seen_before, home_view);  // the home gaze, before any command
+    Perception heard;
+    heard.heard = "drop blue cube into basket";
+    rig.tick(heard);
+    auto cube_only = scene();
+    cube_only.pop_back();  // from here on the basket is out of view
+    for (int i = 0; i < 60; ++i) {
+      Perception fixating;
+      fixating.objects = cube_only;
+      fixating.gaze = Gaze{true, 0, 0};
+      for (auto& o : *fixating.objects) o.image_x += 0.5 - 0.55;
+      rig.tick(fixating);
+    }
+    ASSERT_EQ(rig.sequence.phase(), Phase::SelectGoal);
+    Perception decided;
+    decided.goal = GoalDecision{Goal::Drop, 1};
+    const Actions reach = rig.tick(decided);
+    rig.arrive(*reach.reach_target);
+    Perception closed;
+    closed.grasping = GraspingStatus{2, true, true, rig.t + 0.01};
+    const Actions lift = rig.tick(closed);
+    rig.arrive(*lift.reach_target);
+    Actions above;
+    int ticks = 0;
+    for (; ticks < 600 && !above.reach_target; ++ticks) above = rig.tick({});
+    ASSERT_TRUE(above.reach_target) << seen_before;
+    EXPECT_EQ(rig.sequence.phase(), Phase::ReachBasket);
+    if (seen_before >= settings.basket_sightings) {
+      EXPECT_LE(ticks, 60);  // the lift check (0.5 s), then at once
+    } else {
+      EXPECT_GE(ticks, 440);  // the lift check and the whole basket search (4 s)
+    }
+    EXPECT_NEAR((*above.reach_target)[0], 0.30, 1e-9);
+    EXPECT_NEAR((*above.reach_target)[1], -0.27, 1e-9);
+    EXPECT_NEAR((*above.reach_target)[2], -0.06 + 0.15, 1e-9);
+  }
 }
