@@ -208,6 +208,11 @@ bool TaskSequence::fixated(const Perception& in, const std::optional<ObjectName>
   return in.time - *centred_since_ >= s_.fixation_s;
 }
 
+Position TaskSequence::object_target() const {
+  const Position target = plus(*object_position_, s_.object_offset);
+  return command_->object.shape == "ball" ? plus(target, s_.ball_offset) : target;
+}
+
 void TaskSequence::reach(const Position& target, double time, Actions& out) {
   out.reach_target = target;
   sent_target_ = target;
@@ -320,7 +325,7 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
       if (in.goal && in.goal->command == heard_) {
         goal_ = in.goal->goal;
         if (*goal_ == Goal::Idle) return enter(Phase::Fixate, t, out);
-        reach(plus(*object_position_, s_.object_offset), t, out);
+        reach(object_target(), t, out);
         enter(Phase::Reach, t, out);
       } else if (timed_out) {
         fail("goal selection gave no goal", t, out);

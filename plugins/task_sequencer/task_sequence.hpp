@@ -92,6 +92,10 @@ struct SequencerSettings {
   double fixation_px = 10;          // gaze error under which the target counts as centred
   double fixation_s = 0.4;          // how long it must stay centred
   Position object_offset{0, 0, 0};  // added to the object's position for reaching it
+  // ...and for a ball, this too. Near the robot (x 0.19-0.20 m) the learnt reach lands the
+  // hand point 5-6 mm above the target, the fingers close above the ball's equator and squeeze
+  // it out onto the table; aimed 6 mm lower it is held (measured: docs/enactive.md).
+  Position ball_offset{0, 0, -0.006};
   // Objects rest on the table: a reach target below table_top + lowest_centre (stereo depth
   // errors of 1-2 cm at 0.4 m) is raised to it, so that the hand does not press on the table.
   std::optional<double> table_top;  // root frame z, m
@@ -175,6 +179,8 @@ class TaskSequence {
   bool left_behind() const;
   bool at_the_basket(const SeenObject& o) const;
   bool unmistakable(const SeenObject& o) const;
+  // Where the hand goes for the named object: its fixated position and the offsets.
+  Position object_target() const;
   void reach(const Position& target, double time, Actions& out);
   void fail(const std::string& why, double time, Actions& out);
   // Lets go, goes home and starts the command again, or fails when no attempt is left.

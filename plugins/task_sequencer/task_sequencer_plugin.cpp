@@ -88,6 +88,7 @@ class TaskSequencerPlugin : public cubsim::Plugin {
                             name);
     };
     s.object_offset = offset("object_offset", s.object_offset);
+    s.ball_offset = offset("ball_offset", s.ball_offset);
     const auto table_top = param<std::vector<double>>("table_top", {});
     if (table_top.size() > 1)
       throw std::runtime_error("task_sequencer: table_top is one number (root frame z, m)");

@@ -351,7 +351,7 @@ TEST(TaskSequence, AnObjectPushedAwayIsTriedAgainWhereItLiesButAnotherOfItsColou
     rig.ticks(60, after);
     return rig.sequence.phase();
   };
-  EXPECT_EQ(lift_then_see(0.78), Phase::Release);     // as square as only a cube is: pushed
+  EXPECT_EQ(lift_then_see(0.78), Phase::Release);  // as square as only a cube is: pushed
   // The blue ball: the cube is in the hand, carried to the basket seen before the command.
   EXPECT_EQ(lift_then_see(0.95), Phase::ReachBasket);
 }
@@ -403,4 +403,29 @@ TEST(TaskSequence, AHeldObjectIsCarriedToTheRememberedBasketWithoutWaiting) {
     EXPECT_NEAR((*above.reach_target)[1], -0.27, 1e-9);
     EXPECT_NEAR((*above.reach_target)[2], -0.06 + 0.15, 1e-9);
   }
+}
+
+// The learnt reach lands the hand point a few mm high near the robot, and a ball closed on above
+// its equator is squeezed out: a ball is aimed ball_offset lower than it is seen, a cube is not.
+TEST(TaskSequence, ABallIsReachedBallOffsetBelowWhereItIsSeenACubeWhereItIs) {
+  const auto reach_for = [](const std::string& command, double fixated_x) {
+    SequencerSettings settings;
+    settings.ball_offset = {0.001, 0.002, -0.006};
+    Rig rig;
+    rig.sequence = TaskSequence{settings};
+    Perception heard;
+    heard.objects = scene();
+    heard.heard = command;
+    rig.tick(heard);
+    rig.ticks(60, {}, fixated_x);
+    Perception decided;
+    decided.goal = GoalDecision{Goal::Drop, 1};
+    return rig.tick(decided).reach_target.value_or(Position{});
+  };
+  const Position ball = reach_for("drop blue ball into basket", 0.40);
+  EXPECT_NEAR(ball[0], 0.34 + 0.001, 1e-9);
+  EXPECT_NEAR(ball[1], 0.02 + 0.002, 1e-9);
+  EXPECT_NEAR(ball[2], -0.03 - 0.006, 1e-9);
+  const Position cube = reach_for("drop blue cube into basket", 0.55);
+  EXPECT_EQ(cube, (Position{0.27, -0.08, -0.04}));
 }
