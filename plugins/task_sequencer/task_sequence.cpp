@@ -353,6 +353,7 @@ void TaskSequence::step_phase(const Perception& in, Actions& out) {
         if (!in.grasping->holding) return retry("the hand closed on nothing", t, out);
         if (*goal_ == Goal::Grasp) return enter(Phase::Holding, t, out);
         reach(plus(*object_position_, s_.lift_offset), t, out);
+        out.approach = s_.lift_approach;
         enter(Phase::Lift, t, out);
         lifted_at_.reset();
         left_behind_frames_ = 0;

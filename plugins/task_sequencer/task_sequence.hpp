@@ -82,6 +82,7 @@ struct Perception {
 struct Actions {
   std::optional<std::string> attend;     // /vision/attend
   std::optional<Position> reach_target;  // /reaching/target (0 0 0 = home: sent as no values)
+  std::optional<double> approach;        // with reach_target: this move's approach height (m)
   std::optional<std::string> grasp;      // /grasping/command: grasp | release
 };
 
@@ -103,7 +104,10 @@ struct SequencerSettings {
   // ...and a basket seen higher than table_top + highest_basket is something in front of it
   // (the lifted hand and the object in it), not the basket.
   double highest_basket = 0.10;
-  Position lift_offset{0, 0, 0.10};    // from the object's position, once grasped
+  Position lift_offset{0, 0, 0.10};  // from the object's position, once grasped
+  // The lift goes straight up: with reaching's approach from 8 cm above the lift target, the
+  // hand rose 18 cm and came down again, sweeping 4-5 cm sideways, and flung balls out.
+  double lift_approach = 0;
   Position basket_offset{0, 0, 0.15};  // from the basket's position (with table_top: its floor)
   double phase_timeout_s = 15;
   // The basket's place is the median of where it was seen on the table (its latest 400

@@ -99,6 +99,11 @@ class TaskSequencerPlugin : public cubsim::Plugin {
       throw std::runtime_error(
           "task_sequencer: lowest_centre must be 0 to 0.2 m and highest_basket positive");
     s.lift_offset = offset("lift_offset", s.lift_offset);
+    s.lift_approach = param<double>("lift_approach", s.lift_approach);
+    if (!(s.lift_approach >= 0 && s.lift_approach <= 0.3))
+      throw std::runtime_error(
+          "task_sequencer: lift_approach must be 0 (straight up) to 0.3 m (reaching's approach "
+          "height for the lift)");
     s.basket_offset = offset("basket_offset", s.basket_offset);
     s.grasp_attempts = param<int>("grasp_attempts", s.grasp_attempts);
     s.lift_check_s = param<double>("lift_check", s.lift_check_s);
@@ -150,6 +155,8 @@ class TaskSequencerPlugin : public cubsim::Plugin {
       if (*out.reach_target != Position{0, 0, 0}) {
         target.values.assign(out.reach_target->begin(), out.reach_target->end());
         target.names = {"x", "y", "z"};
+        if (out.approach)
+          target.values.push_back(*out.approach), target.names.push_back("approach");
       }
       target_.publish(target);
     }

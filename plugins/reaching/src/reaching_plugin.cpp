@@ -6,6 +6,7 @@
 // so that the arm comes to objects on a table from above instead of sweeping through the
 // table's edge. /reaching/status tells whether the arm is moving and whether the last move is
 // done. Keeping the target in view is the vision plugin's gaze; this plugin drives the arm only.
+#include <algorithm>
 #include <cmath>
 #include <cubsim/nn/model_file.hpp>
 #include <cubsim/plugin.hpp>
@@ -119,16 +120,21 @@ class ReachingPlugin : public cubsim::Plugin {
       approaching_ = false;
       return move_to(home_, t);
     }
-    if (target.values.size() != 3 || !std::isfinite(target.values[0]) ||
-        !std::isfinite(target.values[1]) || !std::isfinite(target.values[2])) {
-      host().warn("reaching: ignored a target of " + std::to_string(target.values.size()) +
-                  " values: send x y z (m, root frame), or no values to go home");
+    const size_t n = target.values.size();
+    if ((n != 3 && n != 4) || !std::all_of(target.values.begin(), target.values.end(),
+                                           [](double v) { return std::isfinite(v); })) {
+      host().warn("reaching: ignored a target of " + std::to_string(n) +
+                  " values: send x y z (m, root frame), optionally the approach height (m), "
+                  "or no values to go home");
       return;
     }
     target_xyz_ = {target.values[0], target.values[1], target.values[2]};
+    // A fourth value is this move's approach height: lifting a held object goes straight up,
+    // where coming down on an object from above would throw it about.
+    const double approach = n == 4 ? std::clamp(target.values[3], 0.0, 0.3) : approach_height_;
     ++count_;
-    approaching_ = approach_height_ > 0;
-    move_to(model_->joints_for(target_xyz_ + Eigen::Vector3d(0, 0, approach_height_)), t);
+    approaching_ = approach > 0;
+    move_to(model_->joints_for(target_xyz_ + Eigen::Vector3d(0, 0, approach)), t);
   }
 
   void move_to(const Eigen::VectorXd& joints, double t) {
