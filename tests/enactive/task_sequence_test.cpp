@@ -429,3 +429,46 @@ TEST(TaskSequence, ABallIsReachedBallOffsetBelowWhereItIsSeenACubeWhereItIs) {
   const Position cube = reach_for("drop blue cube into basket", 0.55);
   EXPECT_EQ(cube, (Position{0.27, -0.08, -0.04}));
 }
+
+// A lone blue object as square as a far ball looks is not taken for "the blue cube": the cube
+// may be out of view. The search looks for it; once both are seen the cube is attended. A lone
+// object whose roundness leaves no doubt is attended at once.
+TEST(TaskSequence, ALoneObjectOfDoubtfulShapeIsNotTakenForTheNamedOneUntilTheSearchIsOver) {
+  const auto attends_of = [](const std::vector<Actions>& actions, const std::string& prefix) {
+    int n = 0;
+    for (const Actions& a : actions) n += a.attend && a.attend->starts_with(prefix);
+    return n;
+  };
+  auto far_ball = scene()[0];
+  far_ball.roundness = 0.88;  // within both shapes' measured ranges
+  Rig rig;
+  Perception in;
+  in.heard = "grasp blue cube";
+  in.objects = std::vector<SeenObject>{far_ball, scene()[2]};
+  in.gaze = Gaze{false, 0, 0};
+  rig.tick(in);
+  in.heard.reset();
+  rig.ticks(200, in);
+  EXPECT_EQ(attends_of(rig.actions, "blue"), 0);
+  EXPECT_GE(attends_of(rig.actions, "look "), 1);
+  in.objects = scene();  // the search brings the cube into view beside the ball
+  rig.actions.clear();
+  rig.ticks(60, in);
+  EXPECT_GE(attends_of(rig.actions, "blue 0.55"), 1);
+  EXPECT_EQ(attends_of(rig.actions, "blue 0.40"), 0);
+  // Searched from every posture and nothing else blue: the lone object is taken after all.
+  Rig alone;
+  in.heard = "grasp blue cube";
+  in.objects = std::vector<SeenObject>{far_ball, scene()[2]};
+  alone.tick(in);
+  in.heard.reset();
+  alone.ticks(800, in);
+  EXPECT_GE(alone.sequence.search_steps(), 6);
+  EXPECT_GE(attends_of(alone.actions, "blue 0.40"), 1);
+  // Square beyond doubt: attended at once.
+  Rig square;
+  auto cube = scene()[1];
+  in.heard = "grasp blue cube";
+  in.objects = std::vector<SeenObject>{cube, scene()[2]};
+  EXPECT_EQ(square.tick(in).attend.value_or("").rfind("blue 0.55", 0), 0u);
+}
