@@ -127,25 +127,8 @@ void TaskSequence::start(double time, Actions& out) {
   named_seen_at_ = time;
   search_step_.reset();
   search_steps_ = 0;
-  named_confirmed_ = false;
-  attend_named(out, command_->object.colour, named_object());
-}
-
-// A lone object of the named colour whose roundness leaves its shape in doubt is not taken for
-// the named ball or cube at once: the other one of that colour may be just out of view (a far
-// ball, seen small, is as square as a cube; measured: the hand sent to the blue ball for "grasp
-// blue cube", the cube below the image's border). It counts once both were seen together in
-// this attempt, or once the search has looked from every posture without finding another.
-std::optional<size_t> TaskSequence::named_object() {
-  const auto seen = cubsim::enactive::select_object(objects_, s_.colours, command_->object);
-  if (!seen) return seen;
-  const int colour = objects_[*seen].colour;
-  const auto alike = std::count_if(objects_.begin(), objects_.end(),
-                                   [&](const SeenObject& o) { return o.colour == colour; });
-  if (alike > 1) named_confirmed_ = true;
-  const bool searched_everywhere = search_steps_ >= static_cast<long>(s_.search_postures.size());
-  if (named_confirmed_ || unmistakable(objects_[*seen]) || searched_everywhere) return seen;
-  return std::nullopt;
+  attend_named(out, command_->object.colour,
+               cubsim::enactive::select_object(objects_, s_.colours, command_->object));
 }
 
 void TaskSequence::attend_named(Actions& out, const std::string& colour,
@@ -162,7 +145,7 @@ void TaskSequence::attend_named(Actions& out, const std::string& colour,
 
 void TaskSequence::search(const Perception& in, Actions& out) {
   if (!in.objects || s_.search_postures.empty()) return;
-  if (named_object()) {
+  if (cubsim::enactive::select_object(objects_, s_.colours, command_->object)) {
     named_seen_at_ = in.time;
     search_step_.reset();  // fixated() turns the gaze to it
     return;
@@ -184,7 +167,7 @@ bool TaskSequence::fixated(const Perception& in, const std::optional<ObjectName>
   if (!in.objects || !gaze_) return false;
   std::optional<size_t> seen;
   if (name) {
-    seen = named_object();
+    seen = cubsim::enactive::select_object(objects_, s_.colours, *name);
   } else {  // the basket: the largest object of its colour
     seen = cubsim::enactive::select_object(objects_, s_.colours, {s_.basket_colour, "basket"});
   }

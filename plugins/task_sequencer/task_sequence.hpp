@@ -172,8 +172,6 @@ class TaskSequence {
   bool put_away(double time, Actions& out);
   void command_hand(const std::string& command, double time, Actions& out);
   void start(double time, Actions& out);
-  // The named object among those vision reports, unless a lone one's shape is in doubt.
-  std::optional<size_t> named_object();
   void attend_named(Actions& out, const std::string& colour, const std::optional<size_t>& seen);
   // Advances fixation on the object `name` refers to (nothing: the basket); true once fixated.
   bool fixated(const Perception& in, const std::optional<cubsim::enactive::ObjectName>& name,
@@ -209,7 +207,6 @@ class TaskSequence {
   std::optional<size_t> search_step_;  // the posture being looked from, while searching
   double search_step_since_ = 0;
   long search_steps_ = 0;
-  bool named_confirmed_ = false;     // two objects of the named colour seen together this attempt
   int attempt_ = 1;                  // of the grasp, for the current command
   std::optional<double> lifted_at_;  // when the lift target was reached
   int left_behind_frames_ = 0;
