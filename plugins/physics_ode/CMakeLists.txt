@@ -8,5 +8,7 @@ cubsim_add_plugin(physics_ode
   joint_controllers.cpp
   model_ports.cpp
   settings.cpp
-  freeze_plan.cpp)
+  freeze_plan.cpp
+  solver_islands.cpp
+  solver_log.cpp)
 target_link_libraries(physics_ode PRIVATE PkgConfig::ODE Eigen3::Eigen nlohmann_json::nlohmann_json)

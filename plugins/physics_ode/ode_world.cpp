@@ -5,7 +5,7 @@
 namespace cubsim::ode {
 
 OdeWorld::OdeWorld(const Settings& settings, const double gravity[3])
-    : quickstep_(settings.quickstep) {
+    : quickstep_(settings.quickstep), iterations_(settings.iterations) {
   // dInitODE2 and dCloseODE are counted by ODE: every instance takes and releases one count.
   if (dInitODE2(0) == 0) throw std::runtime_error("physics_ode: ODE failed to initialise");
   dAllocateODEDataForThread(dAllocateMaskAll);
@@ -18,6 +18,7 @@ OdeWorld::OdeWorld(const Settings& settings, const double gravity[3])
   dWorldSetCFM(world_, settings.cfm);
   dWorldSetContactSurfaceLayer(world_, settings.surface_layer);
   dWorldSetQuickStepNumIterations(world_, settings.iterations);
+  current_iterations_ = settings.iterations;
   dWorldSetQuickStepW(world_, settings.sor_w);
   dWorldSetAutoDisableFlag(world_, 0);
 }
@@ -31,6 +32,14 @@ OdeWorld::~OdeWorld() {
 }
 
 void OdeWorld::step(double dt) {
+  step(dt, iterations_);
+}
+
+void OdeWorld::step(double dt, int iterations) {
+  if (iterations != current_iterations_) {
+    dWorldSetQuickStepNumIterations(world_, iterations);
+    current_iterations_ = iterations;
+  }
   dRandSetSeed(random_seed_);
   const int ok = quickstep_ ? dWorldQuickStep(world_, dt) : dWorldStep(world_, dt);
   random_seed_ = dRandGetSeed();

@@ -24,8 +24,9 @@ class OdeWorld {
   dSpaceID static_space() const { return static_space_; }
   dJointGroupID contact_group() const { return contacts_; }
 
-  // One solver step of dt seconds.
+  // One solver step of dt seconds (QuickStep with its configured iterations, or these).
   void step(double dt);
+  void step(double dt, int iterations);
   void clear_contacts() { dJointGroupEmpty(contacts_); }
 
   // QuickStep shuffles its constraint rows with ODE's process-wide random generator; each
@@ -35,6 +36,8 @@ class OdeWorld {
 
  private:
   bool quickstep_;
+  int iterations_;          // the configured count
+  int current_iterations_;  // what ODE was last told
   dWorldID world_ = nullptr;
   dSpaceID space_ = nullptr;
   dSpaceID static_space_ = nullptr;

@@ -16,6 +16,8 @@
 #include "model_ports.hpp"
 #include "ode_world.hpp"
 #include "settings.hpp"
+#include "solver_islands.hpp"
+#include "solver_log.hpp"
 
 namespace cubsim::ode {
 namespace {
@@ -55,6 +57,11 @@ class PhysicsOde final : public PhysicsPlugin {
                                                       settings_.hold_initial, host());
     model_ports_ = std::make_unique<ModelPorts>(*this, scene, *joints_);
     if (scene.ground_plane) bodies_->add_ground_plane(world_->static_space());
+    if (splits_iterations() || settings_.solver_log) {
+      islands_ = std::make_unique<SolverIslands>(scene, *bodies_, *joints_);
+      solver_log_ = std::make_unique<SolverLog>(
+          settings_.solver_log ? host().output_dir() + "/solver_rows.csv" : "");
+    }
     poses_message_.names.clear();
     for (size_t i = 0; i < bodies_->size(); ++i) poses_message_.names.push_back((*bodies_)[i].name);
   }
@@ -74,7 +81,7 @@ class PhysicsOde final : public PhysicsPlugin {
       controllers_->apply(h);
       timed(collide_time_s_, [&] { contacts_->collide(world_->space(), world_->static_space()); });
       contacts_->create_joints(world_->world(), world_->contact_group());
-      timed(step_time_s_, [&] { world_->step(h); });
+      timed(step_time_s_, [&] { solve(sim_time + s * h, h); });
       joints_->measure_efforts();
       contacts_->measure_forces();
       world_->clear_contacts();
@@ -112,6 +119,7 @@ class PhysicsOde final : public PhysicsPlugin {
     host().report("step_time_s", step_time_s_);
     host().report("collide_time_s", collide_time_s_);
     host().report_json("final_positions", final_positions().dump());
+    if (solver_log_) solver_log_->report(host());
   }
 
   void body_pose(int32_t body, double pose[CUBSIM_POSE_SIZE]) override {
@@ -136,6 +144,16 @@ class PhysicsOde final : public PhysicsPlugin {
   }
 
  private:
+  bool splits_iterations() const { return settings_.untouched_iterations < settings_.iterations; }
+
+  void solve(double sim_time, double h) {
+    if (!islands_) return world_->step(h);
+    islands_->group(contacts_->contacts());
+    const int untouched = settings_.untouched_iterations;
+    solver_log_->add(sim_time, *islands_, settings_.iterations, untouched);
+    islands_->step(*world_, h, settings_.iterations, untouched);
+  }
+
   BodySet& built() {
     if (!bodies_) throw std::logic_error("physics_ode: the scene is not built yet");
     return *bodies_;
@@ -194,6 +212,8 @@ class PhysicsOde final : public PhysicsPlugin {
   std::unique_ptr<ContactStage> contacts_;
   std::unique_ptr<JointControllers> controllers_;
   std::unique_ptr<ModelPorts> model_ports_;
+  std::unique_ptr<SolverIslands> islands_;  // only when the iterations differ or are logged
+  std::unique_ptr<SolverLog> solver_log_;
   Output<Poses> poses_port_;
   Output<Contacts> contacts_port_;
   std::vector<cubsim_contact> contact_items_;

@@ -46,6 +46,12 @@ Settings read_settings(Plugin& plugin) {
   s.quickstep = read_solver(plugin);
   s.iterations = plugin.param("iterations", s.iterations);
   require(s.iterations >= 1, "parameter 'iterations' must be >= 1");
+  s.untouched_iterations = plugin.param("untouched_iterations", s.iterations);
+  require(s.untouched_iterations >= 1 && s.untouched_iterations <= s.iterations,
+          "parameter 'untouched_iterations' must be 1 to 'iterations' (" +
+              std::to_string(s.iterations) +
+              "): the QuickStep iterations where no robot link touches a world object");
+  s.solver_log = plugin.param("solver_log", s.solver_log);
   s.sor_w = plugin.param("sor_w", s.sor_w);
   require(
       s.sor_w > 0 && s.sor_w < 2,
@@ -77,6 +83,12 @@ Settings read_settings(Plugin& plugin) {
   require(s.auto_disable_angular > 0, "parameter 'auto_disable_angular' must be > 0 rad/s");
   s.auto_disable_time = plugin.param("auto_disable_time", s.auto_disable_time);
   require(s.auto_disable_time > 0, "parameter 'auto_disable_time' must be > 0 seconds");
+  require(!(s.auto_disable && s.untouched_iterations < s.iterations),
+          "parameters 'auto_disable' and 'untouched_iterations' cannot be combined: solving the "
+          "two kinds of island apart restarts every object's rest timer; drop one of them");
+  require(s.quickstep || s.untouched_iterations == s.iterations,
+          "parameter 'untouched_iterations' needs solver=\"quickstep\" (the full solver has no "
+          "iterations)");
   s.max_contacts = plugin.param("max_contacts", s.max_contacts);
   require(s.max_contacts >= 1 && s.max_contacts <= 64, "parameter 'max_contacts' must be 1 to 64");
   s.max_speed = plugin.param("max_speed", s.max_speed);

@@ -19,6 +19,11 @@ struct Settings {
   int substeps = 1;
   bool quickstep = true;  // false: dWorldStep, the full (slow, exact) solver
   int iterations = 50;    // QuickStep iterations
+  // QuickStep iterations for islands in which no robot link touches a world object (an arm in
+  // free space, the head, objects resting alone); equal to iterations = one count for all.
+  int untouched_iterations = 50;
+  // Writes solver_rows.csv (rows and islands every 10 ms) into the run's output folder.
+  bool solver_log = false;
   // QuickStep's successive over-relaxation factor; 1.3 is ODE's own default.
   double sor_w = 1.3;
   double erp = 0.2;

@@ -14,6 +14,7 @@ add_executable(physics_ode_tests
   self_collide_test.cpp
   rolling_test.cpp
   rest_test.cpp
+  iterations_test.cpp
 
 
 

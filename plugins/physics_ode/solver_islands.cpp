@@ -1,0 +1,130 @@
+#include "solver_islands.hpp"
+
+#include <cmath>
+
+namespace cubsim::ode {
+namespace {
+
+bool is_hinge(int32_t type) {
+  return type == CUBSIM_JOINT_REVOLUTE || type == CUBSIM_JOINT_CONTINUOUS;
+}
+
+// ODE's active stop: at or beyond either stop, when the stops are set.
+bool at_stop(double position, double lo, double hi) {
+  return lo <= hi && (position <= lo || position >= hi);
+}
+
+SolverRows contact_rows(const dContact& contact) {
+  SolverRows rows;
+  rows.contact = contact.surface.mu > 0 ? 3 : 1;
+  if (contact.surface.mode & dContactRolling)
+    for (double rho : {contact.surface.rho, contact.surface.rho2, contact.surface.rhoN})
+      rows.rolling += rho > 0 ? 1 : 0;
+  return rows;
+}
+
+}  // namespace
+
+SolverIslands::SolverIslands(const cubsim_scene& scene, const BodySet& bodies,
+                             const JointSet& joints)
+    : bodies_(bodies), joints_(joints), up_(bodies.size()), touched_(bodies.size()) {
+  for (uint32_t j = 0; j < scene.joint_count; ++j) {
+    parent_of_joint_.push_back(scene.joints[j].parent);
+    child_of_joint_.push_back(scene.joints[j].child);
+  }
+  for (size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].body != nullptr) dynamic_.push_back(static_cast<int32_t>(i));
+}
+
+int32_t SolverIslands::root(int32_t body) {
+  while (up_[static_cast<size_t>(body)] != body) {
+    auto& link = up_[static_cast<size_t>(body)];
+    link = up_[static_cast<size_t>(link)];  // path halving
+    body = link;
+  }
+  return body;
+}
+
+void SolverIslands::join(int32_t a, int32_t b) {
+  a = root(a), b = root(b);
+  if (a != b) up_[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+}
+
+SolverRows SolverIslands::joint_rows(const JointRecord& joint) const {
+  SolverRows rows;
+  if (joint.type == CUBSIM_JOINT_FIXED) {
+    rows.joint = 6;
+    return rows;
+  }
+  rows.joint = 5;
+  const bool hinge = is_hinge(joint.type);
+  const double fmax = hinge ? dJointGetHingeParam(joint.joint, dParamFMax)
+                            : dJointGetSliderParam(joint.joint, dParamFMax);
+  const double lo = hinge ? dJointGetHingeParam(joint.joint, dParamLoStop)
+                          : dJointGetSliderParam(joint.joint, dParamLoStop);
+  const double hi = hinge ? dJointGetHingeParam(joint.joint, dParamHiStop)
+                          : dJointGetSliderParam(joint.joint, dParamHiStop);
+  const double position =
+      hinge ? dJointGetHingeAngle(joint.joint) : dJointGetSliderPosition(joint.joint);
+  rows.motor = (fmax > 0 || at_stop(position, lo, hi)) ? 1 : 0;
+  return rows;
+}
+
+void SolverIslands::group(const std::vector<ContactRecord>& contacts) {
+  for (int32_t b : dynamic_)
+    up_[static_cast<size_t>(b)] = b, touched_[static_cast<size_t>(b)] = false;
+  const auto dynamic = [&](int32_t b) { return b >= 0 && bodies_[static_cast<size_t>(b)].body; };
+  for (size_t j = 0; j < joints_.size(); ++j)
+    if (joints_[j].joint && dynamic(parent_of_joint_[j]) && dynamic(child_of_joint_[j]))
+      join(parent_of_joint_[j], child_of_joint_[j]);
+  for (const ContactRecord& c : contacts)
+    if (dynamic(c.a->body) && dynamic(c.b->body)) join(c.a->body, c.b->body);
+  for (const ContactRecord& c : contacts) {
+    if (!dynamic(c.a->body) || !dynamic(c.b->body)) continue;
+    const bool a_object = bodies_[static_cast<size_t>(c.a->body)].is_object;
+    const bool b_object = bodies_[static_cast<size_t>(c.b->body)].is_object;
+    if ((c.a->robot_link && b_object) || (c.b->robot_link && a_object))
+      touched_[static_cast<size_t>(root(c.a->body))] = true;
+  }
+  islands_ = touched_islands_ = 0;
+  for (int32_t b : dynamic_)
+    if (root(b) == b) ++islands_, touched_islands_ += touched_[static_cast<size_t>(b)] ? 1 : 0;
+
+  touched_rows_ = untouched_rows_ = SolverRows{};
+  const auto island_touched = [&](int32_t body) {
+    return touched_[static_cast<size_t>(root(body))];
+  };
+  for (size_t j = 0; j < joints_.size(); ++j) {
+    if (!joints_[j].joint) continue;
+    const int32_t body = child_of_joint_[j];
+    (island_touched(body) ? touched_rows_ : untouched_rows_) += joint_rows(joints_[j]);
+  }
+  for (const ContactRecord& c : contacts) {
+    const int32_t body = dynamic(c.a->body) ? c.a->body : c.b->body;
+    (island_touched(body) ? touched_rows_ : untouched_rows_) += contact_rows(c.contact);
+  }
+}
+
+void SolverIslands::solve_only(bool touched) {
+  for (int32_t b : dynamic_) {
+    dBodyID body = bodies_[static_cast<size_t>(b)].body;
+    if (touched_[static_cast<size_t>(root(b))] == touched)
+      dBodyEnable(body);
+    else
+      dBodyDisable(body);
+  }
+}
+
+void SolverIslands::step(OdeWorld& world, double dt, int touched, int untouched) {
+  if (touched_islands_ == 0 || touched_islands_ == islands_ || touched == untouched) {
+    world.step(dt, touched_islands_ > 0 ? touched : untouched);
+    return;
+  }
+  solve_only(true);
+  world.step(dt, touched);
+  solve_only(false);
+  world.step(dt, untouched);
+  for (int32_t b : dynamic_) dBodyEnable(bodies_[static_cast<size_t>(b)].body);
+}
+
+}  // namespace cubsim::ode

@@ -1,0 +1,139 @@
+// untouched_iterations: QuickStep's full count only for islands in which a robot link touches a
+// world object; the rest (a robot in free space, objects resting alone) get fewer. A lever
+// hinged to the world falls onto a cube (touched); a second cube rests on its own (untouched).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "scene_builder.hpp"
+
+namespace cubsim::test {
+namespace {
+
+using Params = std::initializer_list<std::pair<const std::string, std::string>>;
+
+struct LeverScene {
+  SceneBuilder builder;
+  int32_t lever = -1, pressed_cube = -1, lone_cube = -1;
+};
+
+// lever_over_cube false: the lever swings down beside the pressed cube, touching nothing.
+LeverScene lever_scene(bool lever_over_cube) {
+  LeverScene s;
+  s.builder.ground(true);
+  const double cube_x = lever_over_cube ? 0.25 : 0.6;
+  s.pressed_cube = s.builder.object("pressed_cube", box(0.1, 0.1, 0.1), at(cube_x, 0, 0.05), 0.2);
+  s.lone_cube = s.builder.object("lone_cube", box(0.1, 0.1, 0.1), at(0, 1, 0.05), 0.2);
+  LinkSpec lever = link_at("arm", "lever", at(0, 0, 0.14), 0.5);
+  lever.com = {0.15, 0, 0};
+  Shape bar = box(0.3, 0.04, 0.02);
+  bar.pose = at(0.15, 0, 0);
+  lever.shapes = {bar};
+  s.lever = s.builder.link(lever);
+  s.builder.joint(hinge("arm", "pivot", -1, s.lever, {0, 0, 0.14}, {0, 1, 0}, 0));
+  return s;
+}
+
+struct Outcome {
+  Pose lever, pressed_cube, lone_cube;
+  std::map<std::string, std::string> reports;
+};
+
+Outcome simulate(bool lever_over_cube, Params params, int steps = 1500) {
+  LeverScene s = lever_scene(lever_over_cube);
+  PhysicsHarness harness(params);
+  harness.build(s.builder.scene());
+  harness.step(steps);
+  Outcome r{harness.body_pose(s.lever),
+            harness.body_pose(s.pressed_cube),
+            harness.body_pose(s.lone_cube),
+            {}};
+  harness.stop();
+  r.reports = harness.reports();
+  return r;
+}
+
+double distance(const Pose& a, const Pose& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+double reported(const Outcome& r, const std::string& key) {
+  const auto it = r.reports.find(key);
+  if (it == r.reports.end()) throw std::runtime_error("no report '" + key + "'");
+  return std::stod(it->second);
+}
+
+void expect_refused(Params params, const std::string& naming) {
+  PhysicsHarness harness(params);
+  try {
+    harness.configure();
+    ADD_FAILURE() << "accepted; expected an error naming '" << naming << "'";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find(naming), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+
+TEST(Iterations, AnUntouchedCountEqualToIterationsChangesNothing) {
+  const Outcome plain = simulate(true, {{"iterations", "40"}});
+  const Outcome same = simulate(true, {{"iterations", "40"}, {"untouched_iterations", "40"}});
+  const Outcome logged = simulate(true, {{"iterations", "40"}, {"solver_log", "true"}});
+  EXPECT_EQ(plain.lever, same.lever);
+  EXPECT_EQ(plain.pressed_cube, same.pressed_cube);
+  EXPECT_EQ(plain.lever, logged.lever);
+  EXPECT_EQ(plain.reports.count("mean_row_iterations"), 0u) << "rows are counted only on request";
+  // Counting rows reads the solver's input and changes nothing; 40 iterations everywhere.
+  EXPECT_NEAR(
+      reported(logged, "mean_row_iterations"),
+      40 * (reported(logged, "mean_touched_rows") + reported(logged, "mean_untouched_rows")), 1e-6);
+  const auto csv = std::filesystem::temp_directory_path() / "solver_rows.csv";
+  std::ifstream lines(csv);
+  int count = 0;
+  for (std::string line; std::getline(lines, line);) ++count;
+  EXPECT_EQ(count, 1 + 150) << csv << ": a header and a line every 10 ms of the 1.5 s";
+}
+
+TEST(Iterations, OnlyIslandsWhereARobotTouchesAnObjectCountAsTouched) {
+  const Params split = {{"iterations", "80"}, {"untouched_iterations", "10"}};
+  const Outcome pressing = simulate(true, split);
+  const Outcome beside = simulate(false, split);
+  // The lever lands on the cube within 0.2 s and stays on it.
+  EXPECT_GT(reported(pressing, "touched_step_fraction"), 0.8);
+  EXPECT_EQ(reported(beside, "touched_step_fraction"), 0.0);
+  // The lever's hinge (5 rows, no motor); the cubes' four contacts each (3 rows), and the
+  // lever's own on the ground once it has swung down.
+  EXPECT_NEAR(reported(beside, "mean_joint_rows"), 5, 1e-9);
+  EXPECT_GT(reported(beside, "mean_contact_rows"), 24 - 0.5);
+  EXPECT_LT(reported(beside, "mean_contact_rows"), 24 + 3 * 8);
+  EXPECT_LT(
+      reported(pressing, "mean_row_iterations"),
+      80 * (reported(pressing, "mean_touched_rows") + reported(pressing, "mean_untouched_rows")));
+}
+
+TEST(Iterations, TheTouchedIslandMovesAsWithTheFullCountEverywhere) {
+  const Outcome full = simulate(true, {{"iterations", "80"}});
+  const Outcome split = simulate(true, {{"iterations", "80"}, {"untouched_iterations", "5"}});
+  const Outcome coarse = simulate(true, {{"iterations", "5"}});
+  EXPECT_LT(distance(full.lever, split.lever), 1e-4);
+  EXPECT_LT(distance(full.pressed_cube, split.pressed_cube), 1e-4);
+  // ... which 5 iterations everywhere would not give.
+  EXPECT_GT(distance(full.lever, coarse.lever), 10 * distance(full.lever, split.lever));
+  // The lone cube, solved with 5 iterations, still rests on the ground where it was put.
+  EXPECT_NEAR(split.lone_cube[2], 0.05, 1.5e-3);
+  EXPECT_LT(std::hypot(split.lone_cube[0], split.lone_cube[1] - 1), 1e-3);
+}
+
+TEST(Iterations, BadUntouchedCountsAreRefusedByName) {
+  expect_refused({{"untouched_iterations", "0"}}, "untouched_iterations");
+  expect_refused({{"iterations", "40"}, {"untouched_iterations", "41"}}, "untouched_iterations");
+  expect_refused({{"untouched_iterations", "ten"}}, "untouched_iterations");
+  expect_refused({{"untouched_iterations", "10"}, {"auto_disable", "true"}}, "auto_disable");
+  expect_refused({{"untouched_iterations", "10"}, {"solver", "full"}}, "untouched_iterations");
+}
+
+}  // namespace cubsim::test
