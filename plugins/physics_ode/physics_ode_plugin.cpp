@@ -149,9 +149,10 @@ class PhysicsOde final : public PhysicsPlugin {
   void solve(double sim_time, double h) {
     if (!islands_) return world_->step(h);
     islands_->group(contacts_->contacts());
-    const int untouched = settings_.untouched_iterations;
-    solver_log_->add(sim_time, *islands_, settings_.iterations, untouched);
-    islands_->step(*world_, h, settings_.iterations, untouched);
+    const IterationCounts counts{settings_.iterations, settings_.untouched_iterations,
+                                 settings_.object_iterations};
+    solver_log_->add(sim_time, *islands_, counts);
+    islands_->step(*world_, h, counts);
   }
 
   BodySet& built() {

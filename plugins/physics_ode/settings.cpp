@@ -51,6 +51,11 @@ Settings read_settings(Plugin& plugin) {
           "parameter 'untouched_iterations' must be 1 to 'iterations' (" +
               std::to_string(s.iterations) +
               "): the QuickStep iterations where no robot link touches a world object");
+  s.object_iterations = plugin.param("object_iterations", s.untouched_iterations);
+  require(s.object_iterations >= 1 && s.object_iterations <= s.iterations,
+          "parameter 'object_iterations' must be 1 to 'iterations' (" +
+              std::to_string(s.iterations) +
+              "): the QuickStep iterations for objects that no robot link touches");
   s.solver_log = plugin.param("solver_log", s.solver_log);
   s.sor_w = plugin.param("sor_w", s.sor_w);
   require(
@@ -83,12 +88,14 @@ Settings read_settings(Plugin& plugin) {
   require(s.auto_disable_angular > 0, "parameter 'auto_disable_angular' must be > 0 rad/s");
   s.auto_disable_time = plugin.param("auto_disable_time", s.auto_disable_time);
   require(s.auto_disable_time > 0, "parameter 'auto_disable_time' must be > 0 seconds");
-  require(!(s.auto_disable && s.untouched_iterations < s.iterations),
-          "parameters 'auto_disable' and 'untouched_iterations' cannot be combined: solving the "
-          "two kinds of island apart restarts every object's rest timer; drop one of them");
-  require(s.quickstep || s.untouched_iterations == s.iterations,
-          "parameter 'untouched_iterations' needs solver=\"quickstep\" (the full solver has no "
-          "iterations)");
+  const bool split = s.untouched_iterations < s.iterations || s.object_iterations < s.iterations;
+  require(!(s.auto_disable && split),
+          "parameter 'auto_disable' cannot be combined with 'untouched_iterations' or "
+          "'object_iterations' below 'iterations': solving the kinds of island apart restarts "
+          "every object's rest timer; drop one of them");
+  require(s.quickstep || !split,
+          "parameters 'untouched_iterations' and 'object_iterations' need solver=\"quickstep\" "
+          "(the full solver has no iterations)");
   s.max_contacts = plugin.param("max_contacts", s.max_contacts);
   require(s.max_contacts >= 1 && s.max_contacts <= 64, "parameter 'max_contacts' must be 1 to 64");
   s.max_speed = plugin.param("max_speed", s.max_speed);

@@ -22,6 +22,8 @@ struct Settings {
   // QuickStep iterations for islands in which no robot link touches a world object (an arm in
   // free space, the head, objects resting alone); equal to iterations = one count for all.
   int untouched_iterations = 50;
+  // ... and for islands without a robot link (objects resting or sliding on their own).
+  int object_iterations = 50;
   // Writes solver_rows.csv (rows and islands every 10 ms) into the run's output folder.
   bool solver_log = false;
   // QuickStep's successive over-relaxation factor; 1.3 is ODE's own default.

@@ -27,7 +27,7 @@ SolverRows contact_rows(const dContact& contact) {
 
 SolverIslands::SolverIslands(const cubsim_scene& scene, const BodySet& bodies,
                              const JointSet& joints)
-    : bodies_(bodies), joints_(joints), up_(bodies.size()), touched_(bodies.size()) {
+    : bodies_(bodies), joints_(joints), up_(bodies.size()), kind_(bodies.size()) {
   for (uint32_t j = 0; j < scene.joint_count; ++j) {
     parent_of_joint_.push_back(scene.joints[j].parent);
     child_of_joint_.push_back(scene.joints[j].child);
@@ -71,59 +71,64 @@ SolverRows SolverIslands::joint_rows(const JointRecord& joint) const {
 }
 
 void SolverIslands::group(const std::vector<ContactRecord>& contacts) {
-  for (int32_t b : dynamic_)
-    up_[static_cast<size_t>(b)] = b, touched_[static_cast<size_t>(b)] = false;
+  for (int32_t b : dynamic_) up_[static_cast<size_t>(b)] = b;
   const auto dynamic = [&](int32_t b) { return b >= 0 && bodies_[static_cast<size_t>(b)].body; };
   for (size_t j = 0; j < joints_.size(); ++j)
     if (joints_[j].joint && dynamic(parent_of_joint_[j]) && dynamic(child_of_joint_[j]))
       join(parent_of_joint_[j], child_of_joint_[j]);
   for (const ContactRecord& c : contacts)
     if (dynamic(c.a->body) && dynamic(c.b->body)) join(c.a->body, c.b->body);
+
+  // An island is a robot's if it has a robot link, touched if one touches a world object.
+  for (int32_t b : dynamic_)
+    if (root(b) == b) kind_[static_cast<size_t>(b)] = IslandKind::objects;
+  for (int32_t b : dynamic_)
+    if (!bodies_[static_cast<size_t>(b)].is_object)
+      kind_[static_cast<size_t>(root(b))] = IslandKind::robot;
   for (const ContactRecord& c : contacts) {
     if (!dynamic(c.a->body) || !dynamic(c.b->body)) continue;
     const bool a_object = bodies_[static_cast<size_t>(c.a->body)].is_object;
     const bool b_object = bodies_[static_cast<size_t>(c.b->body)].is_object;
     if ((c.a->robot_link && b_object) || (c.b->robot_link && a_object))
-      touched_[static_cast<size_t>(root(c.a->body))] = true;
+      kind_[static_cast<size_t>(root(c.a->body))] = IslandKind::touched;
   }
-  islands_ = touched_islands_ = 0;
-  for (int32_t b : dynamic_)
-    if (root(b) == b) ++islands_, touched_islands_ += touched_[static_cast<size_t>(b)] ? 1 : 0;
 
-  touched_rows_ = untouched_rows_ = SolverRows{};
-  const auto island_touched = [&](int32_t body) {
-    return touched_[static_cast<size_t>(root(body))];
-  };
-  for (size_t j = 0; j < joints_.size(); ++j) {
-    if (!joints_[j].joint) continue;
-    const int32_t body = child_of_joint_[j];
-    (island_touched(body) ? touched_rows_ : untouched_rows_) += joint_rows(joints_[j]);
-  }
+  islands_.fill(0);
+  for (int32_t b : dynamic_)
+    if (root(b) == b) ++islands_[index(kind_[static_cast<size_t>(b)])];
+  rows_.fill(SolverRows{});
+  for (size_t j = 0; j < joints_.size(); ++j)
+    if (joints_[j].joint) rows_[index(kind_of(child_of_joint_[j]))] += joint_rows(joints_[j]);
   for (const ContactRecord& c : contacts) {
     const int32_t body = dynamic(c.a->body) ? c.a->body : c.b->body;
-    (island_touched(body) ? touched_rows_ : untouched_rows_) += contact_rows(c.contact);
+    rows_[index(kind_of(body))] += contact_rows(c.contact);
   }
 }
 
-void SolverIslands::solve_only(bool touched) {
-  for (int32_t b : dynamic_) {
-    dBodyID body = bodies_[static_cast<size_t>(b)].body;
-    if (touched_[static_cast<size_t>(root(b))] == touched)
-      dBodyEnable(body);
-    else
-      dBodyDisable(body);
-  }
-}
-
-void SolverIslands::step(OdeWorld& world, double dt, int touched, int untouched) {
-  if (touched_islands_ == 0 || touched_islands_ == islands_ || touched == untouched) {
-    world.step(dt, touched_islands_ > 0 ? touched : untouched);
+void SolverIslands::step(OdeWorld& world, double dt, const IterationCounts& iterations) {
+  // The kinds present, with neighbours of one count merged into one call.
+  std::array<bool, kIslandKinds> solved{};
+  int calls = 0, single = iterations[0];
+  for (size_t k = 0; k < kIslandKinds; ++k)
+    if (islands_[k] > 0 && (calls == 0 || iterations[k] != single)) ++calls, single = iterations[k];
+  if (calls <= 1) {
+    world.step(dt, single);
     return;
   }
-  solve_only(true);
-  world.step(dt, touched);
-  solve_only(false);
-  world.step(dt, untouched);
+  for (size_t k = 0; k < kIslandKinds; ++k) {
+    if (islands_[k] == 0 || solved[k]) continue;
+    // Every kind that shares this count is solved in the same call.
+    for (int32_t b : dynamic_) {
+      const size_t kb = index(kind_of(b));
+      if (iterations[kb] == iterations[k])
+        dBodyEnable(bodies_[static_cast<size_t>(b)].body);
+      else
+        dBodyDisable(bodies_[static_cast<size_t>(b)].body);
+    }
+    for (size_t other = k; other < kIslandKinds; ++other)
+      if (iterations[other] == iterations[k]) solved[other] = true;
+    world.step(dt, iterations[k]);
+  }
   for (int32_t b : dynamic_) dBodyEnable(bodies_[static_cast<size_t>(b)].body);
 }
 

@@ -1,15 +1,16 @@
 // The groups of bodies QuickStep solves together in a step (ODE's islands: bodies linked by
 // robot joints or this step's contacts), the constraint rows each group gives the solver, and
-// whether a robot link touches a world object in it.
+// what each island is: a robot touching a world object, a robot touching none, or objects
+// alone.
 //
 // QuickStep's cost is its iterations times its rows, and it needs its full iterations only
-// where a hand holds or pushes an object; an arm moving through free space, the head and
-// objects resting on their own converge in far fewer. With untouched_iterations below
-// iterations, a step solves the touched islands with `iterations` and the others with
-// `untouched_iterations`: two QuickStep calls, each with the other group's bodies disabled
+// where a hand holds or pushes an object; an arm moving through free space converges in fewer,
+// objects resting on their own in fewer still. Each kind of island is solved with its own
+// count: one QuickStep call per kind present, each with the other kinds' bodies disabled
 // (islands share no constraint, so each call solves exactly its own islands).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "contact_stage.hpp"
@@ -32,6 +33,14 @@ struct SolverRows {
   }
 };
 
+enum class IslandKind : int { touched = 0, robot = 1, objects = 2 };
+inline constexpr int kIslandKinds = 3;
+inline constexpr std::array<const char*, kIslandKinds> kIslandKindNames{"touched", "robot",
+                                                                        "objects"};
+
+// QuickStep iterations per island kind.
+using IterationCounts = std::array<int, kIslandKinds>;
+
 class SolverIslands {
  public:
   SolverIslands(const cubsim_scene& scene, const BodySet& bodies, const JointSet& joints);
@@ -39,30 +48,28 @@ class SolverIslands {
   // After collision, before the step: groups the dynamic bodies and counts their rows.
   void group(const std::vector<ContactRecord>& contacts);
 
-  // One ODE step of dt: the touched islands with `touched` iterations, the others with
-  // `untouched`; a single QuickStep call when every island is of one kind.
-  void step(OdeWorld& world, double dt, int touched, int untouched);
+  // One ODE step of dt, each kind of island with its count; a single QuickStep call when the
+  // kinds present share one count.
+  void step(OdeWorld& world, double dt, const IterationCounts& iterations);
 
-  const SolverRows& touched_rows() const { return touched_rows_; }
-  const SolverRows& untouched_rows() const { return untouched_rows_; }
-  int islands() const { return islands_; }
-  int touched_islands() const { return touched_islands_; }
+  const SolverRows& rows(IslandKind kind) const { return rows_[index(kind)]; }
+  int islands(IslandKind kind) const { return islands_[index(kind)]; }
 
  private:
+  static size_t index(IslandKind kind) { return static_cast<size_t>(kind); }
   int32_t root(int32_t body);
   void join(int32_t a, int32_t b);
+  IslandKind kind_of(int32_t body) { return kind_[static_cast<size_t>(root(body))]; }
   SolverRows joint_rows(const JointRecord& joint) const;
-  // Disables the bodies of the islands that are not of this kind.
-  void solve_only(bool touched);
 
   const BodySet& bodies_;
   const JointSet& joints_;
   std::vector<int32_t> parent_of_joint_, child_of_joint_;
   std::vector<int32_t> dynamic_;  // scene indices of the dynamic bodies
   std::vector<int32_t> up_;       // union-find links, by scene body index
-  std::vector<bool> touched_;     // by root body
-  SolverRows touched_rows_, untouched_rows_;
-  int islands_ = 0, touched_islands_ = 0;
+  std::vector<IslandKind> kind_;  // by root body
+  std::array<SolverRows, kIslandKinds> rows_;
+  std::array<int, kIslandKinds> islands_{};
 };
 
 }  // namespace cubsim::ode

@@ -7,30 +7,33 @@ namespace {
 
 constexpr double kLinePeriod = 0.01;  // s between CSV lines
 
-void write_rows(std::ofstream& out, const SolverRows& rows) {
-  out << ',' << rows.joint << ',' << rows.motor << ',' << rows.contact << ',' << rows.rolling;
+IslandKind kind(size_t k) {
+  return static_cast<IslandKind>(k);
 }
 
 }  // namespace
 
-SolverLog::SolverLog(const std::string& csv_path) : csv_path_(csv_path) {
+SolverLog::SolverLog(const std::string& csv_path) {
   if (csv_path.empty()) return;
   csv_.open(csv_path);
   if (!csv_)
     throw std::runtime_error("physics_ode: cannot write the solver log '" + csv_path +
                              "'; check the output folder (--output)");
-  csv_ << "t,islands,touched_islands,touched_joint,touched_motor,touched_contact,touched_rolling,"
-          "untouched_joint,untouched_motor,untouched_contact,untouched_rolling\n";
+  csv_ << "t";
+  for (const char* name : kIslandKindNames)
+    for (const char* column : {"islands", "joint", "motor", "contact", "rolling"})
+      csv_ << ',' << name << '_' << column;
+  csv_ << '\n';
 }
 
-void SolverLog::add(double sim_time, const SolverIslands& islands, int touched_iterations,
-                    int untouched_iterations) {
+void SolverLog::add(double sim_time, const SolverIslands& islands,
+                    const IterationCounts& iterations) {
   ++steps_;
-  if (islands.touched_islands() > 0) ++touched_steps_;
-  touched_sum_ += islands.touched_rows();
-  untouched_sum_ += islands.untouched_rows();
-  row_iterations_ += islands.touched_rows().total() * touched_iterations +
-                     islands.untouched_rows().total() * untouched_iterations;
+  if (islands.islands(IslandKind::touched) > 0) ++touched_steps_;
+  for (size_t k = 0; k < kIslandKinds; ++k) {
+    sums_[k] += islands.rows(kind(k));
+    row_iterations_ += islands.rows(kind(k)).total() * iterations[k];
+  }
   if (csv_.is_open() && sim_time + 1e-9 >= next_line_time_) {
     write_line(sim_time, islands);
     next_line_time_ += kLinePeriod;
@@ -38,21 +41,27 @@ void SolverLog::add(double sim_time, const SolverIslands& islands, int touched_i
 }
 
 void SolverLog::write_line(double sim_time, const SolverIslands& islands) {
-  csv_ << sim_time << ',' << islands.islands() << ',' << islands.touched_islands();
-  write_rows(csv_, islands.touched_rows());
-  write_rows(csv_, islands.untouched_rows());
+  csv_ << sim_time;
+  for (size_t k = 0; k < kIslandKinds; ++k) {
+    const SolverRows& r = islands.rows(kind(k));
+    csv_ << ',' << islands.islands(kind(k)) << ',' << r.joint << ',' << r.motor << ',' << r.contact
+         << ',' << r.rolling;
+  }
   csv_ << '\n';
 }
 
 void SolverLog::report(Host& host) const {
   const double n = steps_ ? static_cast<double>(steps_) : 1.0;
   host.report("touched_step_fraction", static_cast<double>(touched_steps_) / n);
-  host.report("mean_touched_rows", touched_sum_.total() / n);
-  host.report("mean_untouched_rows", untouched_sum_.total() / n);
-  host.report("mean_joint_rows", (touched_sum_.joint + untouched_sum_.joint) / n);
-  host.report("mean_motor_rows", (touched_sum_.motor + untouched_sum_.motor) / n);
-  host.report("mean_contact_rows", (touched_sum_.contact + untouched_sum_.contact) / n);
-  host.report("mean_rolling_rows", (touched_sum_.rolling + untouched_sum_.rolling) / n);
+  SolverRows all;
+  for (size_t k = 0; k < kIslandKinds; ++k) {
+    host.report(std::string("mean_") + kIslandKindNames[k] + "_rows", sums_[k].total() / n);
+    all += sums_[k];
+  }
+  host.report("mean_joint_rows", all.joint / n);
+  host.report("mean_motor_rows", all.motor / n);
+  host.report("mean_contact_rows", all.contact / n);
+  host.report("mean_rolling_rows", all.rolling / n);
   host.report("mean_row_iterations", row_iterations_ / n);
 }
 

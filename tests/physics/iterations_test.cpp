@@ -88,9 +88,10 @@ TEST(Iterations, AnUntouchedCountEqualToIterationsChangesNothing) {
   EXPECT_EQ(plain.lever, logged.lever);
   EXPECT_EQ(plain.reports.count("mean_row_iterations"), 0u) << "rows are counted only on request";
   // Counting rows reads the solver's input and changes nothing; 40 iterations everywhere.
-  EXPECT_NEAR(
-      reported(logged, "mean_row_iterations"),
-      40 * (reported(logged, "mean_touched_rows") + reported(logged, "mean_untouched_rows")), 1e-6);
+  EXPECT_NEAR(reported(logged, "mean_row_iterations"),
+              40 * (reported(logged, "mean_touched_rows") + reported(logged, "mean_robot_rows") +
+                    reported(logged, "mean_objects_rows")),
+              1e-6);
   const auto csv = std::filesystem::temp_directory_path() / "solver_rows.csv";
   std::ifstream lines(csv);
   int count = 0;
@@ -110,9 +111,14 @@ TEST(Iterations, OnlyIslandsWhereARobotTouchesAnObjectCountAsTouched) {
   EXPECT_NEAR(reported(beside, "mean_joint_rows"), 5, 1e-9);
   EXPECT_GT(reported(beside, "mean_contact_rows"), 24 - 0.5);
   EXPECT_LT(reported(beside, "mean_contact_rows"), 24 + 3 * 8);
-  EXPECT_LT(
-      reported(pressing, "mean_row_iterations"),
-      80 * (reported(pressing, "mean_touched_rows") + reported(pressing, "mean_untouched_rows")));
+  EXPECT_LT(reported(pressing, "mean_row_iterations"),
+            80 * (reported(pressing, "mean_touched_rows") + reported(pressing, "mean_robot_rows") +
+                  reported(pressing, "mean_objects_rows")));
+  // Beside the cube the lever is a robot island of its own (its hinge and its contacts with
+  // the ground), the two cubes objects' islands (four contacts each).
+  EXPECT_NEAR(reported(beside, "mean_objects_rows"), 24, 0.5);
+  EXPECT_GE(reported(beside, "mean_robot_rows"), 5);
+  EXPECT_NEAR(reported(pressing, "mean_objects_rows"), 12, 0.5) << "the lone cube";
 }
 
 TEST(Iterations, TheTouchedIslandMovesAsWithTheFullCountEverywhere) {
@@ -134,6 +140,9 @@ TEST(Iterations, BadUntouchedCountsAreRefusedByName) {
   expect_refused({{"untouched_iterations", "ten"}}, "untouched_iterations");
   expect_refused({{"untouched_iterations", "10"}, {"auto_disable", "true"}}, "auto_disable");
   expect_refused({{"untouched_iterations", "10"}, {"solver", "full"}}, "untouched_iterations");
+  expect_refused({{"object_iterations", "0"}}, "object_iterations");
+  expect_refused({{"iterations", "40"}, {"object_iterations", "80"}}, "object_iterations");
+  expect_refused({{"object_iterations", "10"}, {"auto_disable", "true"}}, "auto_disable");
 }
 
 }  // namespace cubsim::test
