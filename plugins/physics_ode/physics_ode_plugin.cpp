@@ -144,7 +144,10 @@ class PhysicsOde final : public PhysicsPlugin {
   }
 
  private:
-  bool splits_iterations() const { return settings_.untouched_iterations < settings_.iterations; }
+  bool splits_iterations() const {
+    return settings_.untouched_iterations < settings_.iterations ||
+           settings_.object_iterations < settings_.iterations;
+  }
 
   void solve(double sim_time, double h) {
     if (!islands_) return world_->step(h);

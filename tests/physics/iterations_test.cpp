@@ -134,6 +134,18 @@ TEST(Iterations, TheTouchedIslandMovesAsWithTheFullCountEverywhere) {
   EXPECT_LT(std::hypot(split.lone_cube[0], split.lone_cube[1] - 1), 1e-3);
 }
 
+TEST(Iterations, ObjectsAloneCanHaveTheirOwnCount) {
+  const Outcome full = simulate(true, {{"iterations", "80"}});
+  const Outcome split = simulate(true, {{"iterations", "80"}, {"object_iterations", "5"}});
+  EXPECT_EQ(full.reports.count("mean_row_iterations"), 0u);
+  // The lone cube's 12 rows get 5 iterations, the rest 80.
+  const double rows = reported(split, "mean_touched_rows") + reported(split, "mean_robot_rows");
+  EXPECT_NEAR(reported(split, "mean_row_iterations"),
+              80 * rows + 5 * reported(split, "mean_objects_rows"), 1e-6);
+  EXPECT_LT(distance(full.lever, split.lever), 1e-4);
+  EXPECT_NEAR(split.lone_cube[2], 0.05, 1.5e-3);
+}
+
 TEST(Iterations, BadUntouchedCountsAreRefusedByName) {
   expect_refused({{"untouched_iterations", "0"}}, "untouched_iterations");
   expect_refused({{"iterations", "40"}, {"untouched_iterations", "41"}}, "untouched_iterations");
