@@ -56,6 +56,10 @@ Settings read_settings(Plugin& plugin) {
           "parameter 'object_iterations' must be 1 to 'iterations' (" +
               std::to_string(s.iterations) +
               "): the QuickStep iterations for objects that no robot link touches");
+  s.touch_margin = plugin.param("touch_margin", s.touch_margin);
+  require(s.touch_margin >= 0 && s.touch_margin < 1,
+          "parameter 'touch_margin' must be a distance in [0, 1) metres: a robot link this close "
+          "to a world object is solved as touching it (0 = only contacts count)");
   s.solver_log = plugin.param("solver_log", s.solver_log);
   s.sor_w = plugin.param("sor_w", s.sor_w);
   require(

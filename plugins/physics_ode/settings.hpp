@@ -24,6 +24,8 @@ struct Settings {
   int untouched_iterations = 50;
   // ... and for islands without a robot link (objects resting or sliding on their own).
   int object_iterations = 50;
+  // m: a robot link this close to a world object (bounding boxes) counts as touching it.
+  double touch_margin = 0.0;
   // Writes solver_rows.csv (rows and islands every 10 ms) into the run's output folder.
   bool solver_log = false;
   // QuickStep's successive over-relaxation factor; 1.3 is ODE's own default.

@@ -26,14 +26,46 @@ SolverRows contact_rows(const dContact& contact) {
 }  // namespace
 
 SolverIslands::SolverIslands(const cubsim_scene& scene, const BodySet& bodies,
-                             const JointSet& joints)
-    : bodies_(bodies), joints_(joints), up_(bodies.size()), kind_(bodies.size()) {
+                             const JointSet& joints, double touch_margin)
+    : bodies_(bodies),
+      joints_(joints),
+      touch_margin_(touch_margin),
+      up_(bodies.size()),
+      kind_(bodies.size()) {
   for (uint32_t j = 0; j < scene.joint_count; ++j) {
     parent_of_joint_.push_back(scene.joints[j].parent);
     child_of_joint_.push_back(scene.joints[j].child);
   }
-  for (size_t i = 0; i < bodies.size(); ++i)
-    if (bodies[i].body != nullptr) dynamic_.push_back(static_cast<int32_t>(i));
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    dBodyID body = bodies[i].body;
+    if (body == nullptr) continue;
+    dynamic_.push_back(static_cast<int32_t>(i));
+    for (dGeomID g = dBodyGetFirstGeom(body); g != nullptr; g = dBodyGetNextGeom(g)) {
+      if (bodies[i].is_object)
+        object_geoms_.push_back(g);
+      else
+        link_geoms_.emplace_back(g, static_cast<int32_t>(i));
+    }
+  }
+}
+
+// Bounding boxes (ODE's, fresh after collision) closer than the margin on every axis.
+void SolverIslands::mark_near_links() {
+  if (touch_margin_ <= 0) return;
+  const double m = touch_margin_;
+  for (const auto& [link, body] : link_geoms_) {
+    dReal a[6];
+    dGeomGetAABB(link, a);
+    for (dGeomID object : object_geoms_) {
+      dReal b[6];
+      dGeomGetAABB(object, b);
+      if (a[0] - m <= b[1] && b[0] - m <= a[1] && a[2] - m <= b[3] && b[2] - m <= a[3] &&
+          a[4] - m <= b[5] && b[4] - m <= a[5]) {
+        kind_[static_cast<size_t>(root(body))] = IslandKind::touched;
+        break;
+      }
+    }
+  }
 }
 
 int32_t SolverIslands::root(int32_t body) {
@@ -92,6 +124,7 @@ void SolverIslands::group(const std::vector<ContactRecord>& contacts) {
     if ((c.a->robot_link && b_object) || (c.b->robot_link && a_object))
       kind_[static_cast<size_t>(root(c.a->body))] = IslandKind::touched;
   }
+  mark_near_links();
 
   islands_.fill(0);
   for (int32_t b : dynamic_)

@@ -43,7 +43,10 @@ using IterationCounts = std::array<int, kIslandKinds>;
 
 class SolverIslands {
  public:
-  SolverIslands(const cubsim_scene& scene, const BodySet& bodies, const JointSet& joints);
+  // touch_margin > 0: a robot link whose bounding box comes within it (m) of a world object's
+  // counts as touching it, so that a hand about to grasp is solved as in the grasp.
+  SolverIslands(const cubsim_scene& scene, const BodySet& bodies, const JointSet& joints,
+                double touch_margin);
 
   // After collision, before the step: groups the dynamic bodies and counts their rows.
   void group(const std::vector<ContactRecord>& contacts);
@@ -61,13 +64,17 @@ class SolverIslands {
   void join(int32_t a, int32_t b);
   IslandKind kind_of(int32_t body) { return kind_[static_cast<size_t>(root(body))]; }
   SolverRows joint_rows(const JointRecord& joint) const;
+  void mark_near_links();
 
   const BodySet& bodies_;
   const JointSet& joints_;
   std::vector<int32_t> parent_of_joint_, child_of_joint_;
   std::vector<int32_t> dynamic_;  // scene indices of the dynamic bodies
-  std::vector<int32_t> up_;       // union-find links, by scene body index
-  std::vector<IslandKind> kind_;  // by root body
+  double touch_margin_;
+  std::vector<std::pair<dGeomID, int32_t>> link_geoms_;  // dynamic robot links' geoms, body
+  std::vector<dGeomID> object_geoms_;                    // dynamic world objects' geoms
+  std::vector<int32_t> up_;                              // union-find links, by scene body index
+  std::vector<IslandKind> kind_;                         // by root body
   std::array<SolverRows, kIslandKinds> rows_;
   std::array<int, kIslandKinds> islands_{};
 };

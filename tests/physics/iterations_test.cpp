@@ -146,6 +146,17 @@ TEST(Iterations, ObjectsAloneCanHaveTheirOwnCount) {
   EXPECT_NEAR(split.lone_cube[2], 0.05, 1.5e-3);
 }
 
+TEST(Iterations, ALinkWithinTheTouchMarginOfAnObjectCountsAsTouching) {
+  // Beside the cube the lever's bounding box stays 0.25 m from the cube's.
+  const auto with_margin = [](const char* margin) {
+    return simulate(
+        false, {{"iterations", "80"}, {"untouched_iterations", "10"}, {"touch_margin", margin}});
+  };
+  EXPECT_EQ(reported(with_margin("0"), "touched_step_fraction"), 0.0);
+  EXPECT_EQ(reported(with_margin("0.2"), "touched_step_fraction"), 0.0);
+  EXPECT_EQ(reported(with_margin("0.3"), "touched_step_fraction"), 1.0);
+}
+
 TEST(Iterations, BadUntouchedCountsAreRefusedByName) {
   expect_refused({{"untouched_iterations", "0"}}, "untouched_iterations");
   expect_refused({{"iterations", "40"}, {"untouched_iterations", "41"}}, "untouched_iterations");
@@ -155,6 +166,8 @@ TEST(Iterations, BadUntouchedCountsAreRefusedByName) {
   expect_refused({{"object_iterations", "0"}}, "object_iterations");
   expect_refused({{"iterations", "40"}, {"object_iterations", "80"}}, "object_iterations");
   expect_refused({{"object_iterations", "10"}, {"auto_disable", "true"}}, "auto_disable");
+  expect_refused({{"touch_margin", "-0.01"}}, "touch_margin");
+  expect_refused({{"touch_margin", "2"}}, "touch_margin");
 }
 
 }  // namespace cubsim::test
