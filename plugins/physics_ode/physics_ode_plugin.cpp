@@ -58,7 +58,8 @@ class PhysicsOde final : public PhysicsPlugin {
     model_ports_ = std::make_unique<ModelPorts>(*this, scene, *joints_);
     if (scene.ground_plane) bodies_->add_ground_plane(world_->static_space());
     if (splits_iterations() || settings_.solver_log) {
-      islands_ = std::make_unique<SolverIslands>(scene, *bodies_, *joints_, settings_.touch_margin);
+      islands_ = std::make_unique<SolverIslands>(scene, *bodies_, *joints_, settings_.touch_margin,
+                                                 settings_.full_iterations);
       solver_log_ = std::make_unique<SolverLog>(
           settings_.solver_log ? host().output_dir() + "/solver_rows.csv" : "");
     }

@@ -60,6 +60,8 @@ Settings read_settings(Plugin& plugin) {
   require(s.touch_margin >= 0 && s.touch_margin < 1,
           "parameter 'touch_margin' must be a distance in [0, 1) metres: a robot link this close "
           "to a world object is solved as touching it (0 = only contacts count)");
+  std::istringstream full(plugin.param<std::string>("full_iterations", ""));
+  for (std::string pattern; full >> pattern;) s.full_iterations.push_back(pattern);
   s.solver_log = plugin.param("solver_log", s.solver_log);
   s.sor_w = plugin.param("sor_w", s.sor_w);
   require(

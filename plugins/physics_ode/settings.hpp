@@ -26,6 +26,8 @@ struct Settings {
   int object_iterations = 50;
   // m: a robot link this close to a world object (bounding boxes) counts as touching it.
   double touch_margin = 0.0;
+  // Joint-name patterns whose links' islands are always solved with `iterations`.
+  std::vector<std::string> full_iterations;
   // Writes solver_rows.csv (rows and islands every 10 ms) into the run's output folder.
   bool solver_log = false;
   // QuickStep's successive over-relaxation factor; 1.3 is ODE's own default.

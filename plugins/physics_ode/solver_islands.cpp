@@ -1,6 +1,9 @@
 #include "solver_islands.hpp"
 
 #include <cmath>
+#include <stdexcept>
+
+#include "freeze_plan.hpp"
 
 namespace cubsim::ode {
 namespace {
@@ -26,7 +29,8 @@ SolverRows contact_rows(const dContact& contact) {
 }  // namespace
 
 SolverIslands::SolverIslands(const cubsim_scene& scene, const BodySet& bodies,
-                             const JointSet& joints, double touch_margin)
+                             const JointSet& joints, double touch_margin,
+                             const std::vector<std::string>& full_iteration_joints)
     : bodies_(bodies),
       joints_(joints),
       touch_margin_(touch_margin),
@@ -35,6 +39,18 @@ SolverIslands::SolverIslands(const cubsim_scene& scene, const BodySet& bodies,
   for (uint32_t j = 0; j < scene.joint_count; ++j) {
     parent_of_joint_.push_back(scene.joints[j].parent);
     child_of_joint_.push_back(scene.joints[j].child);
+  }
+  for (const std::string& pattern : full_iteration_joints) {
+    bool used = false;
+    for (size_t j = 0; j < joints.size(); ++j) {
+      if (!joints[j].joint || !matches_glob(pattern, joints[j].name)) continue;
+      full_bodies_.push_back(child_of_joint_[j]);
+      used = true;
+    }
+    if (!used)
+      throw std::invalid_argument("physics_ode: parameter 'full_iterations': '" + pattern +
+                                  "' matches no moving joint; joints are named <robot>/<joint>, "
+                                  "e.g. icub/neck_*, and frozen ones have no solver rows");
   }
   for (size_t i = 0; i < bodies.size(); ++i) {
     dBodyID body = bodies[i].body;
@@ -125,6 +141,7 @@ void SolverIslands::group(const std::vector<ContactRecord>& contacts) {
       kind_[static_cast<size_t>(root(c.a->body))] = IslandKind::touched;
   }
   mark_near_links();
+  for (int32_t b : full_bodies_) kind_[static_cast<size_t>(root(b))] = IslandKind::touched;
 
   islands_.fill(0);
   for (int32_t b : dynamic_)

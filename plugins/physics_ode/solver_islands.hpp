@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "contact_stage.hpp"
@@ -45,8 +46,10 @@ class SolverIslands {
  public:
   // touch_margin > 0: a robot link whose bounding box comes within it (m) of a world object's
   // counts as touching it, so that a hand about to grasp is solved as in the grasp.
+  // full_iteration_joints: joint-name patterns whose child links' islands always count as
+  // touched (e.g. the head that carries the eye cameras, whose pose vision relies on).
   SolverIslands(const cubsim_scene& scene, const BodySet& bodies, const JointSet& joints,
-                double touch_margin);
+                double touch_margin, const std::vector<std::string>& full_iteration_joints);
 
   // After collision, before the step: groups the dynamic bodies and counts their rows.
   void group(const std::vector<ContactRecord>& contacts);
@@ -73,8 +76,9 @@ class SolverIslands {
   double touch_margin_;
   std::vector<std::pair<dGeomID, int32_t>> link_geoms_;  // dynamic robot links' geoms, body
   std::vector<dGeomID> object_geoms_;                    // dynamic world objects' geoms
-  std::vector<int32_t> up_;                              // union-find links, by scene body index
-  std::vector<IslandKind> kind_;                         // by root body
+  std::vector<int32_t> full_bodies_;  // links whose islands always get the full count
+  std::vector<int32_t> up_;           // union-find links, by scene body index
+  std::vector<IslandKind> kind_;      // by root body
   std::array<SolverRows, kIslandKinds> rows_;
   std::array<int, kIslandKinds> islands_{};
 };

@@ -157,6 +157,25 @@ TEST(Iterations, ALinkWithinTheTouchMarginOfAnObjectCountsAsTouching) {
   EXPECT_EQ(reported(with_margin("0.3"), "touched_step_fraction"), 1.0);
 }
 
+TEST(Iterations, TheIslandsOfJointsNamedInFullIterationsAlwaysGetTheFullCount) {
+  const Outcome named = simulate(
+      false,
+      {{"iterations", "80"}, {"untouched_iterations", "10"}, {"full_iterations", "arm/piv*"}});
+  EXPECT_EQ(reported(named, "touched_step_fraction"), 1.0);
+  EXPECT_EQ(reported(named, "mean_robot_rows"), 0.0);
+
+  LeverScene s = lever_scene(false);
+  PhysicsHarness harness(
+      {{"iterations", "80"}, {"untouched_iterations", "10"}, {"full_iterations", "arm/elbow"}});
+  try {
+    harness.build(s.builder.scene());
+    ADD_FAILURE() << "a pattern that matches no joint was accepted";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("full_iterations"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("arm/elbow"), std::string::npos) << error.what();
+  }
+}
+
 TEST(Iterations, BadUntouchedCountsAreRefusedByName) {
   expect_refused({{"untouched_iterations", "0"}}, "untouched_iterations");
   expect_refused({{"iterations", "40"}, {"untouched_iterations", "41"}}, "untouched_iterations");
