@@ -46,6 +46,23 @@ Settings read_settings(Plugin& plugin) {
   s.quickstep = read_solver(plugin);
   s.iterations = plugin.param("iterations", s.iterations);
   require(s.iterations >= 1, "parameter 'iterations' must be >= 1");
+  s.untouched_iterations = plugin.param("untouched_iterations", s.iterations);
+  require(s.untouched_iterations >= 1 && s.untouched_iterations <= s.iterations,
+          "parameter 'untouched_iterations' must be 1 to 'iterations' (" +
+              std::to_string(s.iterations) +
+              "): the QuickStep iterations where no robot link touches a world object");
+  s.object_iterations = plugin.param("object_iterations", s.untouched_iterations);
+  require(s.object_iterations >= 1 && s.object_iterations <= s.iterations,
+          "parameter 'object_iterations' must be 1 to 'iterations' (" +
+              std::to_string(s.iterations) +
+              "): the QuickStep iterations for objects that no robot link touches");
+  s.touch_margin = plugin.param("touch_margin", s.touch_margin);
+  require(s.touch_margin >= 0 && s.touch_margin < 1,
+          "parameter 'touch_margin' must be a distance in [0, 1) metres: a robot link this close "
+          "to a world object is solved as touching it (0 = only contacts count)");
+  std::istringstream full(plugin.param<std::string>("full_iterations", ""));
+  for (std::string pattern; full >> pattern;) s.full_iterations.push_back(pattern);
+  s.solver_log = plugin.param("solver_log", s.solver_log);
   s.sor_w = plugin.param("sor_w", s.sor_w);
   require(
       s.sor_w > 0 && s.sor_w < 2,
@@ -77,6 +94,14 @@ Settings read_settings(Plugin& plugin) {
   require(s.auto_disable_angular > 0, "parameter 'auto_disable_angular' must be > 0 rad/s");
   s.auto_disable_time = plugin.param("auto_disable_time", s.auto_disable_time);
   require(s.auto_disable_time > 0, "parameter 'auto_disable_time' must be > 0 seconds");
+  const bool split = s.untouched_iterations < s.iterations || s.object_iterations < s.iterations;
+  require(!(s.auto_disable && split),
+          "parameter 'auto_disable' cannot be combined with 'untouched_iterations' or "
+          "'object_iterations' below 'iterations': solving the kinds of island apart restarts "
+          "every object's rest timer; drop one of them");
+  require(s.quickstep || !split,
+          "parameters 'untouched_iterations' and 'object_iterations' need solver=\"quickstep\" "
+          "(the full solver has no iterations)");
   s.max_contacts = plugin.param("max_contacts", s.max_contacts);
   require(s.max_contacts >= 1 && s.max_contacts <= 64, "parameter 'max_contacts' must be 1 to 64");
   s.max_speed = plugin.param("max_speed", s.max_speed);

@@ -19,6 +19,17 @@ struct Settings {
   int substeps = 1;
   bool quickstep = true;  // false: dWorldStep, the full (slow, exact) solver
   int iterations = 50;    // QuickStep iterations
+  // QuickStep iterations for islands in which no robot link touches a world object (an arm in
+  // free space, the head, objects resting alone); equal to iterations = one count for all.
+  int untouched_iterations = 50;
+  // ... and for islands without a robot link (objects resting or sliding on their own).
+  int object_iterations = 50;
+  // m: a robot link this close to a world object (bounding boxes) counts as touching it.
+  double touch_margin = 0.0;
+  // Joint-name patterns whose links' islands are always solved with `iterations`.
+  std::vector<std::string> full_iterations;
+  // Writes solver_rows.csv (rows and islands every 10 ms) into the run's output folder.
+  bool solver_log = false;
   // QuickStep's successive over-relaxation factor; 1.3 is ODE's own default.
   double sor_w = 1.3;
   double erp = 0.2;

@@ -1,0 +1,185 @@
+#include "solver_islands.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "freeze_plan.hpp"
+
+namespace cubsim::ode {
+namespace {
+
+bool is_hinge(int32_t type) {
+  return type == CUBSIM_JOINT_REVOLUTE || type == CUBSIM_JOINT_CONTINUOUS;
+}
+
+// ODE's active stop: at or beyond either stop, when the stops are set.
+bool at_stop(double position, double lo, double hi) {
+  return lo <= hi && (position <= lo || position >= hi);
+}
+
+SolverRows contact_rows(const dContact& contact) {
+  SolverRows rows;
+  rows.contact = contact.surface.mu > 0 ? 3 : 1;
+  if (contact.surface.mode & dContactRolling)
+    for (double rho : {contact.surface.rho, contact.surface.rho2, contact.surface.rhoN})
+      rows.rolling += rho > 0 ? 1 : 0;
+  return rows;
+}
+
+}  // namespace
+
+SolverIslands::SolverIslands(const cubsim_scene& scene, const BodySet& bodies,
+                             const JointSet& joints, double touch_margin,
+                             const std::vector<std::string>& full_iteration_joints)
+    : bodies_(bodies),
+      joints_(joints),
+      touch_margin_(touch_margin),
+      up_(bodies.size()),
+      kind_(bodies.size()) {
+  for (uint32_t j = 0; j < scene.joint_count; ++j) {
+    parent_of_joint_.push_back(scene.joints[j].parent);
+    child_of_joint_.push_back(scene.joints[j].child);
+  }
+  for (const std::string& pattern : full_iteration_joints) {
+    bool used = false;
+    for (size_t j = 0; j < joints.size(); ++j) {
+      if (!joints[j].joint || !matches_glob(pattern, joints[j].name)) continue;
+      full_bodies_.push_back(child_of_joint_[j]);
+      used = true;
+    }
+    if (!used)
+      throw std::invalid_argument("physics_ode: parameter 'full_iterations': '" + pattern +
+                                  "' matches no moving joint; joints are named <robot>/<joint>, "
+                                  "e.g. icub/neck_*, and frozen ones have no solver rows");
+  }
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    dBodyID body = bodies[i].body;
+    if (body == nullptr) continue;
+    dynamic_.push_back(static_cast<int32_t>(i));
+    for (dGeomID g = dBodyGetFirstGeom(body); g != nullptr; g = dBodyGetNextGeom(g)) {
+      if (bodies[i].is_object)
+        object_geoms_.push_back(g);
+      else
+        link_geoms_.emplace_back(g, static_cast<int32_t>(i));
+    }
+  }
+}
+
+// Bounding boxes (ODE's, fresh after collision) closer than the margin on every axis.
+void SolverIslands::mark_near_links() {
+  if (touch_margin_ <= 0) return;
+  const double m = touch_margin_;
+  for (const auto& [link, body] : link_geoms_) {
+    dReal a[6];
+    dGeomGetAABB(link, a);
+    for (dGeomID object : object_geoms_) {
+      dReal b[6];
+      dGeomGetAABB(object, b);
+      if (a[0] - m <= b[1] && b[0] - m <= a[1] && a[2] - m <= b[3] && b[2] - m <= a[3] &&
+          a[4] - m <= b[5] && b[4] - m <= a[5]) {
+        kind_[static_cast<size_t>(root(body))] = IslandKind::touched;
+        break;
+      }
+    }
+  }
+}
+
+int32_t SolverIslands::root(int32_t body) {
+  while (up_[static_cast<size_t>(body)] != body) {
+    auto& link = up_[static_cast<size_t>(body)];
+    link = up_[static_cast<size_t>(link)];  // path halving
+    body = link;
+  }
+  return body;
+}
+
+void SolverIslands::join(int32_t a, int32_t b) {
+  a = root(a), b = root(b);
+  if (a != b) up_[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+}
+
+SolverRows SolverIslands::joint_rows(const JointRecord& joint) const {
+  SolverRows rows;
+  if (joint.type == CUBSIM_JOINT_FIXED) {
+    rows.joint = 6;
+    return rows;
+  }
+  rows.joint = 5;
+  const bool hinge = is_hinge(joint.type);
+  const double fmax = hinge ? dJointGetHingeParam(joint.joint, dParamFMax)
+                            : dJointGetSliderParam(joint.joint, dParamFMax);
+  const double lo = hinge ? dJointGetHingeParam(joint.joint, dParamLoStop)
+                          : dJointGetSliderParam(joint.joint, dParamLoStop);
+  const double hi = hinge ? dJointGetHingeParam(joint.joint, dParamHiStop)
+                          : dJointGetSliderParam(joint.joint, dParamHiStop);
+  const double position =
+      hinge ? dJointGetHingeAngle(joint.joint) : dJointGetSliderPosition(joint.joint);
+  rows.motor = (fmax > 0 || at_stop(position, lo, hi)) ? 1 : 0;
+  return rows;
+}
+
+void SolverIslands::group(const std::vector<ContactRecord>& contacts) {
+  for (int32_t b : dynamic_) up_[static_cast<size_t>(b)] = b;
+  const auto dynamic = [&](int32_t b) { return b >= 0 && bodies_[static_cast<size_t>(b)].body; };
+  for (size_t j = 0; j < joints_.size(); ++j)
+    if (joints_[j].joint && dynamic(parent_of_joint_[j]) && dynamic(child_of_joint_[j]))
+      join(parent_of_joint_[j], child_of_joint_[j]);
+  for (const ContactRecord& c : contacts)
+    if (dynamic(c.a->body) && dynamic(c.b->body)) join(c.a->body, c.b->body);
+
+  // An island is a robot's if it has a robot link, touched if one touches a world object.
+  for (int32_t b : dynamic_)
+    if (root(b) == b) kind_[static_cast<size_t>(b)] = IslandKind::objects;
+  for (int32_t b : dynamic_)
+    if (!bodies_[static_cast<size_t>(b)].is_object)
+      kind_[static_cast<size_t>(root(b))] = IslandKind::robot;
+  for (const ContactRecord& c : contacts) {
+    if (!dynamic(c.a->body) || !dynamic(c.b->body)) continue;
+    const bool a_object = bodies_[static_cast<size_t>(c.a->body)].is_object;
+    const bool b_object = bodies_[static_cast<size_t>(c.b->body)].is_object;
+    if ((c.a->robot_link && b_object) || (c.b->robot_link && a_object))
+      kind_[static_cast<size_t>(root(c.a->body))] = IslandKind::touched;
+  }
+  mark_near_links();
+  for (int32_t b : full_bodies_) kind_[static_cast<size_t>(root(b))] = IslandKind::touched;
+
+  islands_.fill(0);
+  for (int32_t b : dynamic_)
+    if (root(b) == b) ++islands_[index(kind_[static_cast<size_t>(b)])];
+  rows_.fill(SolverRows{});
+  for (size_t j = 0; j < joints_.size(); ++j)
+    if (joints_[j].joint) rows_[index(kind_of(child_of_joint_[j]))] += joint_rows(joints_[j]);
+  for (const ContactRecord& c : contacts) {
+    const int32_t body = dynamic(c.a->body) ? c.a->body : c.b->body;
+    rows_[index(kind_of(body))] += contact_rows(c.contact);
+  }
+}
+
+void SolverIslands::step(OdeWorld& world, double dt, const IterationCounts& iterations) {
+  // The kinds present, with neighbours of one count merged into one call.
+  std::array<bool, kIslandKinds> solved{};
+  int calls = 0, single = iterations[0];
+  for (size_t k = 0; k < kIslandKinds; ++k)
+    if (islands_[k] > 0 && (calls == 0 || iterations[k] != single)) ++calls, single = iterations[k];
+  if (calls <= 1) {
+    world.step(dt, single);
+    return;
+  }
+  for (size_t k = 0; k < kIslandKinds; ++k) {
+    if (islands_[k] == 0 || solved[k]) continue;
+    // Every kind that shares this count is solved in the same call.
+    for (int32_t b : dynamic_) {
+      const size_t kb = index(kind_of(b));
+      if (iterations[kb] == iterations[k])
+        dBodyEnable(bodies_[static_cast<size_t>(b)].body);
+      else
+        dBodyDisable(bodies_[static_cast<size_t>(b)].body);
+    }
+    for (size_t other = k; other < kIslandKinds; ++other)
+      if (iterations[other] == iterations[k]) solved[other] = true;
+    world.step(dt, iterations[k]);
+  }
+  for (int32_t b : dynamic_) dBodyEnable(bodies_[static_cast<size_t>(b)].body);
+}
+
+}  // namespace cubsim::ode
