@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <speech/corpus.hpp>
+#include <speech/spectral_bands.hpp>
 #include <speech/spectrum.hpp>
 #include <speech/utterance_features.hpp>
 #include <speech/vocabulary.hpp>
@@ -46,6 +47,73 @@ TEST(Features, AnUtteranceGivesTwentyStandardisedPatterns) {
   EXPECT_EQ(patterns->rows(), 20);
   EXPECT_EQ(patterns->cols(), 24);
   EXPECT_NEAR(patterns->row(10).mean(), 0.0, 1e-9);
+}
+
+Eigen::Index loudest_band(const cubsim::speech::SpectralBands& bands, double hz) {
+  cubsim::speech::SpectrumAnalyser analyser(1024);
+  const auto samples = sine(hz, 1024);
+  Eigen::Index peak = 0;
+  bands.features(analyser.magnitudes(samples.data())).maxCoeff(&peak);
+  return peak;
+}
+
+TEST(SpectralBands, AWarpHearsAToneWhereTheUnwarpedBandsHearItsScaledFrequency) {
+  using cubsim::speech::BandLayout;
+  const cubsim::speech::SpectralBands plain(24, 1024, 8000);
+  const cubsim::speech::SpectralBands warped(24, 1024, 8000, 100, 3800, BandLayout{.warp = 1.12});
+  for (const double hz : {500.0, 900.0, 1500.0, 2200.0}) {
+    EXPECT_EQ(loudest_band(warped, hz), loudest_band(plain, hz * 1.12)) << hz << " Hz";
+    EXPECT_LT(loudest_band(plain, hz), loudest_band(warped, hz)) << hz << " Hz";
+  }
+}
+
+TEST(SpectralBands, BarkBandsAreOrderedAndLogCompressionIsOptional) {
+  using cubsim::speech::BandLayout;
+  using cubsim::speech::BandScale;
+  const cubsim::speech::SpectralBands bark(24, 1024, 8000, 100, 3800,
+                                           BandLayout{.scale = BandScale::Bark});
+  Eigen::Index previous = -1;
+  for (const double hz : {200.0, 600.0, 1200.0, 2000.0, 3200.0}) {
+    EXPECT_GT(loudest_band(bark, hz), previous) << hz << " Hz";
+    previous = loudest_band(bark, hz);
+  }
+  // Without the log a tone's band towers over the rest: its standardised value is near the
+  // largest a 24-band vector can have, sqrt(23).
+  const cubsim::speech::SpectralBands linear(24, 1024, 8000, 100, 3800,
+                                             BandLayout{.log_compressed = false});
+  cubsim::speech::SpectrumAnalyser analyser(1024);
+  const auto samples = sine(1000, 1024);
+  EXPECT_GT(linear.features(analyser.magnitudes(samples.data())).maxCoeff(), 3.5);
+}
+
+TEST(SpectralBands, BadScalesAndWarpsAreRefusedByName) {
+  EXPECT_THROW(cubsim::speech::band_scale_from_name("erb"), std::invalid_argument);
+  EXPECT_THROW(cubsim::speech::SpectralBands(24, 1024, 8000, 100, 3800, {.warp = 1.5}),
+               std::invalid_argument);
+  cubsim::speech::FeatureConfig config;
+  config.warps = {1.0, 0.5};
+  EXPECT_THROW(cubsim::speech::FeatureExtractor{config}, std::invalid_argument);
+}
+
+TEST(Features, TheWarpThatFitsTheTrainedPatternsBestIsChosen) {
+  // "Training" heard a 1,100 Hz tone; a speaker whose tone is at 1,000 Hz is heard best with
+  // the warp 1.1, which moves it onto the trained bands.
+  std::vector<float> clip(8000, 0.0f);
+  const auto trained_tone = sine(1100, 4000), new_tone = sine(1000, 4000);
+  std::copy(trained_tone.begin(), trained_tone.end(), clip.begin() + 2000);
+  cubsim::speech::FeatureConfig config;
+  config.utterance_normalised = false;
+  cubsim::speech::FeatureExtractor plain(config);
+  const Eigen::MatrixXd reference = *plain.temporal_patterns(clip);
+  config.warps = {0.9, 0.95, 1.0, 1.05, 1.1, 1.15};
+  cubsim::speech::FeatureExtractor warping(config);
+  std::copy(new_tone.begin(), new_tone.end(), clip.begin() + 2000);
+  ASSERT_TRUE(warping.temporal_patterns(clip));
+  EXPECT_EQ(warping.last_warp(), 1.0);  // no criterion: the neutral warp
+  warping.choose_warp_by(
+      [&](const Eigen::MatrixXd& patterns) { return (patterns - reference).squaredNorm(); });
+  ASSERT_TRUE(warping.temporal_patterns(clip));
+  EXPECT_EQ(warping.last_warp(), 1.1);
 }
 
 TEST(Corpus, VoiceNamesAndFileNamesRoundTrip) {

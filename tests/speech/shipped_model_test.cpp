@@ -22,6 +22,7 @@ cubsim::speech::Recognition hear(const cubsim::speech::SpeechModel& model,
   clip.samples.insert(clip.samples.begin(), quiet.begin(), quiet.end());
   clip.samples.insert(clip.samples.end(), quiet.begin(), quiet.end());
   cubsim::speech::FeatureExtractor extractor(model.features());
+  extractor.choose_warp_by(model.warp_criterion());
   return model.recognise(extractor.temporal_patterns(clip.samples));
 }
 

@@ -49,6 +49,7 @@ cubsim::speech::EspeakSynthesiser& shared_synthesiser() {
 SampleScores score_sample(const SpeechModel& model, const cubsim::speech::Vocabulary& vocabulary) {
   cubsim::speech::EspeakSynthesiser& synthesiser = shared_synthesiser();
   cubsim::speech::FeatureExtractor extractor(model.features());
+  extractor.choose_warp_by(model.warp_criterion());
   const int rate = model.features().sample_rate;
   long right = 0, known = 0, rejected = 0, unknown = 0;
   for (const std::string& voice : kHeldOutVoices) {

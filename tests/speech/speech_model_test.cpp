@@ -253,6 +253,34 @@ TEST(SpeechModel, RejectsWhenTheBestWordIsNotClearlyAheadAndKeepsTheThreshold) {
                std::invalid_argument);
 }
 
+// Version 7 keeps the front end's band scale, log compression and frequency warps, and the
+// warps are chosen with the model's own SOM when it hears.
+TEST(SpeechModel, KeepsTheFrontEndAndChoosesWarpsWithItsSom) {
+  cubsim::speech::FeatureConfig config;
+  config.band_scale = cubsim::speech::BandScale::Bark;
+  config.warps = {0.94, 1.0, 1.06};
+  cubsim::speech::FeatureExtractor extractor(config);
+  auto model = quick_model(extractor).model;
+  const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_warps.speech-model";
+  cubsim::nn::save_model(path, model);
+  const auto loaded = cubsim::speech::load_speech_model(path);
+  EXPECT_EQ(loaded.features().band_scale, cubsim::speech::BandScale::Bark);
+  EXPECT_TRUE(loaded.features().log_compressed);
+  EXPECT_EQ(loaded.features().warps, config.warps);
+  cubsim::speech::FeatureExtractor hearing(loaded.features());
+  hearing.choose_warp_by(loaded.warp_criterion());
+  const auto patterns = hearing.temporal_patterns(word("rise", 1.0));
+  ASSERT_TRUE(patterns);
+  // The chosen warp fits the SOM at least as well as no warp does.
+  cubsim::speech::FeatureConfig plain = config;
+  plain.warps = {};
+  cubsim::speech::FeatureExtractor unwarped(plain);
+  const auto criterion = loaded.warp_criterion();
+  EXPECT_LE(criterion(*patterns),
+            criterion(*unwarped.temporal_patterns(word("rise", 1.0))) + 1e-12);
+  EXPECT_EQ(loaded.recognise(patterns).label, "rise");
+}
+
 TEST(SpeechModel, RefusesBadSettingsAndForeignFilesNamingWhatIsWrong) {
   cubsim::speech::FeatureConfig config;
   config.pre_emphasis = 1.5;

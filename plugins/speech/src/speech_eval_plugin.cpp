@@ -40,6 +40,10 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.features.bands = param("bands", s.features.bands);
     s.features.pre_emphasis = param("pre_emphasis", s.features.pre_emphasis);
     s.features.analysis_window = param("analysis_window", s.features.analysis_window);
+    s.features.band_scale =
+        cubsim::speech::band_scale_from_name(param<std::string>("band_scale", "mel"));
+    s.features.log_compressed = param("log_compressed", s.features.log_compressed);
+    s.features.warps = param("warps", s.features.warps);
     s.prototype_groups = param("prototypes", s.prototype_groups);
     s.training.template_margin = param("template_margin", s.training.template_margin);
     s.training.template_quantile = param("template_quantile", s.training.template_quantile);
@@ -54,6 +58,8 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.validation.variants = param("validation_variants", s.validation.variants);
     s.validation.unknown_rejection =
         param("validation_unknown_rejection", s.validation.unknown_rejection);
+    s.validation.train_on_fitting_voices_only =
+        param("validation_train_fitting_only", s.validation.train_on_fitting_voices_only);
     s.snr_db = param("snr_db", s.snr_db);
     s.trained_model = param<std::string>("model", "");
     seed_ = host().random_u64();

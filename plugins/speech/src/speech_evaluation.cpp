@@ -464,6 +464,28 @@ double smallest_pb_separation(const SpeechModel& model) {
   return smallest;
 }
 
+// The model trained on the training voices (or the fitting voices alone). With frequency
+// warps, a first SOM trained on the unwarped spectra chooses each training utterance's warp,
+// and the model is trained on the warped ones (one step of the usual iterative VTLN).
+TrainedSpeech train_on(const CorpusSplit& split, FeatureExtractor& extractor,
+                       const Vocabulary& vocabulary, const EvaluationSettings& settings,
+                       nn::Rng& rng) {
+  const bool fitting_only =
+      settings.validation.enabled() && settings.validation.train_on_fitting_voices_only;
+  const std::vector<Utterance>& utterances = fitting_only ? split.fit : split.training;
+  if (settings.features.warps.size() > 1) {
+    TrainingSettings som_only = settings.training;
+    som_only.epochs = 0;
+    som_only.template_margin = 0;
+    const TrainedSpeech unwarped =
+        train_speech_model(training_patterns(utterances, extractor, settings.prototype_groups),
+                           vocabulary.labels, settings.features, som_only, rng);
+    extractor.choose_warp_by(unwarped.model.warp_criterion());
+  }
+  return train_speech_model(training_patterns(utterances, extractor, settings.prototype_groups),
+                            vocabulary.labels, settings.features, settings.training, rng);
+}
+
 }  // namespace
 
 std::string prototype_group(const std::string& voice, const std::string& prototype_groups) {
@@ -496,11 +518,9 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
                                 "': use word, accent, variant, gender or voice");
   }
   FeatureExtractor extractor(given ? given->features() : settings.features);
-  auto trained = given
-                     ? TrainedSpeech{*given, {}}
-                     : train_speech_model(
-                           training_patterns(split.training, extractor, settings.prototype_groups),
-                           vocabulary.labels, settings.features, settings.training, rng);
+  auto trained =
+      given ? TrainedSpeech{*given, {}} : train_on(split, extractor, vocabulary, settings, rng);
+  extractor.choose_warp_by(trained.model.warp_criterion());
   if (trained.model.labels() != vocabulary.labels)
     throw std::runtime_error(settings.trained_model.string() + ": not a model of the '" +
                              vocabulary.name + "' vocabulary");
@@ -520,11 +540,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
         fit_templates(trained.model, extractor, validating ? split.fit : split.training,
                       vocabulary.labels, settings);
   RuleChoice chosen;
-  if (validating) {
-    if (trained.model.templates().empty())
-      throw std::invalid_argument(
-          "choosing the rule on validation voices needs the template test: set a template "
-          "margin above 0");
+  // Validation without the template test measures the front end's bounds alone.
+  if (validating && !trained.model.templates().empty()) {
     chosen = choose_rule_on_validation(validation_scores(trained.model, extractor, split),
                                        settings.validation);
     auto& r = trained.model.recognition();
@@ -606,11 +623,15 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   if (validating) {
     // The same bound among the training voices: validation utterances against the fitting
     // voices' trajectories, to choose a front end without looking at the held-out voices.
-    const TrajectoryBounds bounds =
-        trajectory_bounds(trained.model, extractor, split.fit, split.validation_known, 0);
-    m["validation_accuracy_nearest_training_trajectory"] = bounds.nearest_trajectory;
-    m["validation_accuracy_nearest_three_trajectories"] = bounds.nearest_three;
-    m["validation_accuracy_nearest_accent_mean_trajectory"] = bounds.nearest_accent_mean;
+    for (const int band : settings.bound_bands) {
+      const TrajectoryBounds bounds =
+          trajectory_bounds(trained.model, extractor, split.fit, split.validation_known, band);
+      const std::string suffix = band ? "_dtw_band" + std::to_string(band) : "";
+      m["validation_accuracy_nearest_training_trajectory" + suffix] = bounds.nearest_trajectory;
+      m["validation_accuracy_nearest_three_trajectories" + suffix] = bounds.nearest_three;
+      m["validation_accuracy_nearest_accent_mean_trajectory" + suffix] =
+          bounds.nearest_accent_mean;
+    }
     m["validation_accuracy"] = chosen.accuracy;
     m["validation_rejected_unknown_fraction"] = chosen.rejected_unknown;
     m["validation_accuracy_without_rejection"] = chosen.accuracy_without_rejection;

@@ -61,6 +61,15 @@ nn::Sequence SpeechModel::som_trajectory(const Eigen::MatrixXd& patterns) const 
   return trajectory;
 }
 
+FeatureExtractor::WarpCriterion SpeechModel::warp_criterion() const {
+  return [som = som_](const Eigen::MatrixXd& patterns) {
+    double sum = 0;
+    for (Eigen::Index t = 0; t < patterns.rows(); ++t)
+      sum += som.distances(patterns.row(t).transpose()).minCoeff();
+    return sum / static_cast<double>(patterns.rows());
+  };
+}
+
 double SpeechModel::prediction_error(const nn::Sequence& trajectory,
                                      const Eigen::VectorXd& pb) const {
   return mixed_feedback_error(rnnpb_, trajectory, pb, recognition_.feedback);
@@ -165,6 +174,9 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(recognition_.template_weight);
   out.put(recognition_.combined_rejection);
   out.put(recognition_.confidence_rejection);
+  out.put(static_cast<int32_t>(features_.band_scale));
+  out.put(static_cast<int32_t>(features_.log_compressed));
+  out.put(features_.warps);
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -218,6 +230,16 @@ SpeechModel SpeechModel::load(StateReader& in) {
     recognition.combined_rejection = in.get<double>();
   }
   if (in.version() >= 6) recognition.confidence_rejection = in.get<double>();
+  if (in.version() >= 7) {
+    const auto scale = in.get<int32_t>();
+    if (scale != 0 && scale != 1) throw std::runtime_error("unknown band scale in a speech model");
+    features.band_scale = static_cast<BandScale>(scale);
+    features.log_compressed = in.get<int32_t>() != 0;
+    features.warps = in.get_vector<double>();
+    if (features.warps.size() > 100 || std::any_of(features.warps.begin(), features.warps.end(),
+                                                   [](double w) { return !(w > 0.8 && w < 1.25); }))
+      throw std::runtime_error("implausible frequency warps in a speech model (0.8 to 1.25)");
+  }
   if (!(recognition.confidence_rejection >= 0 && recognition.confidence_rejection < 1))
     throw std::runtime_error("implausible confidence rejection in a speech model");
   if (!(recognition.template_weight >= 0 && recognition.template_weight < 1e7) ||

@@ -19,6 +19,7 @@ class SpeechPlugin : public cubsim::Plugin {
   void configure() override {
     model_.emplace(cubsim::speech::load_speech_model(required_param<std::string>("model")));
     extractor_.emplace(model_->features());
+    extractor_->choose_warp_by(model_->warp_criterion());
     const double loudness = param<double>("loudness", 0.01);
     const int closing_quiet_blocks = param<int>("closing_quiet_blocks", 2);
     const double longest = param<double>("longest_utterance", 6.0);

@@ -71,9 +71,7 @@ std::optional<SpeechSpan> find_speech(const std::vector<float>& samples, int sam
 }
 
 FeatureExtractor::FeatureExtractor(const FeatureConfig& config)
-    : config_(config),
-      analyser_(config.block_size),
-      bands_(config.bands, config.block_size, config.sample_rate) {
+    : config_(config), analyser_(config.block_size) {
   if (config.analysis_window < 32 || config.analysis_window > config.block_size)
     throw std::invalid_argument("the analysis window must be 32 to " +
                                 std::to_string(config.block_size) + " samples, not " +
@@ -81,6 +79,12 @@ FeatureExtractor::FeatureExtractor(const FeatureConfig& config)
   if (!(config.pre_emphasis >= 0 && config.pre_emphasis < 1))
     throw std::invalid_argument("pre-emphasis must be in [0, 1), not " +
                                 std::to_string(config.pre_emphasis));
+  warps_ = config.warps.empty() ? std::vector<double>{1.0} : config.warps;
+  for (const double warp : warps_) {
+    bands_.emplace_back(config.bands, config.block_size, config.sample_rate, 100, 3800,
+                        BandLayout{config.band_scale, warp, config.log_compressed});
+    if (std::abs(warp - 1) < std::abs(warps_[neutral_] - 1)) neutral_ = bands_.size() - 1;
+  }
 }
 
 std::optional<Eigen::MatrixXd> FeatureExtractor::temporal_patterns(
@@ -88,8 +92,10 @@ std::optional<Eigen::MatrixXd> FeatureExtractor::temporal_patterns(
   const std::optional<SpeechSpan> span = find_speech(samples, config_.sample_rate);
   if (!span) return std::nullopt;
   const int block = config_.block_size;
+  const bool choosing = warps_.size() > 1 && criterion_;
   std::vector<float> padded(static_cast<size_t>(block), 0.0f);
-  Eigen::MatrixXd patterns(config_.patterns, config_.bands);
+  std::vector<Eigen::MatrixXd> per_warp(choosing ? warps_.size() : 1,
+                                        Eigen::MatrixXd(config_.patterns, config_.bands));
   const double length = static_cast<double>(span->end - span->begin);
   for (int p = 0; p < config_.patterns; ++p) {
     const double centre = static_cast<double>(span->begin) + length * (p + 0.5) / config_.patterns;
@@ -104,10 +110,20 @@ std::optional<Eigen::MatrixXd> FeatureExtractor::temporal_patterns(
       for (int i = block - 1; i > 0; --i)
         padded[static_cast<size_t>(i)] -=
             static_cast<float>(config_.pre_emphasis) * padded[static_cast<size_t>(i - 1)];
-    patterns.row(p) = bands_.features(analyser_.magnitudes(padded.data())).transpose();
+    const Eigen::VectorXd magnitudes = analyser_.magnitudes(padded.data());
+    for (size_t w = 0; w < per_warp.size(); ++w)
+      per_warp[w].row(p) = bands_[choosing ? w : neutral_].features(magnitudes).transpose();
   }
-  if (config_.utterance_normalised) normalise_over_utterance(patterns);
-  return patterns;
+  for (Eigen::MatrixXd& patterns : per_warp)
+    if (config_.utterance_normalised) normalise_over_utterance(patterns);
+  size_t best = 0;
+  if (choosing) {
+    double best_fit = criterion_(per_warp[0]);
+    for (size_t w = 1; w < per_warp.size(); ++w)
+      if (const double fit = criterion_(per_warp[w]); fit < best_fit) best_fit = fit, best = w;
+  }
+  last_warp_ = warps_[choosing ? best : neutral_];
+  return std::move(per_warp[best]);
 }
 
 }  // namespace cubsim::speech

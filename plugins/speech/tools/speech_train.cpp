@@ -85,6 +85,16 @@ int main(int argc, char** argv) {
   app.add_option("--bands", settings.features.bands, "spectral bands fed to the SOM");
   app.add_option("--analysis-window", settings.features.analysis_window,
                  "samples of each 1,024-sample block the FFT sees (Hann), 1024 = all");
+  std::string band_scale = "mel";
+  app.add_option("--band-scale", band_scale, "spacing of the spectral bands: mel or bark");
+  app.add_option("--log-compressed", settings.features.log_compressed,
+                 "log-compress the bands' power before standardising (1) or not (0)");
+  app.add_option("--warps", settings.features.warps,
+                 "frequency warps tried on each utterance (VTLN), e.g. 0.88,0.94,1,1.06,1.12")
+      ->delimiter(',');
+  app.add_option(
+      "--validation-train-fitting-only", settings.validation.train_on_fitting_voices_only,
+      "train the SOM and RNNPB on the fitting voices alone (1), not the validation ones");
   app.add_option("--pre-emphasis", settings.features.pre_emphasis,
                  "y[n] = x[n] - a x[n-1] before the FFT, 0 = none");
   app.add_option("--template-margin", settings.training.template_margin,
@@ -110,6 +120,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (corpus.empty()) throw std::invalid_argument("--corpus is required");
+    settings.features.band_scale = cubsim::speech::band_scale_from_name(band_scale);
     cubsim::nn::Rng rng(seed);
     const auto vocabulary = cubsim::speech::vocabulary(vocabulary_name);
     const auto report = cubsim::speech::evaluate_speech(corpus, vocabulary, settings, rng, model);

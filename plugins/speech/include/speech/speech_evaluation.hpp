@@ -40,6 +40,9 @@ struct ValidationSettings {
   // Once the rule is chosen, the templates are fitted again on all the training voices
   // (fitting and validation), as the RNNPB was trained on them.
   bool refit_on_all_training_voices = true;
+  // Train the SOM and the RNNPB on the fitting voices alone, so that the validation voices are
+  // as new to the RNNPB as to the templates (and can choose between RNNPBs).
+  bool train_on_fitting_voices_only = false;
   // Template weights tried (1e6: the template distance alone, 0: the prediction error alone).
   std::vector<double> template_weights = {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 1e6};
 };

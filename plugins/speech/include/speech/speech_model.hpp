@@ -86,8 +86,9 @@ class SpeechModel {
   static constexpr const char* kKind = "speech.model";
   // Version 3 added the prototypes, the pre-emphasis and the templates, version 4 the analysis
   // window, version 5 the template weight, version 6 the templates' time-warped distance and
-  // the confidence rejection; older files (from version 2) still load.
-  static constexpr uint32_t kVersion = 6;
+  // the confidence rejection, version 7 the band scale, the log compression and the frequency
+  // warps; older files (from version 2) still load.
+  static constexpr uint32_t kVersion = 7;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.
@@ -101,6 +102,9 @@ class SpeechModel {
   Recognition recognise(const std::optional<Eigen::MatrixXd>& patterns) const;
   // One score per word, in the order of labels().
   std::vector<WordScore> word_scores(const nn::Sequence& trajectory) const;
+  // The warp criterion of FeatureExtractor::choose_warp_by: the mean distance of the patterns
+  // to their nearest SOM units (a copy of the SOM, so the function outlives the model).
+  FeatureExtractor::WarpCriterion warp_criterion() const;
   // Mean squared error of the trajectory's prediction under one PB.
   double prediction_error(const nn::Sequence& trajectory, const Eigen::VectorXd& pb) const;
 

@@ -6,6 +6,7 @@
 #define CUBSIM_SPEECH_UTTERANCE_FEATURES_HPP
 
 #include <Eigen/Dense>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -30,6 +31,15 @@ struct FeatureConfig {
   // only 3 blocks, so its 20 patterns of whole blocks overlap and barely differ; shorter
   // windows let them follow the word's sounds.
   int analysis_window = 1024;
+  // Beyond the thesis (model file version 7): the bands' spacing, and whether their power is
+  // log-compressed before standardising.
+  BandScale band_scale = BandScale::Mel;
+  bool log_compressed = true;
+  // Vocal-tract-length normalisation: the frequency warps tried on each utterance (empty or
+  // {1}: none); the one whose patterns the trained SOM fits best is kept
+  // (FeatureExtractor::choose_warp_by), as a speaker-independent model picks the warp of a
+  // new speaker.
+  std::vector<double> warps;
 };
 
 struct SpeechSpan {
@@ -45,14 +55,27 @@ class FeatureExtractor {
   explicit FeatureExtractor(const FeatureConfig& config);
 
   // One row per temporal pattern, one column per band; nothing when there is no speech.
+  // With several warps and a criterion: the patterns of the warp with the smallest criterion;
+  // without a criterion: those of the warp nearest 1.
   std::optional<Eigen::MatrixXd> temporal_patterns(const std::vector<float>& samples);
+
+  // How badly normalised patterns fit what training heard (smaller is better), e.g. the SOM's
+  // mean quantisation error; an empty function drops the choice.
+  using WarpCriterion = std::function<double(const Eigen::MatrixXd&)>;
+  void choose_warp_by(WarpCriterion criterion) { criterion_ = std::move(criterion); }
+  // The warp the last utterance was heard with (1 without warps).
+  double last_warp() const { return last_warp_; }
 
   const FeatureConfig& config() const { return config_; }
 
  private:
   FeatureConfig config_;
   SpectrumAnalyser analyser_;
-  SpectralBands bands_;
+  std::vector<double> warps_;
+  std::vector<SpectralBands> bands_;  // one per warp
+  size_t neutral_ = 0;                // the warp nearest 1
+  WarpCriterion criterion_;
+  double last_warp_ = 1.0;
 };
 
 }  // namespace cubsim::speech
