@@ -44,6 +44,7 @@ class SpeechEvalPlugin : public cubsim::Plugin {
         cubsim::speech::band_scale_from_name(param<std::string>("band_scale", "mel"));
     s.features.log_compressed = param("log_compressed", s.features.log_compressed);
     s.features.warps = param("warps", s.features.warps);
+    s.features.warp_by_templates = param("warp_by_templates", s.features.warp_by_templates);
     s.prototype_groups = param("prototypes", s.prototype_groups);
     s.training.template_margin = param("template_margin", s.training.template_margin);
     s.training.template_quantile = param("template_quantile", s.training.template_quantile);

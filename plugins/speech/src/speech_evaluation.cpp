@@ -246,6 +246,8 @@ long noise_rejections(const SpeechModel& model, FeatureExtractor& extractor, int
 
 struct TrajectoryBounds {
   double nearest_trajectory = 0, nearest_word_mean = 0, nearest_accent_mean = 0, nearest_three = 0;
+  // With several warps: the nearest training trajectory over every warp of the heard utterance.
+  double nearest_trajectory_any_warp = 0;
 };
 
 // How much of the word the SOM trajectories carry at all, whatever the RNNPB makes of them,
@@ -281,9 +283,19 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
     const auto best = std::min_element(candidates.begin(), candidates.end());
     return best == candidates.end() ? labels.size() : best->second;
   };
-  long correct = 0, mean_correct = 0, accent_correct = 0, three_correct = 0;
+  long correct = 0, mean_correct = 0, accent_correct = 0, three_correct = 0, any_warp_correct = 0;
+  const bool warping = extractor.config().warps.size() > 1;
   for (size_t t = 0; t < heard.size(); ++t) {
     const size_t right = word_index(model, test[t].entry.label);
+    if (warping) {
+      std::pair<double, size_t> best{std::numeric_limits<double>::infinity(), labels.size()};
+      for (const Eigen::MatrixXd& patterns : extractor.patterns_per_warp(test[t].samples)) {
+        const nn::Sequence trajectory = model.som_trajectory(patterns);
+        for (size_t k = 0; k < known.size(); ++k)
+          best = std::min(best, {trajectory_distance(trajectory, known[k], band), word_of[k]});
+      }
+      any_warp_correct += best.second == right;
+    }
     std::vector<std::vector<double>> per_word(labels.size());
     std::vector<std::pair<double, size_t>> nearest, means, accents, three;
     for (size_t k = 0; k < known.size(); ++k) {
@@ -308,7 +320,8 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
     three_correct += nearest_word(three) == right;
   }
   const auto share = [&](long n) { return fraction(n, static_cast<long>(heard.size())); };
-  return {share(correct), share(mean_correct), share(accent_correct), share(three_correct)};
+  return {share(correct), share(mean_correct), share(accent_correct), share(three_correct),
+          share(any_warp_correct)};
 }
 
 // The template test for a model trained without it (or with one mean per word), from the
@@ -480,7 +493,7 @@ TrainedSpeech train_on(const CorpusSplit& split, FeatureExtractor& extractor,
     const TrainedSpeech unwarped =
         train_speech_model(training_patterns(utterances, extractor, settings.prototype_groups),
                            vocabulary.labels, settings.features, som_only, rng);
-    extractor.choose_warp_by(unwarped.model.warp_criterion());
+    extractor.choose_warp_by(unwarped.model.som_fit_criterion());
   }
   return train_speech_model(training_patterns(utterances, extractor, settings.prototype_groups),
                             vocabulary.labels, settings.features, settings.training, rng);
@@ -517,10 +530,21 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     throw std::invalid_argument("template groups '" + settings.template_groups +
                                 "': use word, accent, variant, gender or voice");
   }
+  // Warps given for a model trained without them: its training voices stay unwarped, and a
+  // new utterance is warped to match them.
+  const bool warps_added =
+      given && given->features().warps.size() <= 1 && settings.features.warps.size() > 1;
+  if (warps_added) given->set_warps(settings.features.warps, settings.features.warp_by_templates);
   FeatureExtractor extractor(given ? given->features() : settings.features);
   auto trained =
       given ? TrainedSpeech{*given, {}} : train_on(split, extractor, vocabulary, settings, rng);
-  extractor.choose_warp_by(trained.model.warp_criterion());
+  // How training utterances are heard (templates, bounds), and how new ones are.
+  const auto hear_training = [&] {
+    extractor.choose_warp_by(warps_added ? FeatureExtractor::WarpCriterion()
+                                         : trained.model.som_fit_criterion());
+  };
+  const auto hear_new = [&] { extractor.choose_warp_by(trained.model.warp_criterion()); };
+  hear_training();
   if (trained.model.labels() != vocabulary.labels)
     throw std::runtime_error(settings.trained_model.string() + ": not a model of the '" +
                              vocabulary.name + "' vocabulary");
@@ -542,8 +566,10 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   RuleChoice chosen;
   // Validation without the template test measures the front end's bounds alone.
   if (validating && !trained.model.templates().empty()) {
+    hear_new();
     chosen = choose_rule_on_validation(validation_scores(trained.model, extractor, split),
                                        settings.validation);
+    hear_training();
     auto& r = trained.model.recognition();
     r.template_weight = chosen.template_weight;
     r.combined_rejection = chosen.combined_rejection;
@@ -557,6 +583,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     set_combined_rejection(trained.model, extractor, split.training, settings);
   }
   if (!model_out.empty()) nn::save_model(model_out, trained.model);
+  hear_new();
   const int rate = settings.features.sample_rate;
   const Scores known = score(trained.model, extractor, split.test_known, rate, 0, nullptr);
   const Scores trained_voices = score(trained.model, extractor, split.training, rate, 0, nullptr);
@@ -582,6 +609,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     m["accuracy_listed_voices_without_rejection"] = without;
   }
   m["accuracy_training_voices"] = fraction(trained_voices.correct, trained_voices.count);
+  hear_training();
   for (const int band : settings.bound_bands) {
     const TrajectoryBounds bounds =
         trajectory_bounds(trained.model, extractor, split.training, split.test_known, band);
@@ -590,6 +618,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     m["accuracy_nearest_word_mean_trajectory" + suffix] = bounds.nearest_word_mean;
     m["accuracy_nearest_accent_mean_trajectory" + suffix] = bounds.nearest_accent_mean;
     m["accuracy_nearest_three_trajectories" + suffix] = bounds.nearest_three;
+    m["accuracy_nearest_training_trajectory_any_warp" + suffix] =
+        bounds.nearest_trajectory_any_warp;
   }
   m["accuracy_without_rejection"] = fraction(known.nearest_correct, known.count);
   m["accuracy_nearest_inferred_pb"] = fraction(known.nearest_pb_correct, known.count);
@@ -629,8 +659,9 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
       const std::string suffix = band ? "_dtw_band" + std::to_string(band) : "";
       m["validation_accuracy_nearest_training_trajectory" + suffix] = bounds.nearest_trajectory;
       m["validation_accuracy_nearest_three_trajectories" + suffix] = bounds.nearest_three;
-      m["validation_accuracy_nearest_accent_mean_trajectory" + suffix] =
-          bounds.nearest_accent_mean;
+      m["validation_accuracy_nearest_accent_mean_trajectory" + suffix] = bounds.nearest_accent_mean;
+      m["validation_accuracy_nearest_training_trajectory_any_warp" + suffix] =
+          bounds.nearest_trajectory_any_warp;
     }
     m["validation_accuracy"] = chosen.accuracy;
     m["validation_rejected_unknown_fraction"] = chosen.rejected_unknown;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cubsim/nn/model_file.hpp>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 
@@ -61,7 +62,31 @@ nn::Sequence SpeechModel::som_trajectory(const Eigen::MatrixXd& patterns) const 
   return trajectory;
 }
 
+void SpeechModel::set_warps(std::vector<double> warps, bool by_templates) {
+  for (const double w : warps)
+    if (!(w > 0.8 && w < 1.25))
+      throw std::invalid_argument("a frequency warp must be between 0.8 and 1.25, not " +
+                                  std::to_string(w));
+  features_.warps = std::move(warps);
+  features_.warp_by_templates = by_templates;
+}
+
 FeatureExtractor::WarpCriterion SpeechModel::warp_criterion() const {
+  return features_.warp_by_templates && !templates_.empty() ? template_fit_criterion()
+                                                            : som_fit_criterion();
+}
+
+FeatureExtractor::WarpCriterion SpeechModel::template_fit_criterion() const {
+  return [model = std::make_shared<const SpeechModel>(*this)](const Eigen::MatrixXd& patterns) {
+    const nn::Sequence trajectory = model->som_trajectory(patterns);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (size_t w = 0; w < model->labels().size(); ++w)
+      nearest = std::min(nearest, model->templates().relative_distance(trajectory, w));
+    return nearest;
+  };
+}
+
+FeatureExtractor::WarpCriterion SpeechModel::som_fit_criterion() const {
   return [som = som_](const Eigen::MatrixXd& patterns) {
     double sum = 0;
     for (Eigen::Index t = 0; t < patterns.rows(); ++t)
@@ -177,6 +202,7 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(static_cast<int32_t>(features_.band_scale));
   out.put(static_cast<int32_t>(features_.log_compressed));
   out.put(features_.warps);
+  out.put(static_cast<int32_t>(features_.warp_by_templates));
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -239,6 +265,7 @@ SpeechModel SpeechModel::load(StateReader& in) {
     if (features.warps.size() > 100 || std::any_of(features.warps.begin(), features.warps.end(),
                                                    [](double w) { return !(w > 0.8 && w < 1.25); }))
       throw std::runtime_error("implausible frequency warps in a speech model (0.8 to 1.25)");
+    features.warp_by_templates = in.get<int32_t>() != 0;
   }
   if (!(recognition.confidence_rejection >= 0 && recognition.confidence_rejection < 1))
     throw std::runtime_error("implausible confidence rejection in a speech model");

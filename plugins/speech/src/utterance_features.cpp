@@ -87,14 +87,13 @@ FeatureExtractor::FeatureExtractor(const FeatureConfig& config)
   }
 }
 
-std::optional<Eigen::MatrixXd> FeatureExtractor::temporal_patterns(
-    const std::vector<float>& samples) {
+std::vector<Eigen::MatrixXd> FeatureExtractor::patterns_per_warp(const std::vector<float>& samples,
+                                                                 bool every_warp) {
   const std::optional<SpeechSpan> span = find_speech(samples, config_.sample_rate);
-  if (!span) return std::nullopt;
+  if (!span) return {};
   const int block = config_.block_size;
-  const bool choosing = warps_.size() > 1 && criterion_;
   std::vector<float> padded(static_cast<size_t>(block), 0.0f);
-  std::vector<Eigen::MatrixXd> per_warp(choosing ? warps_.size() : 1,
+  std::vector<Eigen::MatrixXd> per_warp(every_warp ? warps_.size() : 1,
                                         Eigen::MatrixXd(config_.patterns, config_.bands));
   const double length = static_cast<double>(span->end - span->begin);
   for (int p = 0; p < config_.patterns; ++p) {
@@ -112,10 +111,18 @@ std::optional<Eigen::MatrixXd> FeatureExtractor::temporal_patterns(
             static_cast<float>(config_.pre_emphasis) * padded[static_cast<size_t>(i - 1)];
     const Eigen::VectorXd magnitudes = analyser_.magnitudes(padded.data());
     for (size_t w = 0; w < per_warp.size(); ++w)
-      per_warp[w].row(p) = bands_[choosing ? w : neutral_].features(magnitudes).transpose();
+      per_warp[w].row(p) = bands_[every_warp ? w : neutral_].features(magnitudes).transpose();
   }
   for (Eigen::MatrixXd& patterns : per_warp)
     if (config_.utterance_normalised) normalise_over_utterance(patterns);
+  return per_warp;
+}
+
+std::optional<Eigen::MatrixXd> FeatureExtractor::temporal_patterns(
+    const std::vector<float>& samples) {
+  const bool choosing = warps_.size() > 1 && criterion_;
+  std::vector<Eigen::MatrixXd> per_warp = patterns_per_warp(samples, choosing);
+  if (per_warp.empty()) return std::nullopt;
   size_t best = 0;
   if (choosing) {
     double best_fit = criterion_(per_warp[0]);

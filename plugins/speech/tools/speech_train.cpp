@@ -92,6 +92,9 @@ int main(int argc, char** argv) {
   app.add_option("--warps", settings.features.warps,
                  "frequency warps tried on each utterance (VTLN), e.g. 0.88,0.94,1,1.06,1.12")
       ->delimiter(',');
+  app.add_option("--warp-by-templates", settings.features.warp_by_templates,
+                 "choose a new utterance's warp by its nearest training trajectory (1) or by "
+                 "the SOM's fit (0); with --evaluate, warps for a model trained without them");
   app.add_option(
       "--validation-train-fitting-only", settings.validation.train_on_fitting_voices_only,
       "train the SOM and RNNPB on the fitting voices alone (1), not the validation ones");

@@ -102,13 +102,19 @@ class SpeechModel {
   Recognition recognise(const std::optional<Eigen::MatrixXd>& patterns) const;
   // One score per word, in the order of labels().
   std::vector<WordScore> word_scores(const nn::Sequence& trajectory) const;
-  // The warp criterion of FeatureExtractor::choose_warp_by: the mean distance of the patterns
-  // to their nearest SOM units (a copy of the SOM, so the function outlives the model).
+  // The warp criteria of FeatureExtractor::choose_warp_by (holding copies, so they outlive
+  // the model): the mean distance of the patterns to their nearest SOM units, or the
+  // trajectory's smallest template distance to any word. warp_criterion() is the one the
+  // model hears new voices with (FeatureConfig::warp_by_templates).
+  FeatureExtractor::WarpCriterion som_fit_criterion() const;
+  FeatureExtractor::WarpCriterion template_fit_criterion() const;
   FeatureExtractor::WarpCriterion warp_criterion() const;
   // Mean squared error of the trajectory's prediction under one PB.
   double prediction_error(const nn::Sequence& trajectory, const Eigen::VectorXd& pb) const;
 
   const FeatureConfig& features() const { return features_; }
+  // Frequency warps for new utterances (FeatureConfig::warps); throws outside (0.8, 1.25).
+  void set_warps(std::vector<double> warps, bool by_templates);
   const nn::SelfOrganisingMap& som() const { return som_; }
   const nn::Rnnpb& rnnpb() const { return rnnpb_; }
   const std::vector<std::string>& labels() const { return labels_; }

@@ -40,6 +40,10 @@ struct FeatureConfig {
   // (FeatureExtractor::choose_warp_by), as a speaker-independent model picks the warp of a
   // new speaker.
   std::vector<double> warps;
+  // How a new utterance's warp is chosen: false by the SOM's fit (SpeechModel::
+  // som_fit_criterion), true by the nearest training trajectory of any word, that is jointly
+  // with the word (SpeechModel::warp_criterion), when the model has templates.
+  bool warp_by_templates = false;
 };
 
 struct SpeechSpan {
@@ -58,6 +62,10 @@ class FeatureExtractor {
   // With several warps and a criterion: the patterns of the warp with the smallest criterion;
   // without a criterion: those of the warp nearest 1.
   std::optional<Eigen::MatrixXd> temporal_patterns(const std::vector<float>& samples);
+
+  // The patterns under every warp (every_warp) or the neutral one alone; empty without speech.
+  std::vector<Eigen::MatrixXd> patterns_per_warp(const std::vector<float>& samples,
+                                                 bool every_warp = true);
 
   // How badly normalised patterns fit what training heard (smaller is better), e.g. the SOM's
   // mean quantisation error; an empty function drops the choice.
