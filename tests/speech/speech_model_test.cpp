@@ -261,12 +261,14 @@ TEST(SpeechModel, KeepsTheFrontEndAndChoosesWarpsWithItsSom) {
   config.warps = {0.94, 1.0, 1.06};
   cubsim::speech::FeatureExtractor extractor(config);
   auto model = quick_model(extractor).model;
+  model.recognition().confidence_cohort = 2;
   const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_warps.speech-model";
   cubsim::nn::save_model(path, model);
   const auto loaded = cubsim::speech::load_speech_model(path);
   EXPECT_EQ(loaded.features().band_scale, cubsim::speech::BandScale::Bark);
   EXPECT_TRUE(loaded.features().log_compressed);
   EXPECT_EQ(loaded.features().warps, config.warps);
+  EXPECT_EQ(loaded.recognition().confidence_cohort, 2);
   cubsim::speech::FeatureExtractor hearing(loaded.features());
   hearing.choose_warp_by(loaded.warp_criterion());
   const auto patterns = hearing.temporal_patterns(word("rise", 1.0));
@@ -279,6 +281,15 @@ TEST(SpeechModel, KeepsTheFrontEndAndChoosesWarpsWithItsSom) {
   EXPECT_LE(criterion(*patterns),
             criterion(*unwarped.temporal_patterns(word("rise", 1.0))) + 1e-12);
   EXPECT_EQ(loaded.recognise(patterns).label, "rise");
+}
+
+// The confidence against a cohort: the best word's score over the mean of the next ones.
+TEST(SpeechModel, ConfidenceIsTheBestScoreAgainstTheMeanOfTheCohort) {
+  const std::vector<cubsim::speech::WordScore> scores = {{4, 0}, {1, 0}, {6, 0}, {2, 0}};
+  EXPECT_NEAR(cubsim::speech::confidence_of(scores, 0, 1, 1), 0.5, 1e-9);
+  EXPECT_NEAR(cubsim::speech::confidence_of(scores, 0, 1, 2), 1 - 1 / 3.0, 1e-9);
+  EXPECT_NEAR(cubsim::speech::confidence_of(scores, 0, 1, 3), 0.75, 1e-9);
+  EXPECT_NEAR(cubsim::speech::confidence_of(scores, 0, 1, 50), 0.75, 1e-9);  // all there are
 }
 
 TEST(SpeechModel, RefusesBadSettingsAndForeignFilesNamingWhatIsWrong) {

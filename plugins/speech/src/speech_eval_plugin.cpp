@@ -61,6 +61,13 @@ class SpeechEvalPlugin : public cubsim::Plugin {
         param("validation_unknown_rejection", s.validation.unknown_rejection);
     s.validation.train_on_fitting_voices_only =
         param("validation_train_fitting_only", s.validation.train_on_fitting_voices_only);
+    const std::vector<double> cohorts =
+        param("validation_confidence_cohorts", std::vector<double>{1});
+    s.validation.confidence_cohorts.assign(cohorts.begin(), cohorts.end());
+    for (const int cohort : s.validation.confidence_cohorts)
+      if (cohort < 1)
+        throw std::runtime_error(
+            "validation_confidence_cohorts must be whole numbers of 1 or more");
     s.snr_db = param("snr_db", s.snr_db);
     s.trained_model = param<std::string>("model", "");
     seed_ = host().random_u64();

@@ -351,23 +351,19 @@ struct Choice {
   double score = 0, confidence = 0;
 };
 
-Choice choose(const std::vector<WordScore>& scores, double weight) {
+Choice choose(const std::vector<WordScore>& scores, double weight, int cohort) {
   Choice c;
-  double second = std::numeric_limits<double>::infinity();
   c.score = std::numeric_limits<double>::infinity();
-  for (size_t w = 0; w < scores.size(); ++w) {
-    const double score = scores[w].combined(weight);
-    if (score < c.score)
-      second = c.score, c.score = score, c.word = w;
-    else
-      second = std::min(second, score);
-  }
-  c.confidence = 1.0 - c.score / (second + 1e-12);
+  for (size_t w = 0; w < scores.size(); ++w)
+    if (const double score = scores[w].combined(weight); score < c.score)
+      c.score = score, c.word = w;
+  c.confidence = confidence_of(scores, weight, c.word, cohort);
   return c;
 }
 
 struct RuleChoice {
   double template_weight = 0, combined_rejection = 0, confidence_rejection = 0;
+  int confidence_cohort = 1;
   double accuracy = 0, rejected_unknown = 0, accuracy_without_rejection = 0;
 };
 
@@ -401,49 +397,56 @@ RuleChoice choose_rule_on_validation(const ValidationScores& v,
   RuleChoice best;
   bool best_reaches = false;
   best.accuracy = best.rejected_unknown = -1;
-  for (const double weight : settings.template_weights) {
-    std::vector<std::pair<bool, Choice>> known;
-    std::vector<Choice> unknown;
-    long right_without_rejection = 0;
-    std::vector<double> known_scores;
-    for (const auto& [right, scores] : v.known) {
-      const Choice c = choose(scores, weight);
-      known.push_back({c.word == right, c});
-      right_without_rejection += c.word == right;
-      known_scores.push_back(c.score);
-    }
-    for (const auto& scores : v.unknown) unknown.push_back(choose(scores, weight));
-    std::sort(known_scores.begin(), known_scores.end());
-    std::vector<double> thresholds = {std::numeric_limits<double>::max()};
-    for (int q = 40; q <= 100 && !known_scores.empty(); ++q)
-      thresholds.push_back(
-          known_scores[static_cast<size_t>(q / 100.0 * double(known_scores.size() - 1))]);
-    for (const double threshold : thresholds)
-      for (int step = 0; step <= 80; ++step) {
-        const double confidence = 0.005 * step;
-        const auto accepted = [&](const Choice& c) {
-          return c.score <= threshold && (confidence == 0 || c.confidence >= confidence);
-        };
-        long right = 0, rejected = 0;
-        for (const auto& [correct, c] : known) right += correct && accepted(c);
-        for (const Choice& c : unknown) rejected += !accepted(c);
-        // Unknown utterances without speech are rejected too.
-        rejected += v.unknown_count - static_cast<long>(unknown.size());
-        const double accuracy = fraction(right, v.known_count);
-        const double rejected_unknown = fraction(rejected, v.unknown_count);
-        const bool reaches = rejected_unknown >= settings.unknown_rejection;
-        const bool better =
-            reaches != best_reaches ? reaches
-            : reaches               ? accuracy > best.accuracy ||
-                            (accuracy == best.accuracy && rejected_unknown > best.rejected_unknown)
-                      : rejected_unknown > best.rejected_unknown ||
-                            (rejected_unknown == best.rejected_unknown && accuracy > best.accuracy);
-        if (!better) continue;
-        best_reaches = reaches;
-        best = {weight,   threshold,        confidence,
-                accuracy, rejected_unknown, fraction(right_without_rejection, v.known_count)};
+  for (const int cohort : settings.confidence_cohorts)
+    for (const double weight : settings.template_weights) {
+      std::vector<std::pair<bool, Choice>> known;
+      std::vector<Choice> unknown;
+      long right_without_rejection = 0;
+      std::vector<double> known_scores;
+      for (const auto& [right, scores] : v.known) {
+        const Choice c = choose(scores, weight, cohort);
+        known.push_back({c.word == right, c});
+        right_without_rejection += c.word == right;
+        known_scores.push_back(c.score);
       }
-  }
+      for (const auto& scores : v.unknown) unknown.push_back(choose(scores, weight, cohort));
+      std::sort(known_scores.begin(), known_scores.end());
+      std::vector<double> thresholds = {std::numeric_limits<double>::max()};
+      for (int q = 40; q <= 100 && !known_scores.empty(); ++q)
+        thresholds.push_back(
+            known_scores[static_cast<size_t>(q / 100.0 * double(known_scores.size() - 1))]);
+      for (const double threshold : thresholds)
+        for (int step = 0; step <= 80; ++step) {
+          const double confidence = 0.005 * step;
+          const auto accepted = [&](const Choice& c) {
+            return c.score <= threshold && (confidence == 0 || c.confidence >= confidence);
+          };
+          long right = 0, rejected = 0;
+          for (const auto& [correct, c] : known) right += correct && accepted(c);
+          for (const Choice& c : unknown) rejected += !accepted(c);
+          // Unknown utterances without speech are rejected too.
+          rejected += v.unknown_count - static_cast<long>(unknown.size());
+          const double accuracy = fraction(right, v.known_count);
+          const double rejected_unknown = fraction(rejected, v.unknown_count);
+          const bool reaches = rejected_unknown >= settings.unknown_rejection;
+          const bool better =
+              reaches != best_reaches ? reaches
+              : reaches
+                  ? accuracy > best.accuracy ||
+                        (accuracy == best.accuracy && rejected_unknown > best.rejected_unknown)
+                  : rejected_unknown > best.rejected_unknown ||
+                        (rejected_unknown == best.rejected_unknown && accuracy > best.accuracy);
+          if (!better) continue;
+          best_reaches = reaches;
+          best = {weight,
+                  threshold,
+                  confidence,
+                  cohort,
+                  accuracy,
+                  rejected_unknown,
+                  fraction(right_without_rejection, v.known_count)};
+        }
+    }
   return best;
 }
 
@@ -574,6 +577,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     r.template_weight = chosen.template_weight;
     r.combined_rejection = chosen.combined_rejection;
     r.confidence_rejection = chosen.confidence_rejection;
+    r.confidence_cohort = chosen.confidence_cohort;
     // The rule's figures are relative to each word's reach, which is refitted with the
     // templates, so they carry over to templates of all the training voices.
     if (settings.validation.refit_on_all_training_voices)
@@ -648,6 +652,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     }
   m["template_weight"] = trained.model.recognition().template_weight;
   m["confidence_rejection"] = trained.model.recognition().confidence_rejection;
+  m["confidence_cohort"] = trained.model.recognition().confidence_cohort;
   m["template_band"] = trained.model.templates().metric().band;
   m["template_neighbours"] = trained.model.templates().metric().neighbours;
   if (validating) {

@@ -71,6 +71,19 @@ void SpeechModel::set_warps(std::vector<double> warps, bool by_templates) {
   features_.warp_by_templates = by_templates;
 }
 
+double confidence_of(const std::vector<WordScore>& scores, double template_weight, size_t best,
+                     int cohort) {
+  std::vector<double> others;
+  for (size_t w = 0; w < scores.size(); ++w)
+    if (w != best) others.push_back(scores[w].combined(template_weight));
+  const auto n = static_cast<size_t>(std::clamp<int>(cohort, 1, static_cast<int>(others.size())));
+  std::partial_sort(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(n), others.end());
+  const double mean =
+      std::accumulate(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(n), 0.0) /
+      static_cast<double>(n);
+  return 1.0 - scores[best].combined(template_weight) / (mean + 1e-12);
+}
+
 FeatureExtractor::WarpCriterion SpeechModel::warp_criterion() const {
   return features_.warp_by_templates && !templates_.empty() ? template_fit_criterion()
                                                             : som_fit_criterion();
@@ -157,7 +170,7 @@ Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) con
     result.rejected_by_error = scores[word].error > 1.0;
     result.rejected = result.rejected_by_error || result.template_distance > 1.0;
   }
-  const double confidence = 1.0 - scores[word].combined(weight) / (second + 1e-12);
+  const double confidence = confidence_of(scores, weight, word, recognition_.confidence_cohort);
   if (recognition_.confidence_rejection > 0 && confidence < recognition_.confidence_rejection)
     result.rejected = true;
   result.confidence = result.rejected ? 0.0 : confidence;
@@ -203,6 +216,7 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(static_cast<int32_t>(features_.log_compressed));
   out.put(features_.warps);
   out.put(static_cast<int32_t>(features_.warp_by_templates));
+  out.put(static_cast<int32_t>(recognition_.confidence_cohort));
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -266,6 +280,9 @@ SpeechModel SpeechModel::load(StateReader& in) {
                                                    [](double w) { return !(w > 0.8 && w < 1.25); }))
       throw std::runtime_error("implausible frequency warps in a speech model (0.8 to 1.25)");
     features.warp_by_templates = in.get<int32_t>() != 0;
+    recognition.confidence_cohort = in.get<int32_t>();
+    if (recognition.confidence_cohort < 1 || recognition.confidence_cohort > 1000)
+      throw std::runtime_error("implausible confidence cohort in a speech model");
   }
   if (!(recognition.confidence_rejection >= 0 && recognition.confidence_rejection < 1))
     throw std::runtime_error("implausible confidence rejection in a speech model");

@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
   app.add_option("--validation-template-weights", settings.validation.template_weights,
                  "template weights tried on the validation voices")
       ->delimiter(',');
+  app.add_option("--validation-confidence-cohorts", settings.validation.confidence_cohorts,
+                 "confidence cohorts tried on the validation voices (1 = the runner-up alone)")
+      ->delimiter(',');
   app.add_option("--bound-bands", settings.bound_bands,
                  "bands of the time-warped distance the trajectories' bounds are measured with")
       ->delimiter(',');

@@ -45,6 +45,8 @@ struct ValidationSettings {
   bool train_on_fitting_voices_only = false;
   // Template weights tried (1e6: the template distance alone, 0: the prediction error alone).
   std::vector<double> template_weights = {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 1e6};
+  // Confidence cohorts tried (RecognitionSettings::confidence_cohort).
+  std::vector<int> confidence_cohorts = {1};
 };
 
 struct EvaluationSettings {

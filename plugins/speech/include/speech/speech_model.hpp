@@ -63,6 +63,11 @@ struct RecognitionSettings {
   // every word than training voices do, so an absolute threshold set on training voices rejects
   // their known words; how much better the best word fits than the next one varies less.
   double confidence_rejection = 0.0;
+  // Beyond the thesis (file version 7): the confidence is 1 - best / the mean of the next
+  // `confidence_cohort` words' scores; 1 is the runner-up alone. A known word of an unfamiliar
+  // voice lies far from every word, yet clearly nearer its own than the cohort's; an unknown
+  // word lies about as far from several.
+  int confidence_cohort = 1;
 };
 
 // How well one word explains a trajectory: its best prototype's prediction error over the
@@ -74,6 +79,11 @@ struct WordScore {
     return template_weight > 0 ? error + template_weight * template_distance : error;
   }
 };
+
+// 1 - the best word's combined score over the mean of the next `cohort` words' scores (the
+// published confidence; RecognitionSettings::confidence_cohort).
+double confidence_of(const std::vector<WordScore>& scores, double template_weight, size_t best,
+                     int cohort);
 
 // One learned PB vector and the word it stands for.
 struct PbPrototype {
