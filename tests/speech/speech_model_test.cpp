@@ -281,6 +281,8 @@ TEST(SpeechModel, KeepsTheFrontEndAndChoosesWarpsWithItsSom) {
   EXPECT_LE(criterion(*patterns),
             criterion(*unwarped.temporal_patterns(word("rise", 1.0))) + 1e-12);
   EXPECT_EQ(loaded.recognise(patterns).label, "rise");
+  auto rewarped = loaded;
+  EXPECT_THROW(rewarped.set_warps({1.0, 1.6}, true), std::invalid_argument);
 }
 
 // The confidence against a cohort: the best word's score over the mean of the next ones.
