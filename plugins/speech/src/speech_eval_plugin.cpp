@@ -5,6 +5,7 @@
 //
 //   cubsim run worlds/speech_eval.world.xml --set speech_eval.corpus=DIR
 //       --set speech_eval.vocabulary=words|phrases|commands --report r.json
+#include <cmath>
 #include <cubsim/plugin.hpp>
 #include <sstream>
 
@@ -61,13 +62,13 @@ class SpeechEvalPlugin : public cubsim::Plugin {
         param("validation_unknown_rejection", s.validation.unknown_rejection);
     s.validation.train_on_fitting_voices_only =
         param("validation_train_fitting_only", s.validation.train_on_fitting_voices_only);
-    const std::vector<double> cohorts =
-        param("validation_confidence_cohorts", std::vector<double>{1});
-    s.validation.confidence_cohorts.assign(cohorts.begin(), cohorts.end());
-    for (const int cohort : s.validation.confidence_cohorts)
-      if (cohort < 1)
+    s.validation.confidence_cohorts.clear();
+    for (const double cohort : param("validation_confidence_cohorts", std::vector<double>{1})) {
+      if (!(cohort >= 1 && cohort <= 1000 && cohort == std::floor(cohort)))
         throw std::runtime_error(
-            "validation_confidence_cohorts must be whole numbers of 1 or more");
+            "validation_confidence_cohorts must be whole numbers from 1 to 1000, e.g. \"1 3 5\"");
+      s.validation.confidence_cohorts.push_back(static_cast<int>(cohort));
+    }
     s.snr_db = param("snr_db", s.snr_db);
     s.trained_model = param<std::string>("model", "");
     seed_ = host().random_u64();

@@ -523,6 +523,10 @@ bool VoiceSplit::held_out(const std::string& voice) const {
 EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Vocabulary& vocabulary,
                                  const EvaluationSettings& settings, nn::Rng& rng,
                                  const std::filesystem::path& model_out) {
+  for (const int cohort : settings.validation.confidence_cohorts)
+    if (cohort < 1 || cohort > 1000)
+      throw std::invalid_argument("confidence cohorts must be 1 to 1000 words, not " +
+                                  std::to_string(cohort));
   const CorpusSplit split = split_corpus(corpus, vocabulary, settings);
   std::optional<SpeechModel> given;
   if (!settings.trained_model.empty()) given = load_speech_model(settings.trained_model);
