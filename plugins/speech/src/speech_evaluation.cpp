@@ -246,6 +246,8 @@ long noise_rejections(const SpeechModel& model, FeatureExtractor& extractor, int
 
 struct TrajectoryBounds {
   double nearest_trajectory = 0, nearest_word_mean = 0, nearest_accent_mean = 0, nearest_three = 0;
+  // With several warps: the nearest training trajectory over every warp of the heard utterance.
+  double nearest_trajectory_any_warp = 0;
 };
 
 // How much of the word the SOM trajectories carry at all, whatever the RNNPB makes of them,
@@ -281,9 +283,19 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
     const auto best = std::min_element(candidates.begin(), candidates.end());
     return best == candidates.end() ? labels.size() : best->second;
   };
-  long correct = 0, mean_correct = 0, accent_correct = 0, three_correct = 0;
+  long correct = 0, mean_correct = 0, accent_correct = 0, three_correct = 0, any_warp_correct = 0;
+  const bool warping = extractor.config().warps.size() > 1;
   for (size_t t = 0; t < heard.size(); ++t) {
     const size_t right = word_index(model, test[t].entry.label);
+    if (warping) {
+      std::pair<double, size_t> best{std::numeric_limits<double>::infinity(), labels.size()};
+      for (const Eigen::MatrixXd& patterns : extractor.patterns_per_warp(test[t].samples)) {
+        const nn::Sequence trajectory = model.som_trajectory(patterns);
+        for (size_t k = 0; k < known.size(); ++k)
+          best = std::min(best, {trajectory_distance(trajectory, known[k], band), word_of[k]});
+      }
+      any_warp_correct += best.second == right;
+    }
     std::vector<std::vector<double>> per_word(labels.size());
     std::vector<std::pair<double, size_t>> nearest, means, accents, three;
     for (size_t k = 0; k < known.size(); ++k) {
@@ -308,7 +320,8 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
     three_correct += nearest_word(three) == right;
   }
   const auto share = [&](long n) { return fraction(n, static_cast<long>(heard.size())); };
-  return {share(correct), share(mean_correct), share(accent_correct), share(three_correct)};
+  return {share(correct), share(mean_correct), share(accent_correct), share(three_correct),
+          share(any_warp_correct)};
 }
 
 // The template test for a model trained without it (or with one mean per word), from the
@@ -338,23 +351,19 @@ struct Choice {
   double score = 0, confidence = 0;
 };
 
-Choice choose(const std::vector<WordScore>& scores, double weight) {
+Choice choose(const std::vector<WordScore>& scores, double weight, int cohort) {
   Choice c;
-  double second = std::numeric_limits<double>::infinity();
   c.score = std::numeric_limits<double>::infinity();
-  for (size_t w = 0; w < scores.size(); ++w) {
-    const double score = scores[w].combined(weight);
-    if (score < c.score)
-      second = c.score, c.score = score, c.word = w;
-    else
-      second = std::min(second, score);
-  }
-  c.confidence = 1.0 - c.score / (second + 1e-12);
+  for (size_t w = 0; w < scores.size(); ++w)
+    if (const double score = scores[w].combined(weight); score < c.score)
+      c.score = score, c.word = w;
+  c.confidence = confidence_of(scores, weight, c.word, cohort);
   return c;
 }
 
 struct RuleChoice {
   double template_weight = 0, combined_rejection = 0, confidence_rejection = 0;
+  int confidence_cohort = 1;
   double accuracy = 0, rejected_unknown = 0, accuracy_without_rejection = 0;
 };
 
@@ -388,49 +397,56 @@ RuleChoice choose_rule_on_validation(const ValidationScores& v,
   RuleChoice best;
   bool best_reaches = false;
   best.accuracy = best.rejected_unknown = -1;
-  for (const double weight : settings.template_weights) {
-    std::vector<std::pair<bool, Choice>> known;
-    std::vector<Choice> unknown;
-    long right_without_rejection = 0;
-    std::vector<double> known_scores;
-    for (const auto& [right, scores] : v.known) {
-      const Choice c = choose(scores, weight);
-      known.push_back({c.word == right, c});
-      right_without_rejection += c.word == right;
-      known_scores.push_back(c.score);
-    }
-    for (const auto& scores : v.unknown) unknown.push_back(choose(scores, weight));
-    std::sort(known_scores.begin(), known_scores.end());
-    std::vector<double> thresholds = {std::numeric_limits<double>::max()};
-    for (int q = 40; q <= 100 && !known_scores.empty(); ++q)
-      thresholds.push_back(
-          known_scores[static_cast<size_t>(q / 100.0 * double(known_scores.size() - 1))]);
-    for (const double threshold : thresholds)
-      for (int step = 0; step <= 80; ++step) {
-        const double confidence = 0.005 * step;
-        const auto accepted = [&](const Choice& c) {
-          return c.score <= threshold && (confidence == 0 || c.confidence >= confidence);
-        };
-        long right = 0, rejected = 0;
-        for (const auto& [correct, c] : known) right += correct && accepted(c);
-        for (const Choice& c : unknown) rejected += !accepted(c);
-        // Unknown utterances without speech are rejected too.
-        rejected += v.unknown_count - static_cast<long>(unknown.size());
-        const double accuracy = fraction(right, v.known_count);
-        const double rejected_unknown = fraction(rejected, v.unknown_count);
-        const bool reaches = rejected_unknown >= settings.unknown_rejection;
-        const bool better =
-            reaches != best_reaches ? reaches
-            : reaches               ? accuracy > best.accuracy ||
-                            (accuracy == best.accuracy && rejected_unknown > best.rejected_unknown)
-                      : rejected_unknown > best.rejected_unknown ||
-                            (rejected_unknown == best.rejected_unknown && accuracy > best.accuracy);
-        if (!better) continue;
-        best_reaches = reaches;
-        best = {weight,   threshold,        confidence,
-                accuracy, rejected_unknown, fraction(right_without_rejection, v.known_count)};
+  for (const int cohort : settings.confidence_cohorts)
+    for (const double weight : settings.template_weights) {
+      std::vector<std::pair<bool, Choice>> known;
+      std::vector<Choice> unknown;
+      long right_without_rejection = 0;
+      std::vector<double> known_scores;
+      for (const auto& [right, scores] : v.known) {
+        const Choice c = choose(scores, weight, cohort);
+        known.push_back({c.word == right, c});
+        right_without_rejection += c.word == right;
+        known_scores.push_back(c.score);
       }
-  }
+      for (const auto& scores : v.unknown) unknown.push_back(choose(scores, weight, cohort));
+      std::sort(known_scores.begin(), known_scores.end());
+      std::vector<double> thresholds = {std::numeric_limits<double>::max()};
+      for (int q = 40; q <= 100 && !known_scores.empty(); ++q)
+        thresholds.push_back(
+            known_scores[static_cast<size_t>(q / 100.0 * double(known_scores.size() - 1))]);
+      for (const double threshold : thresholds)
+        for (int step = 0; step <= 80; ++step) {
+          const double confidence = 0.005 * step;
+          const auto accepted = [&](const Choice& c) {
+            return c.score <= threshold && (confidence == 0 || c.confidence >= confidence);
+          };
+          long right = 0, rejected = 0;
+          for (const auto& [correct, c] : known) right += correct && accepted(c);
+          for (const Choice& c : unknown) rejected += !accepted(c);
+          // Unknown utterances without speech are rejected too.
+          rejected += v.unknown_count - static_cast<long>(unknown.size());
+          const double accuracy = fraction(right, v.known_count);
+          const double rejected_unknown = fraction(rejected, v.unknown_count);
+          const bool reaches = rejected_unknown >= settings.unknown_rejection;
+          const bool better =
+              reaches != best_reaches ? reaches
+              : reaches
+                  ? accuracy > best.accuracy ||
+                        (accuracy == best.accuracy && rejected_unknown > best.rejected_unknown)
+                  : rejected_unknown > best.rejected_unknown ||
+                        (rejected_unknown == best.rejected_unknown && accuracy > best.accuracy);
+          if (!better) continue;
+          best_reaches = reaches;
+          best = {weight,
+                  threshold,
+                  confidence,
+                  cohort,
+                  accuracy,
+                  rejected_unknown,
+                  fraction(right_without_rejection, v.known_count)};
+        }
+    }
   return best;
 }
 
@@ -464,6 +480,28 @@ double smallest_pb_separation(const SpeechModel& model) {
   return smallest;
 }
 
+// The model trained on the training voices (or the fitting voices alone). With frequency
+// warps, a first SOM trained on the unwarped spectra chooses each training utterance's warp,
+// and the model is trained on the warped ones (one step of the usual iterative VTLN).
+TrainedSpeech train_on(const CorpusSplit& split, FeatureExtractor& extractor,
+                       const Vocabulary& vocabulary, const EvaluationSettings& settings,
+                       nn::Rng& rng) {
+  const bool fitting_only =
+      settings.validation.enabled() && settings.validation.train_on_fitting_voices_only;
+  const std::vector<Utterance>& utterances = fitting_only ? split.fit : split.training;
+  if (settings.features.warps.size() > 1) {
+    TrainingSettings som_only = settings.training;
+    som_only.epochs = 0;
+    som_only.template_margin = 0;
+    const TrainedSpeech unwarped =
+        train_speech_model(training_patterns(utterances, extractor, settings.prototype_groups),
+                           vocabulary.labels, settings.features, som_only, rng);
+    extractor.choose_warp_by(unwarped.model.som_fit_criterion());
+  }
+  return train_speech_model(training_patterns(utterances, extractor, settings.prototype_groups),
+                            vocabulary.labels, settings.features, settings.training, rng);
+}
+
 }  // namespace
 
 std::string prototype_group(const std::string& voice, const std::string& prototype_groups) {
@@ -485,6 +523,10 @@ bool VoiceSplit::held_out(const std::string& voice) const {
 EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Vocabulary& vocabulary,
                                  const EvaluationSettings& settings, nn::Rng& rng,
                                  const std::filesystem::path& model_out) {
+  for (const int cohort : settings.validation.confidence_cohorts)
+    if (cohort < 1 || cohort > 1000)
+      throw std::invalid_argument("confidence cohorts must be 1 to 1000 words, not " +
+                                  std::to_string(cohort));
   const CorpusSplit split = split_corpus(corpus, vocabulary, settings);
   std::optional<SpeechModel> given;
   if (!settings.trained_model.empty()) given = load_speech_model(settings.trained_model);
@@ -495,12 +537,21 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     throw std::invalid_argument("template groups '" + settings.template_groups +
                                 "': use word, accent, variant, gender or voice");
   }
+  // Warps given for a model trained without them: its training voices stay unwarped, and a
+  // new utterance is warped to match them.
+  const bool warps_added =
+      given && given->features().warps.size() <= 1 && settings.features.warps.size() > 1;
+  if (warps_added) given->set_warps(settings.features.warps, settings.features.warp_by_templates);
   FeatureExtractor extractor(given ? given->features() : settings.features);
-  auto trained = given
-                     ? TrainedSpeech{*given, {}}
-                     : train_speech_model(
-                           training_patterns(split.training, extractor, settings.prototype_groups),
-                           vocabulary.labels, settings.features, settings.training, rng);
+  auto trained =
+      given ? TrainedSpeech{*given, {}} : train_on(split, extractor, vocabulary, settings, rng);
+  // How training utterances are heard (templates, bounds), and how new ones are.
+  const auto hear_training = [&] {
+    extractor.choose_warp_by(warps_added ? FeatureExtractor::WarpCriterion()
+                                         : trained.model.som_fit_criterion());
+  };
+  const auto hear_new = [&] { extractor.choose_warp_by(trained.model.warp_criterion()); };
+  hear_training();
   if (trained.model.labels() != vocabulary.labels)
     throw std::runtime_error(settings.trained_model.string() + ": not a model of the '" +
                              vocabulary.name + "' vocabulary");
@@ -520,17 +571,17 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
         fit_templates(trained.model, extractor, validating ? split.fit : split.training,
                       vocabulary.labels, settings);
   RuleChoice chosen;
-  if (validating) {
-    if (trained.model.templates().empty())
-      throw std::invalid_argument(
-          "choosing the rule on validation voices needs the template test: set a template "
-          "margin above 0");
+  // Validation without the template test measures the front end's bounds alone.
+  if (validating && !trained.model.templates().empty()) {
+    hear_new();
     chosen = choose_rule_on_validation(validation_scores(trained.model, extractor, split),
                                        settings.validation);
+    hear_training();
     auto& r = trained.model.recognition();
     r.template_weight = chosen.template_weight;
     r.combined_rejection = chosen.combined_rejection;
     r.confidence_rejection = chosen.confidence_rejection;
+    r.confidence_cohort = chosen.confidence_cohort;
     // The rule's figures are relative to each word's reach, which is refitted with the
     // templates, so they carry over to templates of all the training voices.
     if (settings.validation.refit_on_all_training_voices)
@@ -540,6 +591,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     set_combined_rejection(trained.model, extractor, split.training, settings);
   }
   if (!model_out.empty()) nn::save_model(model_out, trained.model);
+  hear_new();
   const int rate = settings.features.sample_rate;
   const Scores known = score(trained.model, extractor, split.test_known, rate, 0, nullptr);
   const Scores trained_voices = score(trained.model, extractor, split.training, rate, 0, nullptr);
@@ -565,6 +617,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     m["accuracy_listed_voices_without_rejection"] = without;
   }
   m["accuracy_training_voices"] = fraction(trained_voices.correct, trained_voices.count);
+  hear_training();
   for (const int band : settings.bound_bands) {
     const TrajectoryBounds bounds =
         trajectory_bounds(trained.model, extractor, split.training, split.test_known, band);
@@ -573,6 +626,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     m["accuracy_nearest_word_mean_trajectory" + suffix] = bounds.nearest_word_mean;
     m["accuracy_nearest_accent_mean_trajectory" + suffix] = bounds.nearest_accent_mean;
     m["accuracy_nearest_three_trajectories" + suffix] = bounds.nearest_three;
+    m["accuracy_nearest_training_trajectory_any_warp" + suffix] =
+        bounds.nearest_trajectory_any_warp;
   }
   m["accuracy_without_rejection"] = fraction(known.nearest_correct, known.count);
   m["accuracy_nearest_inferred_pb"] = fraction(known.nearest_pb_correct, known.count);
@@ -601,16 +656,22 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     }
   m["template_weight"] = trained.model.recognition().template_weight;
   m["confidence_rejection"] = trained.model.recognition().confidence_rejection;
+  m["confidence_cohort"] = trained.model.recognition().confidence_cohort;
   m["template_band"] = trained.model.templates().metric().band;
   m["template_neighbours"] = trained.model.templates().metric().neighbours;
   if (validating) {
     // The same bound among the training voices: validation utterances against the fitting
     // voices' trajectories, to choose a front end without looking at the held-out voices.
-    const TrajectoryBounds bounds =
-        trajectory_bounds(trained.model, extractor, split.fit, split.validation_known, 0);
-    m["validation_accuracy_nearest_training_trajectory"] = bounds.nearest_trajectory;
-    m["validation_accuracy_nearest_three_trajectories"] = bounds.nearest_three;
-    m["validation_accuracy_nearest_accent_mean_trajectory"] = bounds.nearest_accent_mean;
+    for (const int band : settings.bound_bands) {
+      const TrajectoryBounds bounds =
+          trajectory_bounds(trained.model, extractor, split.fit, split.validation_known, band);
+      const std::string suffix = band ? "_dtw_band" + std::to_string(band) : "";
+      m["validation_accuracy_nearest_training_trajectory" + suffix] = bounds.nearest_trajectory;
+      m["validation_accuracy_nearest_three_trajectories" + suffix] = bounds.nearest_three;
+      m["validation_accuracy_nearest_accent_mean_trajectory" + suffix] = bounds.nearest_accent_mean;
+      m["validation_accuracy_nearest_training_trajectory_any_warp" + suffix] =
+          bounds.nearest_trajectory_any_warp;
+    }
     m["validation_accuracy"] = chosen.accuracy;
     m["validation_rejected_unknown_fraction"] = chosen.rejected_unknown;
     m["validation_accuracy_without_rejection"] = chosen.accuracy_without_rejection;

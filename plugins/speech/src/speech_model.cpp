@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cubsim/nn/model_file.hpp>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 
@@ -59,6 +60,52 @@ nn::Sequence SpeechModel::som_trajectory(const Eigen::MatrixXd& patterns) const 
     trajectory(t, 1) = scale(row / total, som_.rows());
   }
   return trajectory;
+}
+
+void SpeechModel::set_warps(std::vector<double> warps, bool by_templates) {
+  for (const double w : warps)
+    if (!(w > 0.8 && w < 1.25))
+      throw std::invalid_argument("a frequency warp must be between 0.8 and 1.25, not " +
+                                  std::to_string(w));
+  features_.warps = std::move(warps);
+  features_.warp_by_templates = by_templates;
+}
+
+double confidence_of(const std::vector<WordScore>& scores, double template_weight, size_t best,
+                     int cohort) {
+  std::vector<double> others;
+  for (size_t w = 0; w < scores.size(); ++w)
+    if (w != best) others.push_back(scores[w].combined(template_weight));
+  const auto n = static_cast<size_t>(std::clamp<int>(cohort, 1, static_cast<int>(others.size())));
+  std::partial_sort(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(n), others.end());
+  const double mean =
+      std::accumulate(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(n), 0.0) /
+      static_cast<double>(n);
+  return 1.0 - scores[best].combined(template_weight) / (mean + 1e-12);
+}
+
+FeatureExtractor::WarpCriterion SpeechModel::warp_criterion() const {
+  return features_.warp_by_templates && !templates_.empty() ? template_fit_criterion()
+                                                            : som_fit_criterion();
+}
+
+FeatureExtractor::WarpCriterion SpeechModel::template_fit_criterion() const {
+  return [model = std::make_shared<const SpeechModel>(*this)](const Eigen::MatrixXd& patterns) {
+    const nn::Sequence trajectory = model->som_trajectory(patterns);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (size_t w = 0; w < model->labels().size(); ++w)
+      nearest = std::min(nearest, model->templates().relative_distance(trajectory, w));
+    return nearest;
+  };
+}
+
+FeatureExtractor::WarpCriterion SpeechModel::som_fit_criterion() const {
+  return [som = som_](const Eigen::MatrixXd& patterns) {
+    double sum = 0;
+    for (Eigen::Index t = 0; t < patterns.rows(); ++t)
+      sum += som.distances(patterns.row(t).transpose()).minCoeff();
+    return sum / static_cast<double>(patterns.rows());
+  };
 }
 
 double SpeechModel::prediction_error(const nn::Sequence& trajectory,
@@ -123,7 +170,7 @@ Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) con
     result.rejected_by_error = scores[word].error > 1.0;
     result.rejected = result.rejected_by_error || result.template_distance > 1.0;
   }
-  const double confidence = 1.0 - scores[word].combined(weight) / (second + 1e-12);
+  const double confidence = confidence_of(scores, weight, word, recognition_.confidence_cohort);
   if (recognition_.confidence_rejection > 0 && confidence < recognition_.confidence_rejection)
     result.rejected = true;
   result.confidence = result.rejected ? 0.0 : confidence;
@@ -165,6 +212,11 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(recognition_.template_weight);
   out.put(recognition_.combined_rejection);
   out.put(recognition_.confidence_rejection);
+  out.put(static_cast<int32_t>(features_.band_scale));
+  out.put(static_cast<int32_t>(features_.log_compressed));
+  out.put(features_.warps);
+  out.put(static_cast<int32_t>(features_.warp_by_templates));
+  out.put(static_cast<int32_t>(recognition_.confidence_cohort));
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -218,6 +270,20 @@ SpeechModel SpeechModel::load(StateReader& in) {
     recognition.combined_rejection = in.get<double>();
   }
   if (in.version() >= 6) recognition.confidence_rejection = in.get<double>();
+  if (in.version() >= 7) {
+    const auto scale = in.get<int32_t>();
+    if (scale != 0 && scale != 1) throw std::runtime_error("unknown band scale in a speech model");
+    features.band_scale = static_cast<BandScale>(scale);
+    features.log_compressed = in.get<int32_t>() != 0;
+    features.warps = in.get_vector<double>();
+    if (features.warps.size() > 100 || std::any_of(features.warps.begin(), features.warps.end(),
+                                                   [](double w) { return !(w > 0.8 && w < 1.25); }))
+      throw std::runtime_error("implausible frequency warps in a speech model (0.8 to 1.25)");
+    features.warp_by_templates = in.get<int32_t>() != 0;
+    recognition.confidence_cohort = in.get<int32_t>();
+    if (recognition.confidence_cohort < 1 || recognition.confidence_cohort > 1000)
+      throw std::runtime_error("implausible confidence cohort in a speech model");
+  }
   if (!(recognition.confidence_rejection >= 0 && recognition.confidence_rejection < 1))
     throw std::runtime_error("implausible confidence rejection in a speech model");
   if (!(recognition.template_weight >= 0 && recognition.template_weight < 1e7) ||

@@ -63,6 +63,11 @@ struct RecognitionSettings {
   // every word than training voices do, so an absolute threshold set on training voices rejects
   // their known words; how much better the best word fits than the next one varies less.
   double confidence_rejection = 0.0;
+  // Beyond the thesis (file version 7): the confidence is 1 - best / the mean of the next
+  // `confidence_cohort` words' scores; 1 is the runner-up alone. A known word of an unfamiliar
+  // voice lies far from every word, yet clearly nearer its own than the cohort's; an unknown
+  // word lies about as far from several.
+  int confidence_cohort = 1;
 };
 
 // How well one word explains a trajectory: its best prototype's prediction error over the
@@ -75,6 +80,11 @@ struct WordScore {
   }
 };
 
+// 1 - the best word's combined score over the mean of the next `cohort` words' scores (the
+// published confidence; RecognitionSettings::confidence_cohort).
+double confidence_of(const std::vector<WordScore>& scores, double template_weight, size_t best,
+                     int cohort);
+
 // One learned PB vector and the word it stands for.
 struct PbPrototype {
   size_t word = 0;
@@ -86,8 +96,9 @@ class SpeechModel {
   static constexpr const char* kKind = "speech.model";
   // Version 3 added the prototypes, the pre-emphasis and the templates, version 4 the analysis
   // window, version 5 the template weight, version 6 the templates' time-warped distance and
-  // the confidence rejection; older files (from version 2) still load.
-  static constexpr uint32_t kVersion = 6;
+  // the confidence rejection, version 7 the band scale, the log compression and the frequency
+  // warps; older files (from version 2) still load.
+  static constexpr uint32_t kVersion = 7;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.
@@ -101,10 +112,19 @@ class SpeechModel {
   Recognition recognise(const std::optional<Eigen::MatrixXd>& patterns) const;
   // One score per word, in the order of labels().
   std::vector<WordScore> word_scores(const nn::Sequence& trajectory) const;
+  // The warp criteria of FeatureExtractor::choose_warp_by (holding copies, so they outlive
+  // the model): the mean distance of the patterns to their nearest SOM units, or the
+  // trajectory's smallest template distance to any word. warp_criterion() is the one the
+  // model hears new voices with (FeatureConfig::warp_by_templates).
+  FeatureExtractor::WarpCriterion som_fit_criterion() const;
+  FeatureExtractor::WarpCriterion template_fit_criterion() const;
+  FeatureExtractor::WarpCriterion warp_criterion() const;
   // Mean squared error of the trajectory's prediction under one PB.
   double prediction_error(const nn::Sequence& trajectory, const Eigen::VectorXd& pb) const;
 
   const FeatureConfig& features() const { return features_; }
+  // Frequency warps for new utterances (FeatureConfig::warps); throws outside (0.8, 1.25).
+  void set_warps(std::vector<double> warps, bool by_templates);
   const nn::SelfOrganisingMap& som() const { return som_; }
   const nn::Rnnpb& rnnpb() const { return rnnpb_; }
   const std::vector<std::string>& labels() const { return labels_; }
