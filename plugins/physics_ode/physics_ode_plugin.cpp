@@ -57,7 +57,8 @@ class PhysicsOde final : public PhysicsPlugin {
                                                       settings_.hold_initial, host());
     model_ports_ = std::make_unique<ModelPorts>(*this, scene, *joints_);
     if (scene.ground_plane) bodies_->add_ground_plane(world_->static_space());
-    if (splits_iterations() || settings_.solver_log) {
+    // full_iterations is checked against the joints even while every count is the same.
+    if (splits_iterations() || settings_.solver_log || !settings_.full_iterations.empty()) {
       islands_ = std::make_unique<SolverIslands>(scene, *bodies_, *joints_, settings_.touch_margin,
                                                  settings_.full_iterations);
       solver_log_ = std::make_unique<SolverLog>(

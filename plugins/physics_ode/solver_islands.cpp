@@ -118,23 +118,36 @@ SolverRows SolverIslands::joint_rows(const JointRecord& joint) const {
   return rows;
 }
 
+bool SolverIslands::is_dynamic(int32_t body) const {
+  return body >= 0 && bodies_[static_cast<size_t>(body)].body != nullptr;
+}
+
 void SolverIslands::group(const std::vector<ContactRecord>& contacts) {
+  link(contacts);
+  classify(contacts);
+  count_rows(contacts);
+}
+
+// ODE's islands: dynamic bodies joined by a joint or a contact.
+void SolverIslands::link(const std::vector<ContactRecord>& contacts) {
   for (int32_t b : dynamic_) up_[static_cast<size_t>(b)] = b;
-  const auto dynamic = [&](int32_t b) { return b >= 0 && bodies_[static_cast<size_t>(b)].body; };
   for (size_t j = 0; j < joints_.size(); ++j)
-    if (joints_[j].joint && dynamic(parent_of_joint_[j]) && dynamic(child_of_joint_[j]))
+    if (joints_[j].joint && is_dynamic(parent_of_joint_[j]) && is_dynamic(child_of_joint_[j]))
       join(parent_of_joint_[j], child_of_joint_[j]);
   for (const ContactRecord& c : contacts)
-    if (dynamic(c.a->body) && dynamic(c.b->body)) join(c.a->body, c.b->body);
+    if (is_dynamic(c.a->body) && is_dynamic(c.b->body)) join(c.a->body, c.b->body);
+}
 
-  // An island is a robot's if it has a robot link, touched if one touches a world object.
+// A robot's island if it has a robot link; touched if one touches a world object, comes within
+// the margin of one, or is named in full_iterations.
+void SolverIslands::classify(const std::vector<ContactRecord>& contacts) {
   for (int32_t b : dynamic_)
     if (root(b) == b) kind_[static_cast<size_t>(b)] = IslandKind::objects;
   for (int32_t b : dynamic_)
     if (!bodies_[static_cast<size_t>(b)].is_object)
       kind_[static_cast<size_t>(root(b))] = IslandKind::robot;
   for (const ContactRecord& c : contacts) {
-    if (!dynamic(c.a->body) || !dynamic(c.b->body)) continue;
+    if (!is_dynamic(c.a->body) || !is_dynamic(c.b->body)) continue;
     const bool a_object = bodies_[static_cast<size_t>(c.a->body)].is_object;
     const bool b_object = bodies_[static_cast<size_t>(c.b->body)].is_object;
     if ((c.a->robot_link && b_object) || (c.b->robot_link && a_object))
@@ -142,21 +155,23 @@ void SolverIslands::group(const std::vector<ContactRecord>& contacts) {
   }
   mark_near_links();
   for (int32_t b : full_bodies_) kind_[static_cast<size_t>(root(b))] = IslandKind::touched;
-
   islands_.fill(0);
   for (int32_t b : dynamic_)
     if (root(b) == b) ++islands_[index(kind_[static_cast<size_t>(b)])];
+}
+
+void SolverIslands::count_rows(const std::vector<ContactRecord>& contacts) {
   rows_.fill(SolverRows{});
   for (size_t j = 0; j < joints_.size(); ++j)
     if (joints_[j].joint) rows_[index(kind_of(child_of_joint_[j]))] += joint_rows(joints_[j]);
   for (const ContactRecord& c : contacts) {
-    const int32_t body = dynamic(c.a->body) ? c.a->body : c.b->body;
+    const int32_t body = is_dynamic(c.a->body) ? c.a->body : c.b->body;
     rows_[index(kind_of(body))] += contact_rows(c.contact);
   }
 }
 
 void SolverIslands::step(OdeWorld& world, double dt, const IterationCounts& iterations) {
-  // The kinds present, with neighbours of one count merged into one call.
+  // One call per count among the kinds present (kinds that share a count share the call).
   std::array<bool, kIslandKinds> solved{};
   int calls = 0, single = iterations[0];
   for (size_t k = 0; k < kIslandKinds; ++k)

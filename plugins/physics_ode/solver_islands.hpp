@@ -66,6 +66,10 @@ class SolverIslands {
   int32_t root(int32_t body);
   void join(int32_t a, int32_t b);
   IslandKind kind_of(int32_t body) { return kind_[static_cast<size_t>(root(body))]; }
+  bool is_dynamic(int32_t body) const;
+  void link(const std::vector<ContactRecord>& contacts);
+  void classify(const std::vector<ContactRecord>& contacts);
+  void count_rows(const std::vector<ContactRecord>& contacts);
   SolverRows joint_rows(const JointRecord& joint) const;
   void mark_near_links();
 

@@ -164,15 +164,20 @@ TEST(Iterations, TheIslandsOfJointsNamedInFullIterationsAlwaysGetTheFullCount) {
   EXPECT_EQ(reported(named, "touched_step_fraction"), 1.0);
   EXPECT_EQ(reported(named, "mean_robot_rows"), 0.0);
 
-  LeverScene s = lever_scene(false);
-  PhysicsHarness harness(
-      {{"iterations", "80"}, {"untouched_iterations", "10"}, {"full_iterations", "arm/elbow"}});
-  try {
-    harness.build(s.builder.scene());
-    ADD_FAILURE() << "a pattern that matches no joint was accepted";
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("full_iterations"), std::string::npos) << error.what();
-    EXPECT_NE(std::string(error.what()).find("arm/elbow"), std::string::npos) << error.what();
+  // A pattern that matches no joint is refused, whether or not the counts differ.
+  for (const char* untouched : {"10", "80"}) {
+    LeverScene s = lever_scene(false);
+    PhysicsHarness harness({{"iterations", "80"},
+                            {"untouched_iterations", untouched},
+                            {"full_iterations", "arm/elbow"}});
+    try {
+      harness.build(s.builder.scene());
+      ADD_FAILURE() << "a pattern that matches no joint was accepted";
+    } catch (const std::runtime_error& error) {
+      EXPECT_NE(std::string(error.what()).find("full_iterations"), std::string::npos)
+          << error.what();
+      EXPECT_NE(std::string(error.what()).find("arm/elbow"), std::string::npos) << error.what();
+    }
   }
 }
 
