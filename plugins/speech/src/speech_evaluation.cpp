@@ -345,6 +345,19 @@ TrajectoryTemplates fit_templates(const SpeechModel& model, FeatureExtractor& ex
                                          settings.template_metric);
 }
 
+// The bounds under `prefix` ("" for the held-out voices, "validation_" for the validation voices
+// against the fitting ones), one key set per DTW band.
+void report_bounds(std::map<std::string, double>& m, const std::string& prefix,
+                   const TrajectoryBounds& bounds, int band) {
+  const std::string suffix = band ? "_dtw_band" + std::to_string(band) : "";
+  const std::string key = prefix + "accuracy_nearest_";
+  m[key + "training_trajectory" + suffix] = bounds.nearest_trajectory;
+  m[key + "word_mean_trajectory" + suffix] = bounds.nearest_word_mean;
+  m[key + "accent_mean_trajectory" + suffix] = bounds.nearest_accent_mean;
+  m[key + "three_trajectories" + suffix] = bounds.nearest_three;
+  m[key + "training_trajectory_any_warp" + suffix] = bounds.nearest_trajectory_any_warp;
+}
+
 // The word an utterance's scores choose under a template weight, its score and confidence.
 struct Choice {
   size_t word = 0;
@@ -618,17 +631,10 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   }
   m["accuracy_training_voices"] = fraction(trained_voices.correct, trained_voices.count);
   hear_training();
-  for (const int band : settings.bound_bands) {
-    const TrajectoryBounds bounds =
-        trajectory_bounds(trained.model, extractor, split.training, split.test_known, band);
-    const std::string suffix = band ? "_dtw_band" + std::to_string(band) : "";
-    m["accuracy_nearest_training_trajectory" + suffix] = bounds.nearest_trajectory;
-    m["accuracy_nearest_word_mean_trajectory" + suffix] = bounds.nearest_word_mean;
-    m["accuracy_nearest_accent_mean_trajectory" + suffix] = bounds.nearest_accent_mean;
-    m["accuracy_nearest_three_trajectories" + suffix] = bounds.nearest_three;
-    m["accuracy_nearest_training_trajectory_any_warp" + suffix] =
-        bounds.nearest_trajectory_any_warp;
-  }
+  for (const int band : settings.bound_bands)
+    report_bounds(
+        m, "", trajectory_bounds(trained.model, extractor, split.training, split.test_known, band),
+        band);
   m["accuracy_without_rejection"] = fraction(known.nearest_correct, known.count);
   m["accuracy_nearest_inferred_pb"] = fraction(known.nearest_pb_correct, known.count);
   m["rejected_known_fraction"] = fraction(known.rejected, known.count);
@@ -662,16 +668,11 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   if (validating) {
     // The same bound among the training voices: validation utterances against the fitting
     // voices' trajectories, to choose a front end without looking at the held-out voices.
-    for (const int band : settings.bound_bands) {
-      const TrajectoryBounds bounds =
-          trajectory_bounds(trained.model, extractor, split.fit, split.validation_known, band);
-      const std::string suffix = band ? "_dtw_band" + std::to_string(band) : "";
-      m["validation_accuracy_nearest_training_trajectory" + suffix] = bounds.nearest_trajectory;
-      m["validation_accuracy_nearest_three_trajectories" + suffix] = bounds.nearest_three;
-      m["validation_accuracy_nearest_accent_mean_trajectory" + suffix] = bounds.nearest_accent_mean;
-      m["validation_accuracy_nearest_training_trajectory_any_warp" + suffix] =
-          bounds.nearest_trajectory_any_warp;
-    }
+    for (const int band : settings.bound_bands)
+      report_bounds(
+          m, "validation_",
+          trajectory_bounds(trained.model, extractor, split.fit, split.validation_known, band),
+          band);
     m["validation_accuracy"] = chosen.accuracy;
     m["validation_rejected_unknown_fraction"] = chosen.rejected_unknown;
     m["validation_accuracy_without_rejection"] = chosen.accuracy_without_rejection;
