@@ -53,6 +53,21 @@ struct Rig {
     p.reaching = ReachingStatus{false, true, target, t + 0.01};
     return tick(p);
   }
+  // The command heard with the scene in view.
+  Actions hear(const std::string& command) {
+    Perception heard;
+    heard.objects = scene();
+    heard.heard = command;
+    return tick(heard);
+  }
+  // The object at `fixated_x` held in the fovea for 0.6 s (what attending needs).
+  void fixate(double fixated_x) { ticks(60, {}, fixated_x); }
+  // Goal selection's answer to the `seq`-th command.
+  Actions decide(Goal goal, int seq) {
+    Perception decided;
+    decided.goal = GoalDecision{goal, seq};
+    return tick(decided);
+  }
 };
 
 std::vector<std::string> names(const TaskSequence& s) {
@@ -87,17 +102,12 @@ TEST(TaskSequence, DoesNothingWithoutACommandEvenWithObjectsInView) {
 
 TEST(TaskSequence, DropRunsEveryPhaseInOrderAndTargetsTheCubeThenAboveTheBasket) {
   Rig rig;
-  Perception heard;
-  heard.objects = scene();
-  heard.heard = "drop blue cube into basket";
-  const Actions first = rig.tick(heard);
+  const Actions first = rig.hear("drop blue cube into basket");
   ASSERT_TRUE(first.attend);
   EXPECT_EQ(first.attend->rfind("blue 0.55", 0), 0u) << *first.attend;  // the cube, not the ball
-  rig.ticks(60, {}, 0.55);                                              // fixated for 0.6 s
+  rig.fixate(0.55);                                                     // fixated for 0.6 s
   ASSERT_EQ(rig.sequence.phase(), Phase::SelectGoal);
-  Perception decided;
-  decided.goal = GoalDecision{Goal::Drop, 1};
-  const Actions reach = rig.tick(decided);
+  const Actions reach = rig.decide(Goal::Drop, 1);
   ASSERT_TRUE(reach.reach_target);
   EXPECT_NEAR((*reach.reach_target)[0], 0.27, 1e-9);
   EXPECT_NEAR((*reach.reach_target)[1], -0.08, 1e-9);
@@ -137,14 +147,9 @@ TEST(TaskSequence, DropRunsEveryPhaseInOrderAndTargetsTheCubeThenAboveTheBasket)
 
 TEST(TaskSequence, IdleGoalKeepsLookingAndAStalledPhaseFailsAndLetsGo) {
   Rig rig;
-  Perception heard;
-  heard.objects = scene();
-  heard.heard = "blue ball";
-  rig.tick(heard);
-  rig.ticks(60, {}, 0.40);
-  Perception idle;
-  idle.goal = GoalDecision{Goal::Idle, 1};
-  const Actions a = rig.tick(idle);
+  rig.hear("blue ball");
+  rig.fixate(0.40);
+  const Actions a = rig.decide(Goal::Idle, 1);
   EXPECT_FALSE(a.reach_target);
   EXPECT_EQ(rig.sequence.phase(), Phase::Fixate);
   EXPECT_TRUE(rig.sequence.complete());
@@ -153,10 +158,8 @@ TEST(TaskSequence, IdleGoalKeepsLookingAndAStalledPhaseFailsAndLetsGo) {
   Perception grasp;
   grasp.heard = "grasp blue cube";
   rig.tick(grasp);
-  rig.ticks(60, {}, 0.55);
-  Perception decided;
-  decided.goal = GoalDecision{Goal::Grasp, 2};
-  const Actions reach = rig.tick(decided);
+  rig.fixate(0.55);
+  const Actions reach = rig.decide(Goal::Grasp, 2);
   ASSERT_TRUE(reach.reach_target);
   Perception there;
   there.reaching = ReachingStatus{false, true, *reach.reach_target, rig.t + 0.01};
@@ -176,15 +179,10 @@ TEST(TaskSequence, AReachTargetBelowTheTableIsRaisedToTheLowestObjectCentre) {
     settings.table_top = table_top;  // the cube is seen at z -0.04
     Rig rig;
     rig.sequence = TaskSequence{settings};
-    Perception heard;
-    heard.objects = scene();
-    heard.heard = "grasp blue cube";
-    rig.tick(heard);
-    rig.ticks(60, {}, 0.55);
+    rig.hear("grasp blue cube");
+    rig.fixate(0.55);
     ASSERT_EQ(rig.sequence.phase(), Phase::SelectGoal);
-    Perception decided;
-    decided.goal = GoalDecision{Goal::Grasp, 1};
-    const Actions reach = rig.tick(decided);
+    const Actions reach = rig.decide(Goal::Grasp, 1);
     ASSERT_TRUE(reach.reach_target);
     EXPECT_NEAR((*reach.reach_target)[2], std::max(-0.04, table_top + 0.02), 1e-9);
     EXPECT_NEAR((*reach.reach_target)[0], 0.27, 1e-9);
@@ -197,14 +195,10 @@ TEST(TaskSequence, ABasketSeenHighAboveTheTableIsTheHandInFrontOfItAndIsIgnored)
   settings.basket_sightings = 0;  // always look for it: the sightings while it is hidden count
   Rig rig;
   rig.sequence = TaskSequence{settings};
-  Perception heard;
-  heard.objects = scene();  // the basket seen on the table while the cube is attended
-  heard.heard = "drop blue cube into basket";
-  rig.tick(heard);
-  rig.ticks(60, {}, 0.55);
-  Perception decided;
-  decided.goal = GoalDecision{Goal::Drop, 1};
-  const Actions reach = rig.tick(decided);
+  rig.hear(
+      "drop blue cube into basket");  // the basket seen on the table while the cube is attended
+  rig.fixate(0.55);
+  const Actions reach = rig.decide(Goal::Drop, 1);
   Perception p;
   p.reaching = ReachingStatus{false, true, *reach.reach_target, rig.t + 0.01};
   rig.tick(p);
@@ -278,15 +272,10 @@ TEST(TaskSequence, AGraspLostAsItIsLiftedIsTriedAgainFromTheStartThenGivenUp) {
   settings.grasp_attempts = 2;
   settings.table_top = -0.06;
   Rig rig{TaskSequence{settings}, 0, {}};
-  Perception heard;
-  heard.objects = scene();
-  heard.heard = "drop blue cube into basket";
-  rig.tick(heard);
+  rig.hear("drop blue cube into basket");
   const auto grasp_and_lose_it = [&] {
-    rig.ticks(60, {}, 0.55);
-    Perception decided;
-    decided.goal = GoalDecision{Goal::Drop, 1};
-    const Actions reach = rig.tick(decided);
+    rig.fixate(0.55);
+    const Actions reach = rig.decide(Goal::Drop, 1);
     EXPECT_TRUE(reach.reach_target);
     if (!reach.reach_target) return;
     rig.arrive(*reach.reach_target);
@@ -324,14 +313,9 @@ TEST(TaskSequence, AnObjectPushedAwayIsTriedAgainWhereItLiesButAnotherOfItsColou
   settings.table_top = -0.06;
   const auto lift_then_see = [&](double roundness) {
     Rig rig{TaskSequence{settings}, 0, {}};
-    Perception heard;
-    heard.objects = scene();
-    heard.heard = "drop blue cube into basket";
-    rig.tick(heard);
-    rig.ticks(60, {}, 0.55);
-    Perception decided;
-    decided.goal = GoalDecision{Goal::Drop, 1};
-    const Actions reach = rig.tick(decided);
+    rig.hear("drop blue cube into basket");
+    rig.fixate(0.55);
+    const Actions reach = rig.decide(Goal::Drop, 1);
     EXPECT_TRUE(reach.reach_target);
     if (!reach.reach_target) return rig.sequence.phase();
     rig.arrive(*reach.reach_target);
@@ -381,9 +365,7 @@ TEST(TaskSequence, AHeldObjectIsCarriedToTheRememberedBasketWithoutWaiting) {
       rig.tick(fixating);
     }
     ASSERT_EQ(rig.sequence.phase(), Phase::SelectGoal);
-    Perception decided;
-    decided.goal = GoalDecision{Goal::Drop, 1};
-    const Actions reach = rig.tick(decided);
+    const Actions reach = rig.decide(Goal::Drop, 1);
     rig.arrive(*reach.reach_target);
     Perception closed;
     closed.grasping = GraspingStatus{2, true, true, rig.t + 0.01};
@@ -413,14 +395,9 @@ TEST(TaskSequence, ABallIsReachedBallOffsetBelowWhereItIsSeenACubeWhereItIs) {
     settings.ball_offset = {0.001, 0.002, -0.006};
     Rig rig;
     rig.sequence = TaskSequence{settings};
-    Perception heard;
-    heard.objects = scene();
-    heard.heard = command;
-    rig.tick(heard);
-    rig.ticks(60, {}, fixated_x);
-    Perception decided;
-    decided.goal = GoalDecision{Goal::Drop, 1};
-    return rig.tick(decided).reach_target.value_or(Position{});
+    rig.hear(command);
+    rig.fixate(fixated_x);
+    return rig.decide(Goal::Drop, 1).reach_target.value_or(Position{});
   };
   const Position ball = reach_for("drop blue ball into basket", 0.40);
   EXPECT_NEAR(ball[0], 0.34 + 0.001, 1e-9);
