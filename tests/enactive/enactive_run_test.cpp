@@ -15,13 +15,21 @@ using cubsim::testing::scratch;
 
 namespace {
 
-nlohmann::json run_grounding(const std::string& name, const std::string& options) {
+// Runs `world` (a file of worlds/) with `options`, its report and output in the scratch folder
+// `name`; the report, or null when the run failed (the failure already recorded).
+nlohmann::json run_world(const std::string& world, const std::string& name,
+                         const std::string& options) {
   const auto dir = scratch(name);
   const auto out =
-      run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR + "/grounding.world.xml " + options +
+      run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR + "/" + world + " " + options +
                  " --report " + (dir / "r.json").string() + " --output " + (dir / "out").string());
   EXPECT_EQ(out.exit_code, 0) << out.output;
+  if (out.exit_code != 0) return nullptr;
   return read_json(dir / "r.json");
+}
+
+nlohmann::json run_grounding(const std::string& name, const std::string& options) {
+  return run_world("grounding.world.xml", name, options);
 }
 
 }  // namespace
@@ -51,12 +59,8 @@ TEST(EnactiveRun, HearingBlueCubeTheRobotFixatesTheBlueCube) {
 // The README's main job: on "drop blue cube into basket" every phase runs in order and the truth
 // finds the blue cube in the basket at the end.
 TEST(EnactiveRun, TheDemoDropsTheBlueCubeIntoTheBasket) {
-  const auto dir = scratch("demo");
-  const auto out =
-      run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR + "/enactive.world.xml --report " +
-                 (dir / "r.json").string() + " --output " + (dir / "out").string());
-  ASSERT_EQ(out.exit_code, 0) << out.output;
-  const auto r = read_json(dir / "r.json");
+  const auto r = run_world("enactive.world.xml", "demo", "");
+  ASSERT_FALSE(r.is_null());
   const auto& m = r["metrics"];
   EXPECT_EQ(m["task_sequencer"]["goal"], "drop");
   EXPECT_EQ(m["task_sequencer"]["outcome"], "completed");
@@ -77,15 +81,10 @@ TEST(EnactiveRun, TheDemoDropsTheBlueCubeIntoTheBasket) {
 // The motor side on its own: two random layouts, the commands given as text (no speech); each
 // named object within the learnt reach, judged from the truth.
 TEST(EnactiveRun, CommandsGivenAsTextAreCarriedOutInRandomLayouts) {
-  const auto dir = scratch("text");
-  const auto out = run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR +
-                              "/enactive_eval.world.xml --set enactive_eval.episodes=2 "
-                              "--set enactive_eval.hear=text "
-                              "--set \"enactive_eval.command=grasp red cube; reach blue cube\" "
-                              "--report " +
-                              (dir / "r.json").string() + " --output " + (dir / "out").string());
-  ASSERT_EQ(out.exit_code, 0) << out.output;
-  const auto r = read_json(dir / "r.json");
+  const auto r = run_world("enactive_eval.world.xml", "text",
+                           "--set enactive_eval.episodes=2 --set enactive_eval.hear=text "
+                           "--set \"enactive_eval.command=grasp red cube; reach blue cube\"");
+  ASSERT_FALSE(r.is_null());
   const auto& m = r["metrics"]["enactive_eval"];
   EXPECT_EQ(m["episodes"], 2);
   EXPECT_EQ(m["heard_right_rate"], 1.0) << m.dump();
@@ -98,15 +97,11 @@ TEST(EnactiveRun, CommandsGivenAsTextAreCarriedOutInRandomLayouts) {
 // lifting (the grasp does not hold balls from the table, docs/enactive.md) is seen left on the
 // table, so the sequence does not end "completed" with the hand empty over the basket.
 TEST(EnactiveRun, ADropEndsCompletedOnlyWhenTheObjectIsInTheBasket) {
-  const auto dir = scratch("ball");
-  const auto out = run_cubsim(std::string("run ") + CUBSIM_WORLDS_DIR +
-                              "/enactive_eval.world.xml --set enactive_eval.episodes=1 "
-                              "--set enactive_eval.hear=text --set task_sequencer.grasp_attempts=1 "
-                              "--set \"enactive_eval.command=drop red ball into basket\" "
-                              "--report " +
-                              (dir / "r.json").string() + " --output " + (dir / "out").string());
-  ASSERT_EQ(out.exit_code, 0) << out.output;
-  const auto r = read_json(dir / "r.json");
+  const auto r = run_world("enactive_eval.world.xml", "ball",
+                           "--set enactive_eval.episodes=1 --set enactive_eval.hear=text "
+                           "--set task_sequencer.grasp_attempts=1 "
+                           "--set \"enactive_eval.command=drop red ball into basket\"");
+  ASSERT_FALSE(r.is_null());
   const auto& m = r["metrics"];
   ASSERT_EQ(m["enactive_eval"]["episodes"], 1);
   const bool in_basket = m["enactive_eval"]["success_rate"].get<double>() == 1.0;
