@@ -87,7 +87,7 @@
       <param name="gaze_home" value="-38 0 -18 -22 0 0"/>
     </plugin>
     <plugin name="speech" rate="100">
-      <param name="model" value="models/enactive_commands.speech-model"/>
+      <param name="model" value="models/commands.speech-model"/>
     </plugin>
     <plugin name="goal_selection" rate="100">
       <param name="model" value="models/goal_selection.model"/>

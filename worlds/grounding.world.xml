@@ -42,7 +42,7 @@
       <param name="gaze_home" value="-34.4 0 0 -17.2 0 0"/>
     </plugin>
     <plugin name="speech" rate="100">
-      <param name="model" value="models/enactive_commands.speech-model"/>
+      <param name="model" value="models/commands.speech-model"/>
     </plugin>
     <plugin name="goal_selection" rate="100">
       <param name="model" value="models/goal_selection.model"/>

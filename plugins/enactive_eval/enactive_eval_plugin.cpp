@@ -110,7 +110,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
                                "its PB straight to the robot, bypassing speech)");
     if (hear == "text" && speak_) {
       const std::string model =
-          param<std::string>("speech_model", "models/enactive_commands.speech-model");
+          param<std::string>("speech_model", "models/commands.speech-model");
       try {
         command_pbs_ = load_command_pbs(model);
       } catch (const std::exception& e) {

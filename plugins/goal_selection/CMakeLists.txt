@@ -7,6 +7,7 @@ add_library(cubsim_enactive_core STATIC
   src/commands.cpp
   src/goal_network.cpp
   src/goal_training_data.cpp
+  src/heard_pbs.cpp
   src/heard_word.cpp
   src/rmse_plot.cpp
   src/seen_objects.cpp)
@@ -24,4 +25,10 @@ target_link_libraries(goal_selection PRIVATE cubsim_enactive_core)
 # (plugins/speech, added after this folder; CMake resolves the name when it generates).
 add_executable(goal_selection_train tools/goal_selection_train.cpp)
 target_link_libraries(goal_selection_train PRIVATE cubsim_enactive_core cubsim_speech_core
+                      CLI11::CLI11)
+
+# Hears a corpus's spoken commands with a speech model and records the inferred PBs (the heard
+# PBs the trainer learns from and checks on).
+add_executable(goal_selection_pbs tools/goal_selection_pbs.cpp)
+target_link_libraries(goal_selection_pbs PRIVATE cubsim_enactive_core cubsim_speech_core
                       CLI11::CLI11)

@@ -1,8 +1,8 @@
 # Tests of the enactive experiment: the command vocabulary, goal selection, the task sequencer's
 # state machine, the experimenter's layouts and ground truth; and the plugins through the real
 # host on the grounding world (which needs the shipped models in models/).
-add_executable(enactive_tests commands_test.cpp goal_network_test.cpp task_sequence_test.cpp
-                              scene_layout_test.cpp)
+add_executable(enactive_tests commands_test.cpp goal_network_test.cpp heard_pbs_test.cpp
+                              task_sequence_test.cpp scene_layout_test.cpp)
 target_link_libraries(enactive_tests PRIVATE task_sequence enactive_eval_core GTest::gtest_main)
 gtest_discover_tests(enactive_tests PROPERTIES LABELS enactive)
 
@@ -26,7 +26,7 @@ gtest_discover_tests(enactive_run_tests TEST_PREFIX "enactive." DISCOVERY_TIMEOU
 
 # The trainer refuses strides that do not pair with its recordings, naming both counts.
 add_test(NAME enactive.goal_selection_train_refuses_unpaired_strides
-  COMMAND goal_selection_train --speech-model ${CMAKE_SOURCE_DIR}/models/enactive_commands.speech-model
+  COMMAND goal_selection_train --speech-model ${CMAKE_SOURCE_DIR}/models/commands.speech-model
           --objects ${CMAKE_SOURCE_DIR}/plugins/goal_selection/data/enactive_vision_objects.csv
                     ${CMAKE_SOURCE_DIR}/plugins/goal_selection/data/enactive_vision_objects_random.csv
           --stride 4 40 7 --model ${CMAKE_CURRENT_BINARY_DIR}/unpaired.model)

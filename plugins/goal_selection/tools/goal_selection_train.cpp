@@ -1,10 +1,13 @@
 // goal_selection_train: builds the goal selection training set (the speech model's learned PB of
 // each of the 28 commands, joined with recorded vision features of the named object), trains
 // the 9-15-4 network with the thesis's settings (Table 22), saves the model atomically and
-// writes the RMSE curve (CSV and PNG); prints the figures as JSON.
+// writes the RMSE curve (CSV and PNG); prints the figures as JSON. PBs the speech model inferred
+// for spoken commands (goal_selection_pbs) can join the set (--heard-pbs, the training voices')
+// or only be checked (--check-pbs, held-out voices').
 //
-//   goal_selection_train --speech-model models/enactive_commands.speech-model
-//     --objects out/vision_objects.csv --model models/goal_selection.model --plot rmse.png
+//   goal_selection_train --speech-model models/commands.speech-model
+//     --objects out/vision_objects.csv --heard-pbs heard_training.csv
+//     --check-pbs heard_held_out.csv --model models/goal_selection.model --plot rmse.png
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -13,6 +16,7 @@
 #include <fstream>
 
 #include "enactive/goal_training_data.hpp"
+#include "enactive/heard_pbs.hpp"
 #include "enactive/rmse_plot.hpp"
 #include "speech/speech_model.hpp"
 
@@ -47,12 +51,29 @@ std::vector<GoalSample> one_per_command(const std::vector<GoalSample>& samples) 
   return out;
 }
 
+void print_check(const char* name, const HeardPbCheck& check) {
+  std::printf(",\n  \"%s_pbs\": %d,\n  \"%s_pbs_wrong\": %d,\n  \"%s_accuracy\": %.6g", name,
+              check.pbs, name, check.pbs_wrong, name, check.accuracy);
+  for (const std::string& w : check.wrong)
+    std::fprintf(stderr, "%s: wrong goal for %s\n", name, w.c_str());
+}
+
+std::vector<HeardPb> read_all_heard_pbs(const std::vector<std::filesystem::path>& files) {
+  std::vector<HeardPb> rows;
+  for (const auto& f : files) {
+    auto more = read_heard_pbs(f);
+    rows.insert(rows.end(), more.begin(), more.end());
+  }
+  return rows;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app("Trains the goal selection network (thesis Table 22)");
   std::filesystem::path speech_model, model, plot, curve;
-  std::vector<std::filesystem::path> objects;
+  std::vector<std::filesystem::path> objects, heard_pbs, check_pbs;
+  int heard_views = 1;
   std::vector<std::string> colours{"red", "yellow", "green", "blue", "magenta"};
   GoalTraining settings;
   std::vector<int> strides{10};
@@ -72,6 +93,12 @@ int main(int argc, char** argv) {
   app.add_option("--momentum", settings.momentum, "momentum (0)");
   app.add_option("--stride", strides,
                  "take every n-th recorded frame of an object: one for every CSV, or one per CSV");
+  app.add_option("--heard-pbs", heard_pbs,
+                 "goal_selection_pbs CSVs whose PBs heard right join the training set");
+  app.add_option("--heard-views", heard_views, "views of the named object per heard PB (1)")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--check-pbs", check_pbs,
+                 "goal_selection_pbs CSVs whose PBs heard right are checked with every view");
   app.add_option("--seed", seed, "random seed");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -88,7 +115,11 @@ int main(int argc, char** argv) {
         all.insert(all.end(), seen.begin(), seen.end());
       }
     }
-    const auto samples = goal_samples(learned_pbs(speech_model), views);
+    auto samples = goal_samples(learned_pbs(speech_model), views);
+    const auto learned_count = samples.size();
+    const auto heard = read_all_heard_pbs(heard_pbs);
+    const auto heard_samples = heard_pb_samples(heard, views, heard_views);
+    samples.insert(samples.end(), heard_samples.begin(), heard_samples.end());
     cubsim::nn::Rng rng(seed);
     GoalNetwork network(rng);
     const bool terminal = isatty(STDERR_FILENO);
@@ -104,11 +135,19 @@ int main(int argc, char** argv) {
       for (const auto& [it, rmse] : result.rmse_curve) out << it << ',' << rmse << '\n';
     }
     if (!plot.empty()) write_rmse_plot(plot, result.rmse_curve, "goal selection: RMSE");
-    const auto commands = one_per_command(samples);
-    std::printf("{\n  \"samples\": %zu,\n  \"iterations\": %d,\n  \"learning_rate\": %g,\n",
-                samples.size(), settings.iterations, settings.learning_rate);
+    const std::vector<GoalSample> learned(samples.begin(),
+                                          samples.begin() + static_cast<long>(learned_count));
+    std::printf("{\n  \"samples\": %zu,\n  \"heard_pb_samples\": %zu,\n", samples.size(),
+                heard_samples.size());
+    std::printf("  \"iterations\": %d,\n  \"learning_rate\": %g,\n", settings.iterations,
+                settings.learning_rate);
     std::printf("  \"rmse\": %.6g,\n  \"accuracy_samples\": %.6g,\n", result.rmse, result.accuracy);
-    std::printf("  \"accuracy_28_commands\": %.6g\n}\n", network.accuracy(commands));
+    std::printf("  \"accuracy_learned_pbs\": %.6g,\n", network.accuracy(learned));
+    std::printf("  \"accuracy_28_commands\": %.6g", network.accuracy(one_per_command(learned)));
+    if (!heard.empty()) print_check("heard", check_heard_pbs(network, heard, views));
+    if (!check_pbs.empty())
+      print_check("check", check_heard_pbs(network, read_all_heard_pbs(check_pbs), views));
+    std::printf("\n}\n");
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "goal_selection_train: %s\n", e.what());
