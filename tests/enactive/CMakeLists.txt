@@ -32,3 +32,26 @@ add_test(NAME enactive.goal_selection_train_refuses_unpaired_strides
           --stride 4 40 7 --model ${CMAKE_CURRENT_BINARY_DIR}/unpaired.model)
 set_tests_properties(enactive.goal_selection_train_refuses_unpaired_strides PROPERTIES
   LABELS enactive PASS_REGULAR_EXPRESSION "one --stride for every --objects file.*2 files, 3 strides")
+
+# The shipped heard PBs are what the shipped speech model infers (espeak-ng says one training
+# voice's 28 commands again; about 3 s).
+add_test(NAME enactive.heard_pbs_match_the_speech_model
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/heard_pbs_match_the_speech_model.sh
+          $<TARGET_FILE:speech_corpus> $<TARGET_FILE:goal_selection_pbs> ${CMAKE_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/heard_pbs_scratch)
+set_tests_properties(enactive.heard_pbs_match_the_speech_model PROPERTIES LABELS enactive
+  PASS_REGULAR_EXPRESSION "the shipped heard PBs are the speech model's")
+
+# Bad input to the heard-PB tools names what is wrong.
+add_test(NAME enactive.goal_selection_pbs_names_a_missing_corpus
+  COMMAND goal_selection_pbs --speech-model ${CMAKE_SOURCE_DIR}/models/commands.speech-model
+          --corpus ${CMAKE_CURRENT_BINARY_DIR}/no_such_corpus --out ${CMAKE_CURRENT_BINARY_DIR}/x.csv)
+set_tests_properties(enactive.goal_selection_pbs_names_a_missing_corpus PROPERTIES
+  LABELS enactive PASS_REGULAR_EXPRESSION "goal_selection_pbs: .*no_such_corpus")
+add_test(NAME enactive.goal_selection_train_names_a_broken_heard_pbs_file
+  COMMAND goal_selection_train --speech-model ${CMAKE_SOURCE_DIR}/models/commands.speech-model
+          --objects ${CMAKE_SOURCE_DIR}/plugins/goal_selection/data/enactive_vision_objects.csv
+          --heard-pbs ${CMAKE_SOURCE_DIR}/plugins/goal_selection/data/enactive_vision_objects.csv
+          --model ${CMAKE_CURRENT_BINARY_DIR}/broken.model)
+set_tests_properties(enactive.goal_selection_train_names_a_broken_heard_pbs_file PROPERTIES
+  LABELS enactive PASS_REGULAR_EXPRESSION "enactive_vision_objects.csv: the header must be")
