@@ -109,8 +109,7 @@ class EnactiveEvalPlugin : public cubsim::Plugin {
                                "' is neither speech (say it aloud) nor text (give the word and "
                                "its PB straight to the robot, bypassing speech)");
     if (hear == "text" && speak_) {
-      const std::string model =
-          param<std::string>("speech_model", "models/commands.speech-model");
+      const std::string model = param<std::string>("speech_model", "models/commands.speech-model");
       try {
         command_pbs_ = load_command_pbs(model);
       } catch (const std::exception& e) {
