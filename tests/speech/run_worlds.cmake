@@ -74,17 +74,43 @@ run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
     --set speech_eval.template_margin=1.0 --set speech_eval.template_groups=voice
     --set speech_eval.template_neighbours=3 --set speech_eval.template_band=1
     --set speech_eval.validation_variants=f2
+    --set "speech_eval.validation_template_weights=0 64"
+    --set speech_eval.scores_csv=${OUT}/validated_scores.csv
     --report ${OUT}/validated.json --output ${OUT}/validated)
 file(READ ${OUT}/validated.json report)
 foreach(key validation_accuracy validation_rejected_unknown_fraction template_means template_band
-            accuracy_without_rejection)
+            accuracy_without_rejection template_weight)
   string(JSON ${key} GET ${report} metrics speech_eval ${key})
 endforeach()
 if(NOT template_means EQUAL 120 OR NOT template_band EQUAL 1 OR validation_accuracy LESS 0.1
-   OR validation_rejected_unknown_fraction LESS 0.9 OR accuracy_without_rejection LESS 0.15)
+   OR validation_rejected_unknown_fraction LESS 0.9 OR accuracy_without_rejection LESS 0.15
+   OR NOT (template_weight EQUAL 0 OR template_weight EQUAL 64))
   message(FATAL_ERROR "validated rule: ${template_means} means, band ${template_band}, "
                       "validation ${validation_accuracy} / ${validation_rejected_unknown_fraction}, "
-                      "held out ${accuracy_without_rejection}")
+                      "held out ${accuracy_without_rejection}, weight ${template_weight}")
+endif()
+# The scores CSV holds the validation utterances' scores too (the f2 voice: 20 known words and
+# 10 unknown ones, 20 words' error and template distance each), to choose rules afterwards.
+file(STRINGS ${OUT}/validated_scores.csv validation_known REGEX "^validation_known,en-gb\\+f2")
+file(STRINGS ${OUT}/validated_scores.csv validation_unknown REGEX "^validation_unknown,en-gb\\+f2-[^,]*,20,")
+list(LENGTH validation_known known_rows)
+list(LENGTH validation_unknown unknown_rows)
+list(GET validation_known 0 first_row)
+string(REPLACE "," ";" first_fields "${first_row}")
+list(LENGTH first_fields fields)
+if(NOT known_rows EQUAL 20 OR NOT unknown_rows EQUAL 10 OR NOT fields EQUAL 43)
+  message(FATAL_ERROR "scores CSV: ${known_rows} validation known rows (20), ${unknown_rows} "
+                      "unknown (10), ${fields} fields a row (43)")
+endif()
+execute_process(COMMAND ${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+                --set speech_eval.model=${OUT}/eval/speech_words.speech-model
+                --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+                --set speech_eval.template_margin=1.0 --set speech_eval.validation_variants=f2
+                --set "speech_eval.validation_template_weights=1 -2"
+                --output ${OUT}/bad_weights RESULT_VARIABLE status OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+if(status EQUAL 0 OR NOT "${out}${err}" MATCHES "validation_template_weights")
+  message(FATAL_ERROR "a negative template weight was taken:\n${out}\n${err}")
 endif()
 execute_process(COMMAND ${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
                 --set speech_eval.model=${OUT}/eval/speech_words.speech-model

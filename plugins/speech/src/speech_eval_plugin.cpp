@@ -5,6 +5,7 @@
 //
 //   cubsim run worlds/speech_eval.world.xml --set speech_eval.corpus=DIR
 //       --set speech_eval.vocabulary=words|phrases|commands --report r.json
+#include <algorithm>
 #include <cmath>
 #include <cubsim/plugin.hpp>
 #include <sstream>
@@ -69,7 +70,16 @@ class SpeechEvalPlugin : public cubsim::Plugin {
             "validation_confidence_cohorts must be whole numbers from 1 to 1000, e.g. \"1 3 5\"");
       s.validation.confidence_cohorts.push_back(static_cast<int>(cohort));
     }
+    s.validation.template_weights =
+        param("validation_template_weights", s.validation.template_weights);
+    if (s.validation.template_weights.empty() ||
+        std::any_of(s.validation.template_weights.begin(), s.validation.template_weights.end(),
+                    [](double w) { return !(w >= 0 && w <= 1e6); }))
+      throw std::runtime_error(
+          "validation_template_weights must be template weights from 0 to 1e6 (the templates "
+          "alone), e.g. \"0 1 4 64 1e6\"");
     s.snr_db = param("snr_db", s.snr_db);
+    s.scores_csv = param<std::string>("scores_csv", "");
     s.trained_model = param<std::string>("model", "");
     seed_ = host().random_u64();
   }

@@ -384,6 +384,7 @@ struct RuleChoice {
 struct ValidationScores {
   std::vector<std::pair<size_t, std::vector<WordScore>>> known;  // right word, scores
   std::vector<std::vector<WordScore>> unknown;
+  std::vector<std::string> known_voice, unknown_voice;
   long known_count = 0, unknown_count = 0;
 };
 
@@ -393,13 +394,38 @@ ValidationScores validation_scores(const SpeechModel& model, FeatureExtractor& e
   v.known_count = static_cast<long>(split.validation_known.size());
   v.unknown_count = static_cast<long>(split.validation_unknown.size());
   for (const Utterance& u : split.validation_known)
-    if (const auto patterns = extractor.temporal_patterns(u.samples))
+    if (const auto patterns = extractor.temporal_patterns(u.samples)) {
       v.known.push_back(
           {word_index(model, u.entry.label), model.word_scores(model.som_trajectory(*patterns))});
+      v.known_voice.push_back(u.entry.voice);
+    }
   for (const Utterance& u : split.validation_unknown)
-    if (const auto patterns = extractor.temporal_patterns(u.samples))
+    if (const auto patterns = extractor.temporal_patterns(u.samples)) {
       v.unknown.push_back(model.word_scores(model.som_trajectory(*patterns)));
+      v.unknown_voice.push_back(u.entry.voice);
+    }
   return v;
+}
+
+// Appends the validation utterances' word scores (templates of the fitting voices) to the
+// scores CSV, as write_scores_csv's rows "validation_known" and "validation_unknown" (the right
+// word of an unknown one is the vocabulary's size), so rules can be chosen on them afterwards.
+void append_validation_scores_csv(const std::filesystem::path& path, const ValidationScores& v,
+                                  size_t words) {
+  std::FILE* file = std::fopen(path.c_str(), "a");
+  if (!file) throw std::runtime_error(path.string() + ": cannot write the scores CSV");
+  const auto row = [&](const char* set, const std::string& voice, size_t right,
+                       const std::vector<WordScore>& scores) {
+    std::fprintf(file, "%s,%s,%zu", set, voice.c_str(), right);
+    for (const WordScore& w : scores)
+      std::fprintf(file, ",%.6g,%.6g", w.error, w.template_distance);
+    std::fprintf(file, "\n");
+  };
+  for (size_t u = 0; u < v.known.size(); ++u)
+    row("validation_known", v.known_voice[u], v.known[u].first, v.known[u].second);
+  for (size_t u = 0; u < v.unknown.size(); ++u)
+    row("validation_unknown", v.unknown_voice[u], words, v.unknown[u]);
+  std::fclose(file);
 }
 
 // The template weight, combined threshold and confidence threshold that recognise the most
@@ -584,11 +610,12 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
         fit_templates(trained.model, extractor, validating ? split.fit : split.training,
                       vocabulary.labels, settings);
   RuleChoice chosen;
+  std::optional<ValidationScores> validation_scored;
   // Validation without the template test measures the front end's bounds alone.
   if (validating && !trained.model.templates().empty()) {
     hear_new();
-    chosen = choose_rule_on_validation(validation_scores(trained.model, extractor, split),
-                                       settings.validation);
+    validation_scored = validation_scores(trained.model, extractor, split);
+    chosen = choose_rule_on_validation(*validation_scored, settings.validation);
     hear_training();
     auto& r = trained.model.recognition();
     r.template_weight = chosen.template_weight;
@@ -617,6 +644,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   if (!settings.scores_csv.empty())
     write_scores_csv(settings.scores_csv,
                      {{"known", &known}, {"unknown", &unknown}, {"training", &trained_voices}});
+  if (!settings.scores_csv.empty() && validation_scored)
+    append_validation_scores_csv(settings.scores_csv, *validation_scored, vocabulary.labels.size());
   EvaluationReport report{{}, trained.record, vocabulary.labels};
   auto& m = report.metrics;
   m["utterances"] = static_cast<double>(known.count + unknown.count);
@@ -693,7 +722,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
       m[key] = rejected;
     }
   if (!trained.model.templates().empty())
-    for (const double weight : {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 1e6}) {
+    for (const double weight : {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 64.0, 1e6}) {
       char key[80];
       std::snprintf(key, sizeof key, "template_weight_%g_accuracy_without_rejection", weight);
       m[key] = accuracy_at_template_weight(known, weight, known.count);

@@ -44,7 +44,9 @@ struct ValidationSettings {
   // as new to the RNNPB as to the templates (and can choose between RNNPBs).
   bool train_on_fitting_voices_only = false;
   // Template weights tried (1e6: the template distance alone, 0: the prediction error alone).
-  std::vector<double> template_weights = {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 1e6};
+  // Up to 4 until the sixth round; 8 to 64 let the validation voices choose the templates with
+  // the RNNPB as a tie-breaker (docs/speech.md, sixth round).
+  std::vector<double> template_weights = {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 64.0, 1e6};
   // Confidence cohorts tried (RecognitionSettings::confidence_cohort).
   std::vector<int> confidence_cohorts = {1};
 };
@@ -76,8 +78,11 @@ struct EvaluationSettings {
   // With a template weight: the combined rejection threshold is this quantile of the training
   // utterances' combined scores (0: the two tests apart).
   double combined_rejection_quantile = 0.95;
-  // When set, every utterance's word scores are written here (CSV: set, voice, label, right
-  // word, then error and template distance per word) to study decision rules afterwards.
+  // When set, every utterance's word scores are written here (CSV: set, voice, right word (the
+  // vocabulary's size for an unknown word), then error and template distance per word) to study
+  // decision rules afterwards. Sets: known, unknown (held out), training, and with validation
+  // validation_known, validation_unknown (scored against the fitting voices' templates, as the
+  // rule was chosen).
   std::filesystem::path scores_csv;
 };
 
