@@ -285,6 +285,78 @@ TEST(SpeechModel, KeepsTheFrontEndAndChoosesWarpsWithItsSom) {
   EXPECT_THROW(rewarped.set_warps({1.0, 1.6}, true), std::invalid_argument);
 }
 
+// Beyond the thesis (file version 8): an ensemble member's normalised errors and template
+// distances are averaged with the model's, the PBs stay the model's, and the members survive
+// saving; members of another vocabulary or front end, or with members of their own, are refused.
+TEST(SpeechModel, AveragesItsEnsembleMembersScoresAndKeepsThemWhenReloaded) {
+  cubsim::speech::FeatureExtractor extractor({});
+  const auto model = quick_model(extractor).model;
+  cubsim::speech::TrainingSettings settings;
+  settings.epochs = 100;
+  settings.som_cycles = 10;
+  settings.template_margin = 1.0;
+  cubsim::nn::Rng rng(9);
+  const auto other = cubsim::speech::train_speech_model(two_speaker_groups(extractor), kLabels,
+                                                        extractor.config(), settings, rng)
+                         .model;
+  auto ensemble = model;
+  ensemble.add_member(other);
+  const auto patterns = extractor.temporal_patterns(word("fall", 1.0));
+  ASSERT_TRUE(patterns);
+  const auto own = model.word_scores(model.som_trajectory(*patterns));
+  const auto theirs = other.word_scores(other.som_trajectory(*patterns));
+  const auto averaged = ensemble.ensemble_word_scores(*patterns);
+  ASSERT_EQ(averaged.size(), kLabels.size());
+  for (size_t w = 0; w < kLabels.size(); ++w) {
+    EXPECT_NEAR(averaged[w].error, (own[w].error + theirs[w].error) / 2, 1e-12);
+    EXPECT_NEAR(averaged[w].template_distance,
+                (own[w].template_distance + theirs[w].template_distance) / 2, 1e-12);
+  }
+  EXPECT_GT(std::abs(own[0].error - theirs[0].error), 1e-9);  // the restarts differ
+  EXPECT_EQ(model.ensemble_word_scores(*patterns)[1].error, own[1].error);
+
+  const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_ensemble.speech-model";
+  cubsim::nn::save_model(path, ensemble);
+  const auto loaded = cubsim::speech::load_speech_model(path);
+  ASSERT_EQ(loaded.members().size(), 1u);
+  EXPECT_EQ(loaded.word_pbs()[0], model.word_pbs()[0]);
+  const auto reloaded = loaded.ensemble_word_scores(*patterns);
+  for (size_t w = 0; w < kLabels.size(); ++w)
+    EXPECT_DOUBLE_EQ(reloaded[w].error, averaged[w].error);
+  EXPECT_EQ(loaded.recognise(patterns).label, ensemble.recognise(patterns).label);
+
+  const auto refused = [&](cubsim::speech::SpeechModel member, const std::string& named) {
+    auto copy = model;
+    try {
+      copy.add_member(std::move(member));
+      ADD_FAILURE() << "a member was taken that should be refused for: " << named;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(named), std::string::npos) << e.what();
+    }
+  };
+  refused(ensemble, "members of its own");
+  cubsim::speech::FeatureConfig narrow;
+  narrow.analysis_window = 512;
+  cubsim::speech::FeatureExtractor narrow_extractor(narrow);
+  refused(quick_model(narrow_extractor).model, "front end");
+  const auto trained = quick_model(extractor).model;
+  cubsim::speech::SpeechModel renamed(trained.features(), trained.som(), trained.rnnpb(),
+                                      {"up", "down", "level"}, trained.word_pbs(),
+                                      trained.recognition());
+  refused(renamed, "same words");
+  // Members are added to an evaluated model chosen on validation voices, nothing else.
+  cubsim::speech::EvaluationSettings evaluation;
+  evaluation.ensemble_members = {path};
+  cubsim::nn::Rng unused(1);
+  try {
+    cubsim::speech::evaluate_speech("no_corpus", cubsim::speech::vocabulary("words"), evaluation,
+                                    unused);
+    ADD_FAILURE() << "ensemble members without a model to evaluate were taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ensemble members"), std::string::npos) << e.what();
+  }
+}
+
 // The confidence against a cohort: the best word's score over the mean of the next ones.
 TEST(SpeechModel, ConfidenceIsTheBestScoreAgainstTheMeanOfTheCohort) {
   const std::vector<cubsim::speech::WordScore> scores = {{4, 0}, {1, 0}, {6, 0}, {2, 0}};

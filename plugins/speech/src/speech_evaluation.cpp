@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cubsim/nn/model_file.hpp>
 #include <cubsim/nn/random.hpp>
+#include <functional>
 #include <limits>
 #include <microphone/wav_file.hpp>
 #include <optional>
@@ -142,7 +143,7 @@ Scores score(const SpeechModel& model, FeatureExtractor& extractor,
     s.recognition_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (patterns) {
-      s.word_scores.push_back(model.word_scores(model.som_trajectory(*patterns)));
+      s.word_scores.push_back(model.ensemble_word_scores(*patterns));
       s.right_word.push_back(word_index(model, u.entry.label));
       s.voice.push_back(u.entry.voice);
     }
@@ -345,6 +346,21 @@ TrajectoryTemplates fit_templates(const SpeechModel& model, FeatureExtractor& ex
                                          settings.template_metric);
 }
 
+// The templates of the model and of every ensemble member, each member hearing the training
+// utterances as it was trained (its own SOM's fit chooses their warps); the extractor is left
+// hearing as the model does.
+void fit_all_templates(SpeechModel& model, FeatureExtractor& extractor,
+                       const std::vector<Utterance>& training,
+                       const std::vector<std::string>& labels, const EvaluationSettings& settings,
+                       const std::function<void()>& hear_training) {
+  for (SpeechModel& member : model.members()) {
+    extractor.choose_warp_by(member.som_fit_criterion());
+    member.templates() = fit_templates(member, extractor, training, labels, settings);
+  }
+  hear_training();
+  model.templates() = fit_templates(model, extractor, training, labels, settings);
+}
+
 // The bounds under `prefix` ("" for the held-out voices, "validation_" for the validation voices
 // against the fitting ones), one key set per DTW band.
 void report_bounds(std::map<std::string, double>& m, const std::string& prefix,
@@ -395,13 +411,12 @@ ValidationScores validation_scores(const SpeechModel& model, FeatureExtractor& e
   v.unknown_count = static_cast<long>(split.validation_unknown.size());
   for (const Utterance& u : split.validation_known)
     if (const auto patterns = extractor.temporal_patterns(u.samples)) {
-      v.known.push_back(
-          {word_index(model, u.entry.label), model.word_scores(model.som_trajectory(*patterns))});
+      v.known.push_back({word_index(model, u.entry.label), model.ensemble_word_scores(*patterns)});
       v.known_voice.push_back(u.entry.voice);
     }
   for (const Utterance& u : split.validation_unknown)
     if (const auto patterns = extractor.temporal_patterns(u.samples)) {
-      v.unknown.push_back(model.word_scores(model.som_trajectory(*patterns)));
+      v.unknown.push_back(model.ensemble_word_scores(*patterns));
       v.unknown_voice.push_back(u.entry.voice);
     }
   return v;
@@ -566,6 +581,12 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     if (cohort < 1 || cohort > 1000)
       throw std::invalid_argument("confidence cohorts must be 1 to 1000 words, not " +
                                   std::to_string(cohort));
+  if (!settings.ensemble_members.empty() &&
+      (settings.trained_model.empty() || !settings.validation.enabled() ||
+       settings.training.template_margin <= 0))
+    throw std::invalid_argument(
+        "ensemble members are added to an evaluated model (--evaluate) and need validation "
+        "voices and a template margin to choose the rule with");
   const CorpusSplit split = split_corpus(corpus, vocabulary, settings);
   std::optional<SpeechModel> given;
   if (!settings.trained_model.empty()) given = load_speech_model(settings.trained_model);
@@ -580,6 +601,18 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   // new utterance is warped to match them.
   const bool warps_added =
       given && given->features().warps.size() <= 1 && settings.features.warps.size() > 1;
+  if (!settings.ensemble_members.empty()) {
+    if (warps_added)
+      throw std::invalid_argument(
+          "ensemble members need a model trained with its warps, not warps added at hearing");
+    for (const auto& path : settings.ensemble_members) {
+      try {
+        given->add_member(load_speech_model(path));
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(path.string() + ": " + e.what());
+      }
+    }
+  }
   if (warps_added) given->set_warps(settings.features.warps, settings.features.warp_by_templates);
   FeatureExtractor extractor(given ? given->features() : settings.features);
   auto trained =
@@ -606,9 +639,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
       settings.template_metric.band == 0 && settings.template_metric.neighbours == 1;
   if ((given || validating || settings.template_groups != "word" || !default_metric) &&
       settings.training.template_margin > 0)
-    trained.model.templates() =
-        fit_templates(trained.model, extractor, validating ? split.fit : split.training,
-                      vocabulary.labels, settings);
+    fit_all_templates(trained.model, extractor, validating ? split.fit : split.training,
+                      vocabulary.labels, settings, hear_training);
   RuleChoice chosen;
   std::optional<ValidationScores> validation_scored;
   // Validation without the template test measures the front end's bounds alone.
@@ -625,8 +657,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     // The rule's figures are relative to each word's reach, which is refitted with the
     // templates, so they carry over to templates of all the training voices.
     if (settings.validation.refit_on_all_training_voices)
-      trained.model.templates() =
-          fit_templates(trained.model, extractor, split.training, vocabulary.labels, settings);
+      fit_all_templates(trained.model, extractor, split.training, vocabulary.labels, settings,
+                        hear_training);
   } else if (settings.template_weight >= 0) {
     set_combined_rejection(trained.model, extractor, split.training, settings);
   }

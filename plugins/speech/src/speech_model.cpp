@@ -90,12 +90,19 @@ FeatureExtractor::WarpCriterion SpeechModel::warp_criterion() const {
 }
 
 FeatureExtractor::WarpCriterion SpeechModel::template_fit_criterion() const {
+  // With members, the warp is the one whose trajectories lie nearest a word on average over
+  // the models, one warp for the whole ensemble.
   return [model = std::make_shared<const SpeechModel>(*this)](const Eigen::MatrixXd& patterns) {
-    const nn::Sequence trajectory = model->som_trajectory(patterns);
-    double nearest = std::numeric_limits<double>::infinity();
-    for (size_t w = 0; w < model->labels().size(); ++w)
-      nearest = std::min(nearest, model->templates().relative_distance(trajectory, w));
-    return nearest;
+    std::vector<double> distance(model->labels().size(), 0.0);
+    const auto add = [&](const SpeechModel& m) {
+      const nn::Sequence trajectory = m.som_trajectory(patterns);
+      for (size_t w = 0; w < distance.size(); ++w)
+        distance[w] += m.templates().relative_distance(trajectory, w);
+    };
+    add(*model);
+    for (const SpeechModel& member : model->members()) add(member);
+    return *std::min_element(distance.begin(), distance.end()) /
+           static_cast<double>(model->members().size() + 1);
   };
 }
 
@@ -125,6 +132,39 @@ std::vector<std::pair<const PbPrototype*, double>> SpeechModel::best_prototypes(
   return best;
 }
 
+std::vector<WordScore> SpeechModel::ensemble_word_scores(const Eigen::MatrixXd& patterns) const {
+  std::vector<WordScore> scores = word_scores(som_trajectory(patterns));
+  if (members_.empty()) return scores;
+  for (const SpeechModel& member : members_) {
+    const std::vector<WordScore> theirs = member.word_scores(member.som_trajectory(patterns));
+    for (size_t w = 0; w < scores.size(); ++w)
+      scores[w].error += theirs[w].error,
+          scores[w].template_distance += theirs[w].template_distance;
+  }
+  const double models = static_cast<double>(members_.size() + 1);
+  for (WordScore& score : scores) score.error /= models, score.template_distance /= models;
+  return scores;
+}
+
+void SpeechModel::add_member(SpeechModel member) {
+  const FeatureConfig& a = features_;
+  const FeatureConfig& b = member.features();
+  const bool same_front_end =
+      a.sample_rate == b.sample_rate && a.block_size == b.block_size && a.patterns == b.patterns &&
+      a.bands == b.bands && a.utterance_normalised == b.utterance_normalised &&
+      a.pre_emphasis == b.pre_emphasis && a.analysis_window == b.analysis_window &&
+      a.band_scale == b.band_scale && a.log_compressed == b.log_compressed && a.warps == b.warps;
+  if (member.labels() != labels_)
+    throw std::invalid_argument("an ensemble member must know the same words in the same order");
+  if (!same_front_end)
+    throw std::invalid_argument(
+        "an ensemble member must hear with the same front end (sample rate, bands, analysis "
+        "window, warps, normalisation) as the model");
+  if (!member.members().empty())
+    throw std::invalid_argument("an ensemble member cannot have members of its own");
+  members_.push_back(std::move(member));
+}
+
 std::vector<WordScore> SpeechModel::word_scores(const nn::Sequence& trajectory) const {
   const auto best = best_prototypes(trajectory);
   std::vector<WordScore> scores(labels_.size());
@@ -145,7 +185,7 @@ Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) con
   // started from the best prototype it settles in that word's basin, which gives /speech/pb
   // its meaning.
   const auto best = best_prototypes(trajectory);
-  const std::vector<WordScore> scores = word_scores(trajectory);
+  const std::vector<WordScore> scores = ensemble_word_scores(patterns);
   const double weight = recognition_.template_weight;
   size_t word = 0;
   for (size_t w = 1; w < scores.size(); ++w)
@@ -161,7 +201,7 @@ Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) con
   for (const PbPrototype& p : prototypes_)
     if (const double d = (p.pb - result.pb).norm(); d < nearest)
       nearest = d, result.nearest_pb_label = labels_[p.word];
-  result.prediction_error = scores[word].error * rejection_threshold(word);
+  result.prediction_error = best[word].second * rejection_threshold(word);
   result.template_distance = scores[word].template_distance;
   if (recognition_.combined_rejection > 0) {
     result.rejected_by_error = scores[word].combined(weight) > recognition_.combined_rejection;
@@ -217,6 +257,8 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(features_.warps);
   out.put(static_cast<int32_t>(features_.warp_by_templates));
   out.put(static_cast<int32_t>(recognition_.confidence_cohort));
+  out.put(static_cast<uint64_t>(members_.size()));
+  for (const SpeechModel& member : members_) member.save(out);
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -296,6 +338,18 @@ SpeechModel SpeechModel::load(StateReader& in) {
   SpeechModel model(features, std::move(som), std::move(rnnpb), std::move(labels), std::move(pbs),
                     recognition, std::move(prototypes));
   model.templates() = std::move(templates);
+  if (in.version() >= 8) {
+    const auto members = in.get<uint64_t>();
+    if (members > 64) throw std::runtime_error("implausible number of ensemble members");
+    for (uint64_t m = 0; m < members; ++m) {
+      SpeechModel member = SpeechModel::load(in);
+      try {
+        model.add_member(std::move(member));
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(e.what());
+      }
+    }
+  }
   return model;
 }
 

@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
   app.add_option("--context", settings.training.context, "RNNPB context units (thesis 10)");
   app.add_option("--evaluate", settings.trained_model,
                  "evaluate this trained model instead of training one");
+  app.add_option("--ensemble-members", settings.ensemble_members,
+                 "with --evaluate and validation voices: other restarts whose scores are averaged "
+                 "with the model's (ensemble members, beyond the thesis)")
+      ->delimiter(',');
   app.add_option("--recognition-feedback", settings.recognition_feedback,
                  "recognise with this feedback instead of the model's");
   app.add_option("--rejection-scale", settings.rejection_scale,

@@ -72,6 +72,9 @@ struct EvaluationSettings {
   int noise_clips = 20;
   // Evaluate this model instead of training one (its own features are used).
   std::filesystem::path trained_model;
+  // With trained_model and validation voices: other restarts added to it as ensemble members
+  // (SpeechModel::add_member); their templates are fitted as the model's are.
+  std::vector<std::filesystem::path> ensemble_members;
   double recognition_feedback = -1;  // >= 0: recognise with this feedback instead of the model's
   double rejection_scale = 1.0;      // multiplies the model's rejection thresholds
   double template_weight = -1;       // >= 0: RecognitionSettings::template_weight instead

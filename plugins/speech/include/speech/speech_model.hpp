@@ -97,8 +97,8 @@ class SpeechModel {
   // Version 3 added the prototypes, the pre-emphasis and the templates, version 4 the analysis
   // window, version 5 the template weight, version 6 the templates' time-warped distance and
   // the confidence rejection, version 7 the band scale, the log compression and the frequency
-  // warps; older files (from version 2) still load.
-  static constexpr uint32_t kVersion = 7;
+  // warps, version 8 the ensemble members; older files (from version 2) still load.
+  static constexpr uint32_t kVersion = 8;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.
@@ -110,8 +110,20 @@ class SpeechModel {
   nn::Sequence som_trajectory(const Eigen::MatrixXd& patterns) const;
   Recognition recognise_patterns(const Eigen::MatrixXd& patterns) const;
   Recognition recognise(const std::optional<Eigen::MatrixXd>& patterns) const;
-  // One score per word, in the order of labels().
+  // One score per word, in the order of labels(), of this model alone.
   std::vector<WordScore> word_scores(const nn::Sequence& trajectory) const;
+  // The scores the word is chosen by: this model's, averaged with every member's on its own SOM
+  // trajectory of the same patterns (without members, this model's alone).
+  std::vector<WordScore> ensemble_word_scores(const Eigen::MatrixXd& patterns) const;
+
+  // Beyond the thesis (file version 8): other restarts of the same vocabulary and front end
+  // (their own SOM, RNNPB and templates) whose normalised prediction errors and template
+  // distances are averaged with this model's to choose and reject the word; the PB (and
+  // /speech/pb) stays this model's. Throws naming the mismatch for a member of another
+  // vocabulary or front end, or one with members of its own.
+  void add_member(SpeechModel member);
+  const std::vector<SpeechModel>& members() const { return members_; }
+  std::vector<SpeechModel>& members() { return members_; }
   // The warp criteria of FeatureExtractor::choose_warp_by (holding copies, so they outlive
   // the model): the mean distance of the patterns to their nearest SOM units, or the
   // trajectory's smallest template distance to any word. warp_criterion() is the one the
@@ -154,6 +166,7 @@ class SpeechModel {
   RecognitionSettings recognition_;
   std::vector<PbPrototype> prototypes_;
   TrajectoryTemplates templates_;
+  std::vector<SpeechModel> members_;
 };
 
 // The rejection threshold on the combined score (RecognitionSettings::combined_rejection):
