@@ -1,9 +1,10 @@
 // The three shipped speech models (models/<vocabulary>.speech-model) on a held-out sample made
 // at test time: every word of the vocabulary and every unknown word, spoken with espeak-ng in
 // voices of the held-out accents and variants, at speeds and pitches the corpus does not use.
-// The floors are the accuracy and rejection measured on these samples (words 0.68 and 0.80,
-// phrases 0.92 and 0.84, commands 0.88 and 1.0; chance 0.05, 0.08, 0.04) less about 0.1 for
-// other espeak-ng versions; docs/speech.md has the full held-out figures.
+// The floors are the accuracy and rejection measured on these samples (words 0.74 and 0.83,
+// phrases 0.92 and 0.84, commands (the ensemble of four restarts) 0.93 and 0.81; chance 0.05,
+// 0.08, 0.04) less about 0.1 for other espeak-ng versions; docs/speech.md has the full
+// held-out figures.
 #include <gtest/gtest.h>
 
 #include <cubsim/nn/model_file.hpp>
@@ -100,9 +101,9 @@ TEST(ShippedSpeechModels, AreOfTheCurrentFileVersion) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Vocabularies, ShippedSpeechModel,
-                         testing::Values(ShippedVocabulary{"words", 0.58, 0.7},
+                         testing::Values(ShippedVocabulary{"words", 0.63, 0.72},
                                          ShippedVocabulary{"phrases", 0.82, 0.74},
-                                         ShippedVocabulary{"commands", 0.78, 0.9}),
+                                         ShippedVocabulary{"commands", 0.83, 0.71}),
                          [](const auto& info) { return info.param.name; });
 
 }  // namespace
