@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cubsim/nn/model_file.hpp>
 #include <cubsim/nn/random.hpp>
+#include <functional>
 #include <limits>
 #include <microphone/wav_file.hpp>
 #include <optional>
@@ -142,7 +143,7 @@ Scores score(const SpeechModel& model, FeatureExtractor& extractor,
     s.recognition_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (patterns) {
-      s.word_scores.push_back(model.word_scores(model.som_trajectory(*patterns)));
+      s.word_scores.push_back(model.ensemble_word_scores(*patterns));
       s.right_word.push_back(word_index(model, u.entry.label));
       s.voice.push_back(u.entry.voice);
     }
@@ -345,6 +346,21 @@ TrajectoryTemplates fit_templates(const SpeechModel& model, FeatureExtractor& ex
                                          settings.template_metric);
 }
 
+// The templates of the model and of every ensemble member, each member hearing the training
+// utterances as it was trained (its own SOM's fit chooses their warps); the extractor is left
+// hearing as the model does.
+void fit_all_templates(SpeechModel& model, FeatureExtractor& extractor,
+                       const std::vector<Utterance>& training,
+                       const std::vector<std::string>& labels, const EvaluationSettings& settings,
+                       const std::function<void()>& hear_training) {
+  for (SpeechModel& member : model.members()) {
+    extractor.choose_warp_by(member.som_fit_criterion());
+    member.templates() = fit_templates(member, extractor, training, labels, settings);
+  }
+  hear_training();
+  model.templates() = fit_templates(model, extractor, training, labels, settings);
+}
+
 // The bounds under `prefix` ("" for the held-out voices, "validation_" for the validation voices
 // against the fitting ones), one key set per DTW band.
 void report_bounds(std::map<std::string, double>& m, const std::string& prefix,
@@ -384,6 +400,7 @@ struct RuleChoice {
 struct ValidationScores {
   std::vector<std::pair<size_t, std::vector<WordScore>>> known;  // right word, scores
   std::vector<std::vector<WordScore>> unknown;
+  std::vector<std::string> known_voice, unknown_voice;
   long known_count = 0, unknown_count = 0;
 };
 
@@ -393,13 +410,37 @@ ValidationScores validation_scores(const SpeechModel& model, FeatureExtractor& e
   v.known_count = static_cast<long>(split.validation_known.size());
   v.unknown_count = static_cast<long>(split.validation_unknown.size());
   for (const Utterance& u : split.validation_known)
-    if (const auto patterns = extractor.temporal_patterns(u.samples))
-      v.known.push_back(
-          {word_index(model, u.entry.label), model.word_scores(model.som_trajectory(*patterns))});
+    if (const auto patterns = extractor.temporal_patterns(u.samples)) {
+      v.known.push_back({word_index(model, u.entry.label), model.ensemble_word_scores(*patterns)});
+      v.known_voice.push_back(u.entry.voice);
+    }
   for (const Utterance& u : split.validation_unknown)
-    if (const auto patterns = extractor.temporal_patterns(u.samples))
-      v.unknown.push_back(model.word_scores(model.som_trajectory(*patterns)));
+    if (const auto patterns = extractor.temporal_patterns(u.samples)) {
+      v.unknown.push_back(model.ensemble_word_scores(*patterns));
+      v.unknown_voice.push_back(u.entry.voice);
+    }
   return v;
+}
+
+// Appends the validation utterances' word scores (templates of the fitting voices) to the
+// scores CSV, as write_scores_csv's rows "validation_known" and "validation_unknown" (the right
+// word of an unknown one is the vocabulary's size), so rules can be chosen on them afterwards.
+void append_validation_scores_csv(const std::filesystem::path& path, const ValidationScores& v,
+                                  size_t words) {
+  std::FILE* file = std::fopen(path.c_str(), "a");
+  if (!file) throw std::runtime_error(path.string() + ": cannot write the scores CSV");
+  const auto row = [&](const char* set, const std::string& voice, size_t right,
+                       const std::vector<WordScore>& scores) {
+    std::fprintf(file, "%s,%s,%zu", set, voice.c_str(), right);
+    for (const WordScore& w : scores)
+      std::fprintf(file, ",%.6g,%.6g", w.error, w.template_distance);
+    std::fprintf(file, "\n");
+  };
+  for (size_t u = 0; u < v.known.size(); ++u)
+    row("validation_known", v.known_voice[u], v.known[u].first, v.known[u].second);
+  for (size_t u = 0; u < v.unknown.size(); ++u)
+    row("validation_unknown", v.unknown_voice[u], words, v.unknown[u]);
+  std::fclose(file);
 }
 
 // The template weight, combined threshold and confidence threshold that recognise the most
@@ -540,6 +581,12 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     if (cohort < 1 || cohort > 1000)
       throw std::invalid_argument("confidence cohorts must be 1 to 1000 words, not " +
                                   std::to_string(cohort));
+  if (!settings.ensemble_members.empty() &&
+      (settings.trained_model.empty() || !settings.validation.enabled() ||
+       settings.training.template_margin <= 0))
+    throw std::invalid_argument(
+        "ensemble members are added to an evaluated model (--evaluate) and need validation "
+        "voices and a template margin to choose the rule with");
   const CorpusSplit split = split_corpus(corpus, vocabulary, settings);
   std::optional<SpeechModel> given;
   if (!settings.trained_model.empty()) given = load_speech_model(settings.trained_model);
@@ -554,6 +601,18 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   // new utterance is warped to match them.
   const bool warps_added =
       given && given->features().warps.size() <= 1 && settings.features.warps.size() > 1;
+  if (!settings.ensemble_members.empty()) {
+    if (warps_added)
+      throw std::invalid_argument(
+          "ensemble members need a model trained with its warps, not warps added at hearing");
+    for (const auto& path : settings.ensemble_members) {
+      try {
+        given->add_member(load_speech_model(path));
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(path.string() + ": " + e.what());
+      }
+    }
+  }
   if (warps_added) given->set_warps(settings.features.warps, settings.features.warp_by_templates);
   FeatureExtractor extractor(given ? given->features() : settings.features);
   auto trained =
@@ -580,15 +639,15 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
       settings.template_metric.band == 0 && settings.template_metric.neighbours == 1;
   if ((given || validating || settings.template_groups != "word" || !default_metric) &&
       settings.training.template_margin > 0)
-    trained.model.templates() =
-        fit_templates(trained.model, extractor, validating ? split.fit : split.training,
-                      vocabulary.labels, settings);
+    fit_all_templates(trained.model, extractor, validating ? split.fit : split.training,
+                      vocabulary.labels, settings, hear_training);
   RuleChoice chosen;
+  std::optional<ValidationScores> validation_scored;
   // Validation without the template test measures the front end's bounds alone.
   if (validating && !trained.model.templates().empty()) {
     hear_new();
-    chosen = choose_rule_on_validation(validation_scores(trained.model, extractor, split),
-                                       settings.validation);
+    validation_scored = validation_scores(trained.model, extractor, split);
+    chosen = choose_rule_on_validation(*validation_scored, settings.validation);
     hear_training();
     auto& r = trained.model.recognition();
     r.template_weight = chosen.template_weight;
@@ -598,8 +657,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     // The rule's figures are relative to each word's reach, which is refitted with the
     // templates, so they carry over to templates of all the training voices.
     if (settings.validation.refit_on_all_training_voices)
-      trained.model.templates() =
-          fit_templates(trained.model, extractor, split.training, vocabulary.labels, settings);
+      fit_all_templates(trained.model, extractor, split.training, vocabulary.labels, settings,
+                        hear_training);
   } else if (settings.template_weight >= 0) {
     set_combined_rejection(trained.model, extractor, split.training, settings);
   }
@@ -617,6 +676,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   if (!settings.scores_csv.empty())
     write_scores_csv(settings.scores_csv,
                      {{"known", &known}, {"unknown", &unknown}, {"training", &trained_voices}});
+  if (!settings.scores_csv.empty() && validation_scored)
+    append_validation_scores_csv(settings.scores_csv, *validation_scored, vocabulary.labels.size());
   EvaluationReport report{{}, trained.record, vocabulary.labels};
   auto& m = report.metrics;
   m["utterances"] = static_cast<double>(known.count + unknown.count);
@@ -693,7 +754,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
       m[key] = rejected;
     }
   if (!trained.model.templates().empty())
-    for (const double weight : {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 1e6}) {
+    for (const double weight : {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 64.0, 1e6}) {
       char key[80];
       std::snprintf(key, sizeof key, "template_weight_%g_accuracy_without_rejection", weight);
       m[key] = accuracy_at_template_weight(known, weight, known.count);
