@@ -50,9 +50,9 @@ ObjectViews trained_views(const std::string& root) {
 }  // namespace
 
 // The PBs the shipped speech model infers in voices no model was trained on (the enactive
-// evaluation's among them), heard right, with every view of the named object: measured 3 of 749
-// PBs wrong in 1-2 of about 180 views each (accuracy 0.99988), against 2 goal errors in 73
-// heard-right episodes before goal selection learnt from heard PBs.
+// evaluation's among them), heard right, with every view of the named object: measured 1 of 801
+// PBs wrong in 1 of about 180 views (accuracy 0.99997), against 2 goal errors in 73 heard-right
+// episodes before goal selection learnt from heard PBs.
 TEST(ShippedGoalSelection, GivesTheGoalForPbsInferredInHeldOutVoices) {
   const std::string root = SOURCE_DIR;
   const GoalNetwork net(
