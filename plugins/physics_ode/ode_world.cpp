@@ -40,8 +40,16 @@ void OdeWorld::step(double dt, int iterations) {
     dWorldSetQuickStepNumIterations(world_, iterations);
     current_iterations_ = iterations;
   }
+  run(quickstep_ ? dWorldQuickStep : dWorldStep, dt);
+}
+
+void OdeWorld::step_direct(double dt) {
+  run(dWorldStep, dt);
+}
+
+void OdeWorld::run(int (*stepper)(dWorldID, dReal), double dt) {
   dRandSetSeed(random_seed_);
-  const int ok = quickstep_ ? dWorldQuickStep(world_, dt) : dWorldStep(world_, dt);
+  const int ok = stepper(world_, dt);
   random_seed_ = dRandGetSeed();
   if (ok == 0) throw std::runtime_error("physics_ode: ODE ran out of memory for the step");
 }

@@ -27,6 +27,8 @@ class OdeWorld {
   // One solver step of dt seconds (QuickStep with its configured iterations, or these).
   void step(double dt);
   void step(double dt, int iterations);
+  // One step of dt by ODE's direct solver (dWorldStep), whatever the configured solver.
+  void step_direct(double dt);
   void clear_contacts() { dJointGroupEmpty(contacts_); }
 
   // QuickStep shuffles its constraint rows with ODE's process-wide random generator; each
@@ -43,6 +45,8 @@ class OdeWorld {
   dSpaceID static_space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   unsigned long random_seed_ = 0;
+
+  void run(int (*stepper)(dWorldID, dReal), double dt);
 };
 
 }  // namespace cubsim::ode

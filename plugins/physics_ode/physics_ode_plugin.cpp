@@ -58,9 +58,11 @@ class PhysicsOde final : public PhysicsPlugin {
     model_ports_ = std::make_unique<ModelPorts>(*this, scene, *joints_);
     if (scene.ground_plane) bodies_->add_ground_plane(world_->static_space());
     // full_iterations is checked against the joints even while every count is the same.
-    if (splits_iterations() || settings_.solver_log || !settings_.full_iterations.empty()) {
-      islands_ = std::make_unique<SolverIslands>(scene, *bodies_, *joints_, settings_.touch_margin,
-                                                 settings_.full_iterations);
+    if (splits_iterations() || settings_.solver_log || !settings_.full_iterations.empty() ||
+        !settings_.direct_joints.empty()) {
+      islands_ =
+          std::make_unique<SolverIslands>(scene, *bodies_, *joints_, settings_.touch_margin,
+                                          settings_.full_iterations, settings_.direct_joints);
       solver_log_ = std::make_unique<SolverLog>(
           settings_.solver_log ? host().output_dir() + "/solver_rows.csv" : "");
     }
@@ -155,7 +157,7 @@ class PhysicsOde final : public PhysicsPlugin {
     if (!islands_) return world_->step(h);
     islands_->group(contacts_->contacts());
     const IterationCounts counts{settings_.iterations, settings_.untouched_iterations,
-                                 settings_.object_iterations};
+                                 settings_.object_iterations, kDirectSolver};
     solver_log_->add(sim_time, *islands_, counts);
     islands_->step(*world_, h, counts);
   }

@@ -62,6 +62,8 @@ Settings read_settings(Plugin& plugin) {
           "to a world object is solved as touching it (0 = only contacts count)");
   std::istringstream full(plugin.param<std::string>("full_iterations", ""));
   for (std::string pattern; full >> pattern;) s.full_iterations.push_back(pattern);
+  std::istringstream direct(plugin.param<std::string>("direct_joints", ""));
+  for (std::string pattern; direct >> pattern;) s.direct_joints.push_back(pattern);
   s.solver_log = plugin.param("solver_log", s.solver_log);
   s.sor_w = plugin.param("sor_w", s.sor_w);
   require(
@@ -99,6 +101,12 @@ Settings read_settings(Plugin& plugin) {
           "parameter 'auto_disable' cannot be combined with 'untouched_iterations' or "
           "'object_iterations' below 'iterations': solving the kinds of island apart restarts "
           "every object's rest timer; drop one of them");
+  require(!(s.auto_disable && !s.direct_joints.empty()),
+          "parameter 'auto_disable' cannot be combined with 'direct_joints': solving the direct "
+          "islands apart restarts every object's rest timer; drop one of them");
+  require(s.quickstep || s.direct_joints.empty(),
+          "parameter 'direct_joints' needs solver=\"quickstep\" (with solver=\"full\" every "
+          "island is solved by the direct solver already)");
   require(s.quickstep || !split,
           "parameters 'untouched_iterations' and 'object_iterations' need solver=\"quickstep\" "
           "(the full solver has no iterations)");

@@ -28,6 +28,8 @@ struct Settings {
   double touch_margin = 0.0;
   // Joint-name patterns whose links' islands are always solved with `iterations`.
   std::vector<std::string> full_iterations;
+  // Joint-name patterns whose links' islands ODE's direct solver (dWorldStep) steps exactly.
+  std::vector<std::string> direct_joints;
   // Writes solver_rows.csv (rows and islands every 10 ms) into the run's output folder.
   bool solver_log = false;
   // QuickStep's successive over-relaxation factor; 1.3 is ODE's own default.

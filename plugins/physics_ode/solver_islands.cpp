@@ -30,7 +30,8 @@ SolverRows contact_rows(const dContact& contact) {
 
 SolverIslands::SolverIslands(const cubsim_scene& scene, const BodySet& bodies,
                              const JointSet& joints, double touch_margin,
-                             const std::vector<std::string>& full_iteration_joints)
+                             const std::vector<std::string>& full_iteration_joints,
+                             const std::vector<std::string>& direct_joints)
     : bodies_(bodies),
       joints_(joints),
       touch_margin_(touch_margin),
@@ -40,18 +41,8 @@ SolverIslands::SolverIslands(const cubsim_scene& scene, const BodySet& bodies,
     parent_of_joint_.push_back(scene.joints[j].parent);
     child_of_joint_.push_back(scene.joints[j].child);
   }
-  for (const std::string& pattern : full_iteration_joints) {
-    bool used = false;
-    for (size_t j = 0; j < joints.size(); ++j) {
-      if (!joints[j].joint || !matches_glob(pattern, joints[j].name)) continue;
-      full_bodies_.push_back(child_of_joint_[j]);
-      used = true;
-    }
-    if (!used)
-      throw std::invalid_argument("physics_ode: parameter 'full_iterations': '" + pattern +
-                                  "' matches no moving joint; joints are named <robot>/<joint>, "
-                                  "e.g. icub/neck_*, and frozen ones have no solver rows");
-  }
+  full_bodies_ = links_of(full_iteration_joints, "full_iterations");
+  direct_bodies_ = links_of(direct_joints, "direct_joints");
   for (size_t i = 0; i < bodies.size(); ++i) {
     dBodyID body = bodies[i].body;
     if (body == nullptr) continue;
@@ -63,6 +54,26 @@ SolverIslands::SolverIslands(const cubsim_scene& scene, const BodySet& bodies,
         link_geoms_.emplace_back(g, static_cast<int32_t>(i));
     }
   }
+}
+
+// The child links of the moving joints the patterns name; a pattern that names none is refused.
+std::vector<int32_t> SolverIslands::links_of(const std::vector<std::string>& patterns,
+                                             const char* parameter) const {
+  std::vector<int32_t> links;
+  for (const std::string& pattern : patterns) {
+    bool used = false;
+    for (size_t j = 0; j < joints_.size(); ++j) {
+      if (!joints_[j].joint || !matches_glob(pattern, joints_[j].name)) continue;
+      links.push_back(child_of_joint_[j]);
+      used = true;
+    }
+    if (!used)
+      throw std::invalid_argument(std::string("physics_ode: parameter '") + parameter + "': '" +
+                                  pattern +
+                                  "' matches no moving joint; joints are named <robot>/<joint>, "
+                                  "e.g. icub/neck_*, and frozen ones have no solver rows");
+  }
+  return links;
 }
 
 // Bounding boxes (ODE's, fresh after collision) closer than the margin on every axis.
@@ -139,7 +150,7 @@ void SolverIslands::link(const std::vector<ContactRecord>& contacts) {
 }
 
 // A robot's island if it has a robot link; touched if one touches a world object, comes within
-// the margin of one, or is named in full_iterations.
+// the margin of one, or is named in full_iterations; direct if named in direct_joints.
 void SolverIslands::classify(const std::vector<ContactRecord>& contacts) {
   for (int32_t b : dynamic_)
     if (root(b) == b) kind_[static_cast<size_t>(b)] = IslandKind::objects;
@@ -155,6 +166,7 @@ void SolverIslands::classify(const std::vector<ContactRecord>& contacts) {
   }
   mark_near_links();
   for (int32_t b : full_bodies_) kind_[static_cast<size_t>(root(b))] = IslandKind::touched;
+  for (int32_t b : direct_bodies_) kind_[static_cast<size_t>(root(b))] = IslandKind::direct;
   islands_.fill(0);
   for (int32_t b : dynamic_)
     if (root(b) == b) ++islands_[index(kind_[static_cast<size_t>(b)])];
@@ -171,13 +183,19 @@ void SolverIslands::count_rows(const std::vector<ContactRecord>& contacts) {
 }
 
 void SolverIslands::step(OdeWorld& world, double dt, const IterationCounts& iterations) {
+  const auto solve = [&](int count) {
+    if (count == kDirectSolver)
+      world.step_direct(dt);
+    else
+      world.step(dt, count);
+  };
   // One call per count among the kinds present (kinds that share a count share the call).
   std::array<bool, kIslandKinds> solved{};
   int calls = 0, single = iterations[0];
   for (size_t k = 0; k < kIslandKinds; ++k)
     if (islands_[k] > 0 && (calls == 0 || iterations[k] != single)) ++calls, single = iterations[k];
   if (calls <= 1) {
-    world.step(dt, single);
+    solve(single);
     return;
   }
   for (size_t k = 0; k < kIslandKinds; ++k) {
@@ -192,7 +210,7 @@ void SolverIslands::step(OdeWorld& world, double dt, const IterationCounts& iter
     }
     for (size_t other = k; other < kIslandKinds; ++other)
       if (iterations[other] == iterations[k]) solved[other] = true;
-    world.step(dt, iterations[k]);
+    solve(iterations[k]);
   }
   for (int32_t b : dynamic_) dBodyEnable(bodies_[static_cast<size_t>(b)].body);
 }

@@ -7,7 +7,9 @@
 // where a hand holds or pushes an object; an arm moving through free space converges in fewer,
 // objects resting on their own in fewer still. Each kind of island is solved with its own
 // count: one QuickStep call per kind present, each with the other kinds' bodies disabled
-// (islands share no constraint, so each call solves exactly its own islands).
+// (islands share no constraint, so each call solves exactly its own islands). A small island
+// without contacts (the head: 6 hinges, 36 rows) is solved exactly by ODE's direct solver
+// (dWorldStep) for less than QuickStep's full count costs it.
 #pragma once
 
 #include <array>
@@ -34,13 +36,14 @@ struct SolverRows {
   }
 };
 
-enum class IslandKind : int { touched = 0, robot = 1, objects = 2 };
-inline constexpr int kIslandKinds = 3;
+enum class IslandKind : int { touched = 0, robot = 1, objects = 2, direct = 3 };
+inline constexpr int kIslandKinds = 4;
 inline constexpr std::array<const char*, kIslandKinds> kIslandKindNames{"touched", "robot",
-                                                                        "objects"};
+                                                                        "objects", "direct"};
 
-// QuickStep iterations per island kind.
+// QuickStep iterations per island kind; kDirectSolver: ODE's direct solver instead.
 using IterationCounts = std::array<int, kIslandKinds>;
+inline constexpr int kDirectSolver = 0;
 
 class SolverIslands {
  public:
@@ -48,14 +51,16 @@ class SolverIslands {
   // counts as touching it, so that a hand about to grasp is solved as in the grasp.
   // full_iteration_joints: joint-name patterns whose child links' islands always count as
   // touched (e.g. the head that carries the eye cameras, whose pose vision relies on).
+  // direct_joints: joint-name patterns whose child links' islands are direct (solved exactly).
   SolverIslands(const cubsim_scene& scene, const BodySet& bodies, const JointSet& joints,
-                double touch_margin, const std::vector<std::string>& full_iteration_joints);
+                double touch_margin, const std::vector<std::string>& full_iteration_joints,
+                const std::vector<std::string>& direct_joints);
 
   // After collision, before the step: groups the dynamic bodies and counts their rows.
   void group(const std::vector<ContactRecord>& contacts);
 
-  // One ODE step of dt, each kind of island with its count; a single QuickStep call when the
-  // kinds present share one count.
+  // One ODE step of dt, each kind of island with its count (kDirectSolver: dWorldStep); a
+  // single call when the kinds present share one count.
   void step(OdeWorld& world, double dt, const IterationCounts& iterations);
 
   const SolverRows& rows(IslandKind kind) const { return rows_[index(kind)]; }
@@ -72,6 +77,8 @@ class SolverIslands {
   void count_rows(const std::vector<ContactRecord>& contacts);
   SolverRows joint_rows(const JointRecord& joint) const;
   void mark_near_links();
+  std::vector<int32_t> links_of(const std::vector<std::string>& patterns,
+                                const char* parameter) const;
 
   const BodySet& bodies_;
   const JointSet& joints_;
@@ -80,9 +87,10 @@ class SolverIslands {
   double touch_margin_;
   std::vector<std::pair<dGeomID, int32_t>> link_geoms_;  // dynamic robot links' geoms, body
   std::vector<dGeomID> object_geoms_;                    // dynamic world objects' geoms
-  std::vector<int32_t> full_bodies_;  // links whose islands always get the full count
-  std::vector<int32_t> up_;           // union-find links, by scene body index
-  std::vector<IslandKind> kind_;      // by root body
+  std::vector<int32_t> full_bodies_;    // links whose islands always get the full count
+  std::vector<int32_t> direct_bodies_;  // links whose islands the direct solver steps
+  std::vector<int32_t> up_;             // union-find links, by scene body index
+  std::vector<IslandKind> kind_;        // by root body
   std::array<SolverRows, kIslandKinds> rows_;
   std::array<int, kIslandKinds> islands_{};
 };

@@ -228,12 +228,14 @@ class VisionPlugin : public cubsim::Plugin {
     publish_attention(frame, attended, left_camera, right_camera);
     if (templates_) track_template(left);
     if (!fresh) return;  // the debug pictures would be the last ones again
-    if (!frame.disparity.empty())
+    // Drawn only for a reader (a plugin or --record): each costs a picture and two copies.
+    if (!frame.disparity.empty() && disparity_port_.has_readers())
       disparity_port_.publish(image_message(
           vision::disparity_picture(frame.disparity, settings_.pipeline.disparity.max_disparity),
           last_left_));
-    edges_port_.publish(image_message(frame.edges, last_left_));
-    masks_port_.publish(image_message(vision::masks_picture(frame), last_left_));
+    if (edges_port_.has_readers()) edges_port_.publish(image_message(frame.edges, last_left_));
+    if (masks_port_.has_readers())
+      masks_port_.publish(image_message(vision::masks_picture(frame), last_left_));
   }
 
   void publish_objects(const vision::StereoFrame& frame, const cv::Size& size) {

@@ -181,6 +181,40 @@ TEST(Iterations, TheIslandsOfJointsNamedInFullIterationsAlwaysGetTheFullCount) {
   }
 }
 
+TEST(Iterations, IslandsNamedInDirectJointsAreSolvedExactly) {
+  // The lever swings down beside the cube and lands on the ground: its island (hinge, then
+  // ground contacts) by ODE's direct solver, the cubes by QuickStep at 5 iterations.
+  const Outcome direct = simulate(false, {{"iterations", "80"},
+                                          {"untouched_iterations", "5"},
+                                          {"direct_joints", "arm/piv*"},
+                                          {"solver_log", "true"}});
+  const Outcome exact = simulate(false, {{"solver", "full"}});
+  const Outcome coarse = simulate(false, {{"iterations", "80"}, {"untouched_iterations", "5"}});
+  EXPECT_LT(distance(direct.lever, exact.lever), 1e-9);
+  EXPECT_GT(distance(coarse.lever, exact.lever), 1e3 * distance(direct.lever, exact.lever));
+  EXPECT_GE(reported(direct, "mean_direct_rows"), 5);
+  EXPECT_EQ(reported(direct, "mean_robot_rows"), 0.0);
+  EXPECT_EQ(reported(direct, "touched_step_fraction"), 0.0);
+  // QuickStep's work is the cubes' alone: their rows at 5 iterations.
+  EXPECT_NEAR(reported(direct, "mean_row_iterations"), 5 * reported(direct, "mean_objects_rows"),
+              1e-6);
+  EXPECT_NEAR(direct.lone_cube[2], 0.05, 1.5e-3);
+}
+
+TEST(Iterations, BadDirectJointsAreRefusedByName) {
+  expect_refused({{"direct_joints", "arm/pivot"}, {"solver", "full"}}, "direct_joints");
+  expect_refused({{"direct_joints", "arm/pivot"}, {"auto_disable", "true"}}, "direct_joints");
+  LeverScene s = lever_scene(false);
+  PhysicsHarness harness({{"direct_joints", "arm/elbow"}});
+  try {
+    harness.build(s.builder.scene());
+    ADD_FAILURE() << "a pattern that matches no joint was accepted";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("direct_joints"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("arm/elbow"), std::string::npos) << error.what();
+  }
+}
+
 TEST(Iterations, BadUntouchedCountsAreRefusedByName) {
   expect_refused({{"untouched_iterations", "0"}}, "untouched_iterations");
   expect_refused({{"iterations", "40"}, {"untouched_iterations", "41"}}, "untouched_iterations");
