@@ -63,6 +63,13 @@ cv::Mat1s classify_pixels(const cv::Mat3b& rgb, const std::vector<ColourClass>& 
   cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV_FULL);
   std::vector<ByteRanges> ranges;
   for (const ColourClass& c : classes) ranges.push_back(byte_ranges(c));
+  // Most pixels (table, floor, robot) have a hue no class takes: one look-up rejects them.
+  std::array<bool, 256> any_class{};
+  std::array<float, 256> degrees{};
+  for (size_t h = 0; h < 256; ++h) {
+    for (const ByteRanges& r : ranges) any_class[h] = any_class[h] || r.hue[h];
+    degrees[h] = static_cast<float>(static_cast<double>(h) * (360.0 / 256.0));
+  }
   cv::Mat1s labels(rgb.size(), int16_t{-1});
   if (hue_out) hue_out->create(rgb.size());
   for (int y = 0; y < hsv.rows; ++y) {
@@ -71,7 +78,8 @@ cv::Mat1s classify_pixels(const cv::Mat3b& rgb, const std::vector<ColourClass>& 
     float* hue = hue_out ? hue_out->ptr<float>(y) : nullptr;
     for (int x = 0; x < hsv.cols; ++x) {
       const int h = row[x][0], s = row[x][1], v = row[x][2];
-      if (hue) hue[x] = static_cast<float>(h * (360.0 / 256.0));
+      if (hue) hue[x] = degrees[static_cast<size_t>(h)];
+      if (!any_class[static_cast<size_t>(h)]) continue;
       for (size_t k = 0; k < ranges.size(); ++k) {
         const ByteRanges& r = ranges[k];
         if (r.hue[static_cast<size_t>(h)] && s >= r.saturation_low && s <= r.saturation_high &&

@@ -1,5 +1,7 @@
 #include "object_finder.hpp"
 
+#include <array>
+#include <climits>
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
@@ -17,14 +19,37 @@ bool touches_border(const std::vector<cv::Point>& outline, const cv::Size& size,
   return false;
 }
 
-double circular_mean_hue(const cv::Mat1f& hue, const cv::Mat1b& mask, const cv::Rect& box) {
+// The sine and cosine of the hues classify_pixels gives (its 256 codes of 360/256 degrees), so
+// that a blob's mean costs no trigonometry per pixel; any other hue is computed as it comes.
+struct HueCircle {
+  static constexpr float kStep = 360.0f / 256.0f;  // exact in float, as are its multiples
+  std::array<double, 256> sin{}, cos{};
+  HueCircle() {
+    for (size_t h = 0; h < 256; ++h) {
+      const double a =
+          static_cast<float>(static_cast<double>(h) * kStep) * std::numbers::pi / 180.0;
+      sin[h] = std::sin(a), cos[h] = std::cos(a);
+    }
+  }
+  void add(float hue, double& s, double& c) const {
+    const float code = hue / kStep;
+    const int h = static_cast<int>(code);
+    if (h >= 0 && h < 256 && static_cast<float>(h) == code) {
+      s += sin[static_cast<size_t>(h)], c += cos[static_cast<size_t>(h)];
+      return;
+    }
+    const double a = hue * std::numbers::pi / 180.0;
+    s += std::sin(a), c += std::cos(a);
+  }
+};
+
+// blob covers box (its pixel (0, 0) is the box's corner).
+double circular_mean_hue(const cv::Mat1f& hue, const cv::Mat1b& blob, const cv::Rect& box) {
+  static const HueCircle circle;
   double s = 0, c = 0;
-  for (int y = box.y; y < box.y + box.height; ++y)
-    for (int x = box.x; x < box.x + box.width; ++x)
-      if (mask(y, x)) {
-        const double a = hue(y, x) * std::numbers::pi / 180.0;
-        s += std::sin(a), c += std::cos(a);
-      }
+  for (int y = 0; y < box.height; ++y)
+    for (int x = 0; x < box.width; ++x)
+      if (blob(y, x)) circle.add(hue(box.y + y, box.x + x), s, c);
   double degrees = std::atan2(s, c) * 180.0 / std::numbers::pi;
   return degrees < 0 ? degrees + 360.0 : degrees;
 }
@@ -59,10 +84,12 @@ std::vector<FoundObject> find_objects(const cv::Mat1s& labels, const cv::Mat1f& 
       object.roundness = roundness(outline);
       const cv::Moments m = cv::moments(outline);
       object.centroid = {m.m10 / m.m00, m.m01 / m.m00};
+      // The blob is drawn within the outline's box only: the rest of it would be empty.
       const cv::Rect box = cv::boundingRect(outline);
-      cv::Mat1b blob(mask.size(), uint8_t{0});
-      cv::drawContours(blob, std::vector<std::vector<cv::Point>>{outline}, 0, 255, cv::FILLED);
-      cv::bitwise_and(blob, mask, blob);
+      cv::Mat1b blob(box.size(), uint8_t{0});
+      cv::drawContours(blob, std::vector<std::vector<cv::Point>>{outline}, 0, 255, cv::FILLED,
+                       cv::LINE_8, cv::noArray(), INT_MAX, -box.tl());
+      cv::bitwise_and(blob, mask(box), blob);
       object.mean_hue = circular_mean_hue(hue, blob, box);
       object.outline = std::move(outline);
       found.push_back(std::move(object));
