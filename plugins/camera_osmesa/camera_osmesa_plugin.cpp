@@ -78,6 +78,7 @@ class CameraOsmesa : public cubsim::Plugin {
     if (detail_.slices < 3 || detail_.stacks < 2)
       throw std::runtime_error("camera_osmesa: 'slices' must be >= 3 and 'stacks' >= 2");
     render_unread_ = param<bool>("render_unread", false);
+    cull_ = param<bool>("cull", true);
     if (param<bool>("eyes", true)) configure_eyes();
     if (host().has_param("wide_pose")) configure_wide();
     configure_screen();
@@ -123,6 +124,9 @@ class CameraOsmesa : public cubsim::Plugin {
     host().report("frames", static_cast<double>(frames_));
     host().report("unread_views_skipped", static_cast<double>(unread_skipped_));
     if (frames_ > 1) host().report("mean_render_ms", 1000 * render_seconds_ / (frames_ - 1));
+    if (views_ > 0)
+      host().report("mean_drawn_triangles", static_cast<double>(renderer_->drawn_triangles()) /
+                                                static_cast<double>(views_));
     screen_.reset();
     renderer_.reset();
     context_.reset();
@@ -249,7 +253,8 @@ class CameraOsmesa : public cubsim::Plugin {
         camera.mount.body < 0
             ? camera.mount.offset
             : body_poses_[static_cast<size_t>(camera.mount.body)] * camera.mount.offset;
-    renderer_->render(camera.intrinsics, world_from_camera, screen_.get());
+    renderer_->render(camera.intrinsics, world_from_camera, screen_.get(), cull_);
+    ++views_;
     rgba_to_rgb(rgba_, camera.image.pixels);
     const PoseArray pose = to_pose(world_from_camera);
     std::copy(pose.begin(), pose.end(), camera.image.pose.begin());
@@ -273,6 +278,8 @@ class CameraOsmesa : public cubsim::Plugin {
   double render_seconds_ = 0;
   long long frames_ = 0;
   bool render_unread_ = false;
+  bool cull_ = true;
+  long long views_ = 0;
   long long unread_skipped_ = 0;
 };
 

@@ -21,6 +21,37 @@ bool mesh_of(const cubsim_geom& geom, const Tessellation& detail, Mesh& mesh) {
   }
 }
 
+// A sphere holding every vertex (centred on their mean).
+void bound(const std::vector<float>& positions, Eigen::Vector3d& centre, double& radius) {
+  centre.setZero();
+  const size_t n = positions.size() / 3;
+  for (size_t i = 0; i < n; ++i)
+    centre += Eigen::Map<const Eigen::Vector3f>(&positions[3 * i]).cast<double>();
+  if (n > 0) centre /= static_cast<double>(n);
+  radius = 0;
+  for (size_t i = 0; i < n; ++i)
+    radius = std::max(
+        radius,
+        (Eigen::Map<const Eigen::Vector3f>(&positions[3 * i]).cast<double>() - centre).norm());
+}
+
+// Whether a sphere (centre in the camera's optical frame: x right, y down, z forward) reaches
+// into the view. The margin keeps the test conservative against rounding: a geom is left out
+// only when no pixel of it could be drawn.
+bool in_view(const Eigen::Vector3d& c, double radius, const Intrinsics& k) {
+  constexpr double kMargin = 1e-3;  // m
+  const double r = radius + kMargin;
+  if (c.z() + r < k.near || c.z() - r > k.far) return false;
+  const auto f = frustum(k);  // at z = near: x in [left, right], y up in [bottom, top]
+  const auto outside = [&](double slope, double along, double sign) {
+    // The plane through the optical centre where along = slope z; inside is sign (along - slope z)
+    // >= 0.
+    return sign * (along - slope * c.z()) / std::sqrt(1 + slope * slope) < -r;
+  };
+  return !(outside(f[0] / k.near, c.x(), 1) || outside(f[1] / k.near, c.x(), -1) ||
+           outside(f[2] / k.near, -c.y(), 1) || outside(f[3] / k.near, -c.y(), -1));
+}
+
 }  // namespace
 
 SceneRenderer::SceneRenderer(const cubsim_scene& scene, const Tessellation& detail,
@@ -53,6 +84,7 @@ void SceneRenderer::compile_body(const cubsim_body& body, const Tessellation& de
     d.first = local_positions_.size() / 3;
     d.count = mesh.positions.size() / 3;
     d.pose = to_isometry(geom.pose);
+    bound(mesh.positions, d.centre, d.radius);
     local_positions_.insert(local_positions_.end(), mesh.positions.begin(), mesh.positions.end());
     local_normals_.insert(local_normals_.end(), mesh.normals.begin(), mesh.normals.end());
     for (size_t v = 0; v < d.count; ++v)
@@ -64,8 +96,9 @@ void SceneRenderer::compile_body(const cubsim_body& body, const Tessellation& de
 
 void SceneRenderer::pose_bodies(const std::vector<Eigen::Isometry3d>& body_poses) {
   for (size_t b = 0; b < bodies_.size(); ++b) {
-    for (const DrawnGeom& geom : bodies_[b]) {
+    for (DrawnGeom& geom : bodies_[b]) {
       const Eigen::Isometry3d world = b < body_poses.size() ? body_poses[b] * geom.pose : geom.pose;
+      geom.world_centre = world * geom.centre;
       // In double, as the geometry is placed at load time by a program drawing in world
       // coordinates; rounded to float once.
       for (size_t i = 3 * geom.first; i < 3 * (geom.first + geom.count); i += 3) {
@@ -136,7 +169,8 @@ void SceneRenderer::setup_lights() const {
   }
 }
 
-void SceneRenderer::render(const Intrinsics& k, const Eigen::Isometry3d& camera, Screen* screen) {
+void SceneRenderer::render(const Intrinsics& k, const Eigen::Isometry3d& camera, Screen* screen,
+                           bool cull) {
   glViewport(0, 0, k.width, k.height);
   glClearColor(look_.sky[0], look_.sky[1], look_.sky[2], 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -172,12 +206,35 @@ void SceneRenderer::render(const Intrinsics& k, const Eigen::Isometry3d& camera,
     glVertexPointer(3, GL_FLOAT, 0, positions_.data());
     glNormalPointer(GL_FLOAT, 0, normals_.data());
     glColorPointer(3, GL_FLOAT, 0, colours_.data());
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(positions_.size() / 3));
+    draw_geoms(k, camera, cull);
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
   }
   glFinish();
+}
+
+// Runs of consecutive geoms in view, one draw each: the triangles go in their usual order.
+void SceneRenderer::draw_geoms(const Intrinsics& k, const Eigen::Isometry3d& camera, bool cull) {
+  const Eigen::Isometry3d camera_from_world = camera.inverse();
+  size_t run_first = 0, run_count = 0;
+  const auto flush = [&] {
+    if (run_count == 0) return;
+    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(run_first), static_cast<GLsizei>(run_count));
+    drawn_vertices_ += run_count;
+    run_count = 0;
+  };
+  for (const auto& body : bodies_) {
+    for (const DrawnGeom& geom : body) {
+      if (cull && !in_view(camera_from_world * geom.world_centre, geom.radius, k)) {
+        flush();
+        continue;
+      }
+      if (run_count == 0) run_first = geom.first;
+      run_count += geom.count;
+    }
+  }
+  flush();
 }
 
 }  // namespace camera_osmesa

@@ -38,21 +38,29 @@ class SceneRenderer {
   // Places every geom in the world, once per frame for all cameras. body_poses: the world pose
   // of every scene body, in scene order.
   void pose_bodies(const std::vector<Eigen::Isometry3d>& body_poses);
-  // Draws the scene as last posed. screen may be null.
-  void render(const Intrinsics& k, const Eigen::Isometry3d& camera, Screen* screen);
+  // Draws the scene as last posed. screen may be null. cull: geoms wholly outside the view are
+  // not handed to OpenGL (they would draw no pixel; the others are drawn in the same order).
+  void render(const Intrinsics& k, const Eigen::Isometry3d& camera, Screen* screen,
+              bool cull = true);
   size_t triangle_count() const { return triangles_; }
+  // Triangles of geoms handed to OpenGL, over all render calls.
+  size_t drawn_triangles() const { return drawn_vertices_ / 3; }
 
  private:
   struct DrawnGeom {
     size_t first = 0;  // first vertex in the vertex arrays
     size_t count = 0;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // relative to the body
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();        // of its bounding sphere, geom frame
+    double radius = 0;
+    Eigen::Vector3d world_centre = Eigen::Vector3d::Zero();  // as last posed
   };
 
   void compile_body(const cubsim_body& body, const Tessellation& detail,
                     std::vector<std::string>& warnings);
   void compile_floor();
   void setup_lights() const;
+  void draw_geoms(const Intrinsics& k, const Eigen::Isometry3d& camera, bool cull);
 
   const cubsim_scene& scene_;
   Look look_;
@@ -63,6 +71,7 @@ class SceneRenderer {
   std::vector<float> positions_, normals_, colours_;
   GLuint floor_list_ = 0;
   size_t triangles_ = 0;
+  size_t drawn_vertices_ = 0;
 };
 
 }  // namespace camera_osmesa

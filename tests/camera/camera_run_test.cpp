@@ -47,6 +47,24 @@ TEST(EyeCameras, ViewNobodyReadsIsRenderedOnlyWhenRecorded) {
   EXPECT_FALSE(std::filesystem::is_empty(frames / "icub_cam_wide"));
 }
 
+// Geoms wholly outside an eye's view (the robot's legs, most of its body) are not drawn: the
+// images stay the same to the byte.
+TEST(EyeCameras, GeomsOutOfViewAreLeftOutWithoutChangingAPixel) {
+  const auto culled = run_world(kWorld, "culled", "--seed 7");
+  const auto all = run_world(kWorld, "not_culled", "--seed 7 --set camera.cull=false");
+  ASSERT_TRUE(culled.probe.is_object() && all.probe.is_object()) << culled.output << all.output;
+  EXPECT_EQ(culled.probe["left"]["digest"], all.probe["left"]["digest"]);
+  EXPECT_EQ(culled.probe["right"]["digest"], all.probe["right"]["digest"]);
+  const double triangles = all.camera["triangles"].get<double>();
+  EXPECT_DOUBLE_EQ(all.camera["mean_drawn_triangles"].get<double>(), triangles - 800)
+      << "everything but the floor's 800 (drawn apart) when nothing is left out";
+  EXPECT_LT(culled.camera["mean_drawn_triangles"].get<double>(), 0.7 * (triangles - 800));
+
+  const auto bad = run_world(kWorld, "cull_bad", "--set camera.cull=sometimes");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("cull"), std::string::npos) << bad.output;
+}
+
 TEST(EyeCameras, UnknownEyeSensorIsAClearError) {
   const auto run = run_world(kWorld, "unknown_sensor", "--set camera.left_sensor=third_eye");
   EXPECT_NE(run.exit_code, 0);
