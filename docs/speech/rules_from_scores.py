@@ -89,8 +89,11 @@ def choose_rule(vk, vu, weights=WEIGHTS, cohorts=COHORTS, target=0.90, per_word=
                     ka = (ks <= kt) & ((conf == 0) | (kc >= conf))
                     ua = (us <= ut) & ((conf == 0) | (uc >= conf))
                     acc = (right & ka).mean(); rej = 1 - ua.mean()
-                    reaches = rej >= target if groups is None else min(1 - ua[g].mean() for g in groups) >= target
-                    key = (reaches, acc, rej) if reaches else (reaches, rej, acc)
+                    targeted = rej if groups is None else min(1 - ua[g].mean() for g in groups)
+                    reaches = targeted >= target
+                    # as speech_train --validation-rejection-per-accent: short of the target,
+                    # the share asked of (every accent's) rises first
+                    key = (reaches, acc, rej) if reaches else (reaches, targeted, acc)
                     if best_key is None or key > best_key:
                         best_key = key
                         best = dict(weight=w, cohort=cohort, threshold=thr, tname=tname, conf=conf,

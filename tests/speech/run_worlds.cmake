@@ -102,6 +102,50 @@ if(NOT known_rows EQUAL 20 OR NOT unknown_rows EQUAL 10 OR NOT fields EQUAL 43)
   message(FATAL_ERROR "scores CSV: ${known_rows} validation known rows (20), ${unknown_rows} "
                       "unknown (10), ${fields} fields a row (43)")
 endif()
+# The same rule asked to reject 0.9 of the unknown words in every validation accent (the f2
+# voice of each of the 3 training accents): it does in the accent that rejects the fewest, and
+# the stricter target recognises no more validation words than the target over all of them.
+run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+    --set speech_eval.model=${OUT}/eval/speech_words.speech-model
+    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+    --set speech_eval.template_margin=1.0 --set speech_eval.template_groups=voice
+    --set speech_eval.template_neighbours=3 --set speech_eval.template_band=1
+    --set speech_eval.validation_variants=f2
+    --set "speech_eval.validation_template_weights=0 64"
+    --set speech_eval.validation_rejection_per_accent=true
+    --report ${OUT}/per_accent.json --output ${OUT}/per_accent)
+string(JSON overall_worst GET ${report} metrics speech_eval
+       validation_worst_accent_rejected_unknown_fraction)
+file(READ ${OUT}/per_accent.json report)
+foreach(key validation_accuracy validation_worst_accent_rejected_unknown_fraction
+            validation_rejected_unknown_fraction validation_rejection_per_accent)
+  string(JSON per_accent_${key} GET ${report} metrics speech_eval ${key})
+endforeach()
+if(NOT per_accent_validation_rejection_per_accent EQUAL 1
+   OR per_accent_validation_worst_accent_rejected_unknown_fraction LESS 0.9
+   OR per_accent_validation_worst_accent_rejected_unknown_fraction GREATER
+      per_accent_validation_rejected_unknown_fraction
+   OR per_accent_validation_accuracy GREATER validation_accuracy
+   OR overall_worst GREATER validation_rejected_unknown_fraction)
+  message(FATAL_ERROR "rule per accent: worst accent rejects "
+          "${per_accent_validation_worst_accent_rejected_unknown_fraction} (0.9), all "
+          "${per_accent_validation_rejected_unknown_fraction}, validation accuracy "
+          "${per_accent_validation_accuracy} against ${validation_accuracy} over all accents")
+endif()
+# Bad values of the rejection target are refused, naming the setting.
+foreach(bad "validation_unknown_rejection=1.5" "validation_rejection_per_accent=maybe"
+            "validation_rejection_per_accent=true;--set;speech_eval.validation_variants=")
+  execute_process(COMMAND ${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+                  --set speech_eval.model=${OUT}/eval/speech_words.speech-model
+                  --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+                  --set speech_eval.template_margin=1.0 --set speech_eval.validation_variants=f2
+                  --set speech_eval.${bad} --output ${OUT}/bad_target RESULT_VARIABLE status
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(REGEX MATCH "^[a-z_]+" setting "${bad}")
+  if(status EQUAL 0 OR NOT "${out}${err}" MATCHES "${setting}")
+    message(FATAL_ERROR "speech_eval.${bad} was taken or not named:\n${out}\n${err}")
+  endif()
+endforeach()
 execute_process(COMMAND ${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
                 --set speech_eval.model=${OUT}/eval/speech_words.speech-model
                 --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3

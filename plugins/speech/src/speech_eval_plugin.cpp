@@ -61,6 +61,8 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.validation.variants = param("validation_variants", s.validation.variants);
     s.validation.unknown_rejection =
         param("validation_unknown_rejection", s.validation.unknown_rejection);
+    s.validation.rejection_in_every_accent =
+        param("validation_rejection_per_accent", s.validation.rejection_in_every_accent);
     s.validation.train_on_fitting_voices_only =
         param("validation_train_fitting_only", s.validation.train_on_fitting_voices_only);
     s.validation.confidence_cohorts.clear();

@@ -394,6 +394,7 @@ struct RuleChoice {
   double template_weight = 0, combined_rejection = 0, confidence_rejection = 0;
   int confidence_cohort = 1;
   double accuracy = 0, rejected_unknown = 0, accuracy_without_rejection = 0;
+  double worst_accent_rejected_unknown = 0;  // in the validation accent that rejects the fewest
 };
 
 // Every validation utterance's word scores (utterances without speech are rejected anyway).
@@ -402,7 +403,20 @@ struct ValidationScores {
   std::vector<std::vector<WordScore>> unknown;
   std::vector<std::string> known_voice, unknown_voice;
   long known_count = 0, unknown_count = 0;
+  // The accent of each scored unknown utterance (an index into unknown_accent_count) and the
+  // number of unknown utterances of each accent, those without speech included.
+  std::vector<size_t> unknown_accent;
+  std::vector<long> unknown_accent_count;
 };
+
+// The index of the voice's accent in `accents`, added when new.
+size_t accent_index(std::vector<std::string>& accents, const std::string& voice) {
+  const std::string accent = parse_voice(voice).accent;
+  const auto found = std::find(accents.begin(), accents.end(), accent);
+  if (found != accents.end()) return static_cast<size_t>(found - accents.begin());
+  accents.push_back(accent);
+  return accents.size() - 1;
+}
 
 ValidationScores validation_scores(const SpeechModel& model, FeatureExtractor& extractor,
                                    const CorpusSplit& split) {
@@ -414,11 +428,17 @@ ValidationScores validation_scores(const SpeechModel& model, FeatureExtractor& e
       v.known.push_back({word_index(model, u.entry.label), model.ensemble_word_scores(*patterns)});
       v.known_voice.push_back(u.entry.voice);
     }
-  for (const Utterance& u : split.validation_unknown)
+  std::vector<std::string> accents;
+  for (const Utterance& u : split.validation_unknown) {
+    const size_t accent = accent_index(accents, u.entry.voice);
+    v.unknown_accent_count.resize(accents.size());
+    ++v.unknown_accent_count[accent];
     if (const auto patterns = extractor.temporal_patterns(u.samples)) {
       v.unknown.push_back(model.ensemble_word_scores(*patterns));
       v.unknown_voice.push_back(u.entry.voice);
+      v.unknown_accent.push_back(accent);
     }
+  }
   return v;
 }
 
@@ -443,13 +463,25 @@ void append_validation_scores_csv(const std::filesystem::path& path, const Valid
   std::fclose(file);
 }
 
+// The share of unknown utterances rejected in the accent that rejects the fewest; the scored
+// ones are given by whether each was rejected, those without speech count as rejected.
+double worst_accent_rejection(const ValidationScores& v, const std::vector<char>& rejected) {
+  std::vector<long> accepted(v.unknown_accent_count.size(), 0);
+  for (size_t u = 0; u < rejected.size(); ++u) accepted[v.unknown_accent[u]] += !rejected[u];
+  double worst = 1;
+  for (size_t a = 0; a < accepted.size(); ++a)
+    worst = std::min(worst, 1 - fraction(accepted[a], v.unknown_accent_count[a]));
+  return worst;
+}
+
 // The template weight, combined threshold and confidence threshold that recognise the most
 // validation utterances of known words while rejecting at least the wanted share of unknown
-// ones (ValidationSettings::unknown_rejection).
+// ones (ValidationSettings::unknown_rejection; with rejection_in_every_accent, in each accent).
 RuleChoice choose_rule_on_validation(const ValidationScores& v,
                                      const ValidationSettings& settings) {
   RuleChoice best;
   bool best_reaches = false;
+  double best_targeted = -1;
   best.accuracy = best.rejected_unknown = -1;
   for (const int cohort : settings.confidence_cohorts)
     for (const double weight : settings.template_weights) {
@@ -464,6 +496,7 @@ RuleChoice choose_rule_on_validation(const ValidationScores& v,
         known_scores.push_back(c.score);
       }
       for (const auto& scores : v.unknown) unknown.push_back(choose(scores, weight, cohort));
+      std::vector<char> unknown_rejected(unknown.size());
       std::sort(known_scores.begin(), known_scores.end());
       std::vector<double> thresholds = {std::numeric_limits<double>::max()};
       for (int q = 40; q <= 100 && !known_scores.empty(); ++q)
@@ -477,28 +510,34 @@ RuleChoice choose_rule_on_validation(const ValidationScores& v,
           };
           long right = 0, rejected = 0;
           for (const auto& [correct, c] : known) right += correct && accepted(c);
-          for (const Choice& c : unknown) rejected += !accepted(c);
+          for (size_t u = 0; u < unknown.size(); ++u)
+            rejected += unknown_rejected[u] = !accepted(unknown[u]);
           // Unknown utterances without speech are rejected too.
           rejected += v.unknown_count - static_cast<long>(unknown.size());
           const double accuracy = fraction(right, v.known_count);
           const double rejected_unknown = fraction(rejected, v.unknown_count);
-          const bool reaches = rejected_unknown >= settings.unknown_rejection;
+          const double worst_accent = worst_accent_rejection(v, unknown_rejected);
+          // The share the target is asked of, which a rule short of it raises first.
+          const double targeted =
+              settings.rejection_in_every_accent ? worst_accent : rejected_unknown;
+          const bool reaches = targeted >= settings.unknown_rejection;
           const bool better =
               reaches != best_reaches ? reaches
-              : reaches
-                  ? accuracy > best.accuracy ||
-                        (accuracy == best.accuracy && rejected_unknown > best.rejected_unknown)
-                  : rejected_unknown > best.rejected_unknown ||
-                        (rejected_unknown == best.rejected_unknown && accuracy > best.accuracy);
+              : reaches               ? accuracy > best.accuracy || (accuracy == best.accuracy &&
+                                                       rejected_unknown > best.rejected_unknown)
+                                      : targeted > best_targeted ||
+                              (targeted == best_targeted && accuracy > best.accuracy);
           if (!better) continue;
           best_reaches = reaches;
+          best_targeted = targeted;
           best = {weight,
                   threshold,
                   confidence,
                   cohort,
                   accuracy,
                   rejected_unknown,
-                  fraction(right_without_rejection, v.known_count)};
+                  fraction(right_without_rejection, v.known_count),
+                  worst_accent};
         }
     }
   return best;
@@ -577,6 +616,15 @@ bool VoiceSplit::held_out(const std::string& voice) const {
 EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Vocabulary& vocabulary,
                                  const EvaluationSettings& settings, nn::Rng& rng,
                                  const std::filesystem::path& model_out) {
+  if (!(settings.validation.unknown_rejection >= 0 && settings.validation.unknown_rejection <= 1))
+    throw std::invalid_argument(
+        "validation_unknown_rejection (--validation-unknown-rejection) is a share of unknown "
+        "words from 0 to 1, not " +
+        std::to_string(settings.validation.unknown_rejection));
+  if (settings.validation.rejection_in_every_accent && !settings.validation.enabled())
+    throw std::invalid_argument(
+        "validation_rejection_per_accent (--validation-rejection-per-accent) needs validation "
+        "voices: set validation_accents or validation_variants");
   for (const int cohort : settings.validation.confidence_cohorts)
     if (cohort < 1 || cohort > 1000)
       throw std::invalid_argument("confidence cohorts must be 1 to 1000 words, not " +
@@ -736,6 +784,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
           band);
     m["validation_accuracy"] = chosen.accuracy;
     m["validation_rejected_unknown_fraction"] = chosen.rejected_unknown;
+    m["validation_worst_accent_rejected_unknown_fraction"] = chosen.worst_accent_rejected_unknown;
+    m["validation_rejection_per_accent"] = settings.validation.rejection_in_every_accent;
     m["validation_accuracy_without_rejection"] = chosen.accuracy_without_rejection;
     m["validation_utterances"] =
         static_cast<double>(split.validation_known.size() + split.validation_unknown.size());

@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   app.add_option("--validation-unknown-rejection", settings.validation.unknown_rejection,
                  "share of the validation voices' unknown words the chosen rule must reject");
+  app.add_option("--validation-rejection-per-accent", settings.validation.rejection_in_every_accent,
+                 "ask that share in every validation accent (1), not over all of them (0)");
   app.add_option("--validation-refit", settings.validation.refit_on_all_training_voices,
                  "after choosing the rule, fit the templates on all training voices (1) or keep "
                  "them of the fitting voices (0)");

@@ -37,6 +37,10 @@ struct ValidationSettings {
   // rejecting at least this share of their unknown words (or, when none does, the one that
   // rejects the most).
   double unknown_rejection = 0.90;
+  // Ask that share of every validation accent's unknown words, not of all of them together: an
+  // unseen accent's unknown words lie nearer the known ones, and a rule that holds in the
+  // hardest validation accent carries better to unseen voices (docs/speech.md, sixth round).
+  bool rejection_in_every_accent = false;
   // Once the rule is chosen, the templates are fitted again on all the training voices
   // (fitting and validation), as the RNNPB was trained on them.
   bool refit_on_all_training_voices = true;
