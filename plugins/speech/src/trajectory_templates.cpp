@@ -1,31 +1,108 @@
 #include "speech/trajectory_templates.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 namespace cubsim::speech {
 
-double trajectory_distance(const nn::Sequence& a, const nn::Sequence& b, int band) {
-  const Eigen::Index n = a.rows(), m = b.rows();
-  if (a.cols() != b.cols() || n == 0 || std::abs(n - m) > band)
-    return std::numeric_limits<double>::infinity();
-  if (band == 0) return std::sqrt((a - b).squaredNorm() / static_cast<double>(a.size()));
-  // cost(i, j): the cheapest alignment of a's first i steps with b's first j.
+namespace {
+
+// A trajectory's values step by step (row-major), as the alignment reads them.
+struct FlatTrajectory {
+  const double* values;
+  Eigen::Index steps, dims;
+  double at(Eigen::Index step, Eigen::Index dim) const { return values[step * dims + dim]; }
+};
+
+std::vector<double> row_major(const nn::Sequence& t) {
+  std::vector<double> values(static_cast<size_t>(t.size()));
+  for (Eigen::Index i = 0; i < t.rows(); ++i)
+    for (Eigen::Index d = 0; d < t.cols(); ++d)
+      values[static_cast<size_t>(i * t.cols() + d)] = t(i, d);
+  return values;
+}
+
+// The squared distance of a's step i to b's step j, summed over the values in the order of
+// Eigen's squaredNorm, so the cost is the same to the last bit as before the flat layout.
+double step_cost(const FlatTrajectory& a, Eigen::Index i, const FlatTrajectory& b, Eigen::Index j) {
+  double step = 0;
+  for (Eigen::Index d = 0; d < a.dims; ++d) {
+    const double difference = a.at(i, d) - b.at(j, d);
+    step += difference * difference;
+  }
+  return step;
+}
+
+// The cheapest alignment's summed squared step (trajectory_distance before its root mean), or
+// infinity once every alignment of a's first steps costs more than `abandon_above`: costs only
+// grow along a path, so such a pair can no longer be among the nearest.
+double alignment_cost(const FlatTrajectory& a, const FlatTrajectory& b, int band,
+                      double abandon_above) {
+  const Eigen::Index n = a.steps, m = b.steps;
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> cost(static_cast<size_t>((n + 1) * (m + 1)), inf);
-  const auto at = [m](Eigen::Index i, Eigen::Index j) {
-    return static_cast<size_t>(i * (m + 1) + j);
-  };
-  cost[0] = 0;
-  for (Eigen::Index i = 1; i <= n; ++i)
-    for (Eigen::Index j = std::max<Eigen::Index>(1, i - band); j <= std::min(m, i + band); ++j) {
-      const double step = (a.row(i - 1) - b.row(j - 1)).squaredNorm();
-      cost[at(i, j)] =
-          step + std::min({cost[at(i - 1, j - 1)], cost[at(i - 1, j)], cost[at(i, j - 1)]});
+  // Two rows of cost(i, j), the cheapest alignment of a's first i steps with b's first j; on
+  // the stack for the usual lengths (recognition runs thousands of alignments per utterance).
+  constexpr Eigen::Index kStackSteps = 64;
+  std::array<double, 2 * (kStackSteps + 1)> on_stack;
+  std::vector<double> on_heap;
+  double* previous = on_stack.data();
+  if (m > kStackSteps) on_heap.resize(static_cast<size_t>(2 * (m + 1))), previous = on_heap.data();
+  double* current = previous + (m + 1);
+  std::fill(previous, previous + 2 * (m + 1), inf);
+  previous[0] = 0;
+  for (Eigen::Index i = 1; i <= n; ++i) {
+    const Eigen::Index first = std::max<Eigen::Index>(1, i - band);
+    const Eigen::Index last = std::min(m, i + band);
+    // Only the band's cells and the one before it are read in the next row.
+    for (Eigen::Index j = std::max<Eigen::Index>(0, first - 1); j <= std::min(m, last + 1); ++j)
+      current[j] = inf;
+    double row_cheapest = inf;
+    for (Eigen::Index j = first; j <= last; ++j) {
+      const double cost =
+          step_cost(a, i - 1, b, j - 1) + std::min({previous[j - 1], previous[j], current[j - 1]});
+      current[j] = cost;
+      row_cheapest = std::min(row_cheapest, cost);
     }
-  return std::sqrt(cost[at(n, m)] / static_cast<double>(a.size()));
+    if (row_cheapest > abandon_above) return inf;
+    std::swap(previous, current);
+  }
+  return previous[m];
+}
+
+double alignment_cost(const nn::Sequence& a, const nn::Sequence& b, int band,
+                      double abandon_above) {
+  const std::vector<double> flat_a = row_major(a), flat_b = row_major(b);
+  return alignment_cost({flat_a.data(), a.rows(), a.cols()}, {flat_b.data(), b.rows(), b.cols()},
+                        band, abandon_above);
+}
+
+bool alignable(const nn::Sequence& a, const nn::Sequence& b, int band) {
+  return a.cols() == b.cols() && a.rows() > 0 && std::abs(a.rows() - b.rows()) <= band;
+}
+
+// The cost of aligning step i with step i throughout, summed as alignment_cost sums a path, so
+// never below it; infinity for trajectories of other shapes.
+double diagonal_cost(const FlatTrajectory& a, const FlatTrajectory& b) {
+  if (a.steps != b.steps || a.dims != b.dims) return std::numeric_limits<double>::infinity();
+  double cost = 0;
+  for (Eigen::Index i = 0; i < a.steps; ++i) cost = step_cost(a, i, b, i) + cost;
+  return cost;
+}
+
+// The root mean of an alignment cost over the trajectory's values.
+double distance_of_cost(double cost, const nn::Sequence& a) {
+  return std::sqrt(cost / static_cast<double>(a.size()));
+}
+
+}  // namespace
+
+double trajectory_distance(const nn::Sequence& a, const nn::Sequence& b, int band) {
+  if (!alignable(a, b, band)) return std::numeric_limits<double>::infinity();
+  if (band == 0) return std::sqrt((a - b).squaredNorm() / static_cast<double>(a.size()));
+  return distance_of_cost(alignment_cost(a, b, band, std::numeric_limits<double>::infinity()), a);
 }
 
 namespace {
@@ -91,16 +168,64 @@ TrajectoryTemplates TrajectoryTemplates::fit_groups(
       templates.word_of_.push_back(w);
     }
   }
+  templates.index_means_by_word();
   return templates;
 }
 
 double TrajectoryTemplates::relative_distance(const nn::Sequence& trajectory, size_t word) const {
   if (empty()) return 0.0;
+  const auto& means = means_of_word_.at(word);
   std::vector<double> distances;
-  for (size_t m = 0; m < means_.size(); ++m)
-    if (word_of_[m] == word)
-      distances.push_back(trajectory_distance(trajectory, means_[m], metric_.band));
+  distances.reserve(means.size());
+  if (metric_.band == 0) {
+    for (const size_t m : means) distances.push_back(trajectory_distance(trajectory, means_[m], 0));
+    return nearest_mean(std::move(distances), metric_.neighbours) / reach_.at(word);
+  }
+  // A mean whose alignment already costs more than the k-th cheapest known cannot be among
+  // the k nearest: its search is abandoned, and its distance (infinity) is left out by
+  // nearest_mean, which sums the same nearest distances as before. The diagonal path's cost
+  // bounds each alignment from above (summed in the same order, so also in floating point);
+  // the means are searched cheapest diagonal first, so the bound tightens early.
+  const auto k = static_cast<size_t>(std::max(metric_.neighbours, 1));
+  std::vector<std::pair<double, size_t>> by_diagonal;
+  by_diagonal.reserve(means.size());
+  const std::vector<double> heard_values = row_major(trajectory);
+  const FlatTrajectory heard{heard_values.data(), trajectory.rows(), trajectory.cols()};
+  const auto flat_mean = [&](size_t m) {
+    return FlatTrajectory{flat_means_[m].data(), means_[m].rows(), means_[m].cols()};
+  };
+  for (const size_t m : means) by_diagonal.push_back({diagonal_cost(heard, flat_mean(m)), m});
+  std::sort(by_diagonal.begin(), by_diagonal.end());
+  const double diagonal_bound =
+      by_diagonal.size() >= k ? by_diagonal[k - 1].first : std::numeric_limits<double>::infinity();
+  std::vector<double> nearest_costs;  // a max-heap of the k smallest alignment costs so far
+  for (const auto& [diagonal, m] : by_diagonal) {
+    if (!alignable(trajectory, means_[m], metric_.band)) {
+      distances.push_back(std::numeric_limits<double>::infinity());
+      continue;
+    }
+    const double bound =
+        nearest_costs.size() < k ? diagonal_bound : std::min(diagonal_bound, nearest_costs.front());
+    const double cost = alignment_cost(heard, flat_mean(m), metric_.band, bound);
+    distances.push_back(distance_of_cost(cost, trajectory));
+    if (std::isinf(cost)) continue;
+    nearest_costs.push_back(cost);
+    std::push_heap(nearest_costs.begin(), nearest_costs.end());
+    if (nearest_costs.size() > k) {
+      std::pop_heap(nearest_costs.begin(), nearest_costs.end());
+      nearest_costs.pop_back();
+    }
+  }
   return nearest_mean(std::move(distances), metric_.neighbours) / reach_.at(word);
+}
+
+void TrajectoryTemplates::index_means_by_word() {
+  means_of_word_.assign(reach_.size(), {});
+  flat_means_.clear();
+  for (size_t m = 0; m < means_.size(); ++m) {
+    means_of_word_.at(word_of_[m]).push_back(m);
+    flat_means_.push_back(row_major(means_[m]));
+  }
 }
 
 void TrajectoryTemplates::scale_reach(double factor) {
@@ -164,6 +289,7 @@ TrajectoryTemplates TrajectoryTemplates::load(StateReader& in) {
   }
   for (const double reach : templates.reach_)
     if (!(reach > 0)) throw std::runtime_error("a trajectory template of the wrong reach");
+  templates.index_means_by_word();
   return templates;
 }
 

@@ -62,7 +62,11 @@ class TrajectoryTemplates {
   std::vector<nn::Sequence> means_;
   std::vector<size_t> word_of_;  // the word of each mean (file version 5; before, one per word)
   std::vector<double> reach_;    // per word
-  TemplateMetric metric_;        // file version 6; before, position by position, one mean
+  // The indices of each word's means, so that a word's distance searches its own alone.
+  std::vector<std::vector<size_t>> means_of_word_;
+  std::vector<std::vector<double>> flat_means_;  // each mean step by step, as aligned
+  void index_means_by_word();
+  TemplateMetric metric_;  // file version 6; before, position by position, one mean
 };
 
 }  // namespace cubsim::speech
