@@ -68,13 +68,14 @@ endif()
 # time-warped distance to the 3 nearest training voices, refitted on all 6 training voices
 # (6 x 20 trajectories); the chosen rule rejects at least 0.9 of the validation voices' unknown
 # words, and a split leaving no voice to fit on is refused naming the validation setting.
-run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+set(validated_rule_args --set speech_eval.corpus=${OUT}/corpus
     --set speech_eval.model=${OUT}/eval/speech_words.speech-model
     --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
     --set speech_eval.template_margin=1.0 --set speech_eval.template_groups=voice
     --set speech_eval.template_neighbours=3 --set speech_eval.template_band=1
     --set speech_eval.validation_variants=f2
-    --set "speech_eval.validation_template_weights=0 64"
+    --set "speech_eval.validation_template_weights=0 64")
+run(${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
     --set speech_eval.scores_csv=${OUT}/validated_scores.csv
     --report ${OUT}/validated.json --output ${OUT}/validated)
 file(READ ${OUT}/validated.json report)
@@ -105,13 +106,7 @@ endif()
 # The same rule asked to reject 0.9 of the unknown words in every validation accent (the f2
 # voice of each of the 3 training accents): it does in the accent that rejects the fewest, and
 # the stricter target recognises no more validation words than the target over all of them.
-run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
-    --set speech_eval.model=${OUT}/eval/speech_words.speech-model
-    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
-    --set speech_eval.template_margin=1.0 --set speech_eval.template_groups=voice
-    --set speech_eval.template_neighbours=3 --set speech_eval.template_band=1
-    --set speech_eval.validation_variants=f2
-    --set "speech_eval.validation_template_weights=0 64"
+run(${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
     --set speech_eval.validation_rejection_per_accent=true
     --report ${OUT}/per_accent.json --output ${OUT}/per_accent)
 string(JSON overall_worst GET ${report} metrics speech_eval
