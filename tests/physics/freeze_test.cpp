@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "refusal.hpp"
 #include "scene_builder.hpp"
 
 namespace cubsim::test {
@@ -110,24 +111,12 @@ TEST(Freeze, ACommandThatWouldMoveAFrozenJointWarnsOnce) {
 TEST(Freeze, BadPatternsAreRefusedWithTheirName) {
   {
     Robot robot = fixed_base_robot();
-    PhysicsHarness harness({{"freeze", "bot/knee"}});
-    try {
-      harness.build(robot.builder.scene());
-      FAIL() << "a pattern matching no joint was accepted";
-    } catch (const std::exception& e) {
-      EXPECT_NE(std::string(e.what()).find("'bot/knee' matches no joint"), std::string::npos)
-          << e.what();
-    }
+    expect_build_refused({{"freeze", "bot/knee"}}, robot.builder.scene(),
+                         {"'bot/knee' matches no joint"});
   }
-  Robot robot = fixed_base_robot();
-  PhysicsHarness harness({{"freeze", "bot/hip"}});  // its parent, the base, still moves
-  try {
-    harness.build(robot.builder.scene());
-    FAIL() << "a joint under a moving link was frozen";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("'bot/hip' cannot be frozen"), std::string::npos)
-        << e.what();
-  }
+  Robot robot = fixed_base_robot();  // the hip's parent, the base, still moves
+  expect_build_refused({{"freeze", "bot/hip"}}, robot.builder.scene(),
+                       {"'bot/hip' cannot be frozen"});
 }
 
 }  // namespace cubsim::test

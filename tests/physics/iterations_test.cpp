@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "refusal.hpp"
 #include "scene_builder.hpp"
 
 namespace cubsim::test {
@@ -167,17 +168,10 @@ TEST(Iterations, TheIslandsOfJointsNamedInFullIterationsAlwaysGetTheFullCount) {
   // A pattern that matches no joint is refused, whether or not the counts differ.
   for (const char* untouched : {"10", "80"}) {
     LeverScene s = lever_scene(false);
-    PhysicsHarness harness({{"iterations", "80"},
-                            {"untouched_iterations", untouched},
-                            {"full_iterations", "arm/elbow"}});
-    try {
-      harness.build(s.builder.scene());
-      ADD_FAILURE() << "a pattern that matches no joint was accepted";
-    } catch (const std::runtime_error& error) {
-      EXPECT_NE(std::string(error.what()).find("full_iterations"), std::string::npos)
-          << error.what();
-      EXPECT_NE(std::string(error.what()).find("arm/elbow"), std::string::npos) << error.what();
-    }
+    expect_build_refused({{"iterations", "80"},
+                          {"untouched_iterations", untouched},
+                          {"full_iterations", "arm/elbow"}},
+                         s.builder.scene(), {"full_iterations", "arm/elbow"});
   }
 }
 
@@ -205,14 +199,8 @@ TEST(Iterations, BadDirectJointsAreRefusedByName) {
   expect_refused({{"direct_joints", "arm/pivot"}, {"solver", "full"}}, "direct_joints");
   expect_refused({{"direct_joints", "arm/pivot"}, {"auto_disable", "true"}}, "direct_joints");
   LeverScene s = lever_scene(false);
-  PhysicsHarness harness({{"direct_joints", "arm/elbow"}});
-  try {
-    harness.build(s.builder.scene());
-    ADD_FAILURE() << "a pattern that matches no joint was accepted";
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("direct_joints"), std::string::npos) << error.what();
-    EXPECT_NE(std::string(error.what()).find("arm/elbow"), std::string::npos) << error.what();
-  }
+  expect_build_refused({{"direct_joints", "arm/elbow"}}, s.builder.scene(),
+                       {"direct_joints", "arm/elbow"});
 }
 
 TEST(Iterations, BadUntouchedCountsAreRefusedByName) {
