@@ -74,19 +74,25 @@ std::vector<LabelledPatterns> two_speaker_groups(cubsim::speech::FeatureExtracto
   return training;
 }
 
+// The three words trained briefly on the two speaker groups (10 SOM cycles per word).
+cubsim::speech::TrainedSpeech brief_model(cubsim::speech::FeatureExtractor& extractor, int epochs,
+                                          double template_margin, uint64_t seed) {
+  cubsim::speech::TrainingSettings settings;
+  settings.epochs = epochs;
+  settings.som_cycles = 10;
+  settings.template_margin = template_margin;
+  cubsim::nn::Rng rng(seed);
+  return cubsim::speech::train_speech_model(two_speaker_groups(extractor), kLabels,
+                                            extractor.config(), settings, rng);
+}
+
 // One PB per word and voice group: 3 words x 2 groups give 6 prototypes, and /speech/pb's
 // word PBs stay one per word; templates and prototypes survive saving.
 TEST(SpeechModel, KeepsOnePrototypePerWordAndGroupAndItsTemplatesWhenReloaded) {
   cubsim::speech::FeatureConfig features;
   features.analysis_window = 512;
   cubsim::speech::FeatureExtractor extractor(features);
-  cubsim::speech::TrainingSettings settings;
-  settings.epochs = 200;
-  settings.som_cycles = 10;
-  settings.template_margin = 1.5;
-  cubsim::nn::Rng rng(3);
-  const auto trained = cubsim::speech::train_speech_model(two_speaker_groups(extractor), kLabels,
-                                                          extractor.config(), settings, rng);
+  const auto trained = brief_model(extractor, 200, 1.5, 3);
   ASSERT_EQ(trained.model.prototypes().size(), 6u);
   ASSERT_EQ(trained.model.word_pbs().size(), 3u);
   ASSERT_FALSE(trained.model.templates().empty());
@@ -119,14 +125,9 @@ std::vector<float> up_and_down_sweep() {
 
 // A model of the three words trained briefly (100 epochs, 10 SOM cycles per word), with the
 // template test at its plain reach: what the recognition-rule tests start from.
-cubsim::speech::TrainedSpeech quick_model(cubsim::speech::FeatureExtractor& extractor) {
-  cubsim::speech::TrainingSettings settings;
-  settings.epochs = 100;
-  settings.som_cycles = 10;
-  settings.template_margin = 1.0;
-  cubsim::nn::Rng rng(4);
-  return cubsim::speech::train_speech_model(two_speaker_groups(extractor), kLabels,
-                                            extractor.config(), settings, rng);
+cubsim::speech::TrainedSpeech quick_model(cubsim::speech::FeatureExtractor& extractor,
+                                          uint64_t seed = 4) {
+  return brief_model(extractor, 100, 1.0, seed);
 }
 
 // The template test: a word's own sound lies within its reach, a sweep up and down again,
@@ -291,14 +292,7 @@ TEST(SpeechModel, KeepsTheFrontEndAndChoosesWarpsWithItsSom) {
 TEST(SpeechModel, AveragesItsEnsembleMembersScoresAndKeepsThemWhenReloaded) {
   cubsim::speech::FeatureExtractor extractor({});
   const auto model = quick_model(extractor).model;
-  cubsim::speech::TrainingSettings settings;
-  settings.epochs = 100;
-  settings.som_cycles = 10;
-  settings.template_margin = 1.0;
-  cubsim::nn::Rng rng(9);
-  const auto other = cubsim::speech::train_speech_model(two_speaker_groups(extractor), kLabels,
-                                                        extractor.config(), settings, rng)
-                         .model;
+  const auto other = quick_model(extractor, 9).model;
   auto ensemble = model;
   ensemble.add_member(other);
   const auto patterns = extractor.temporal_patterns(word("fall", 1.0));
