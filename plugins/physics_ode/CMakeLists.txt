@@ -10,5 +10,6 @@ cubsim_add_plugin(physics_ode
   settings.cpp
   freeze_plan.cpp
   solver_islands.cpp
-  solver_log.cpp)
+  solver_log.cpp
+  armature.cpp)
 target_link_libraries(physics_ode PRIVATE PkgConfig::ODE Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "armature.hpp"
 #include "body_set.hpp"
 #include "contact_stage.hpp"
 #include "freeze_plan.hpp"
@@ -52,6 +53,7 @@ class PhysicsOde final : public PhysicsPlugin {
     const FreezePlan frozen = plan_freeze(scene, settings_.freeze);
     bodies_ = std::make_unique<BodySet>(scene, frozen.static_body, settings_, *world_, host());
     joints_ = std::make_unique<JointSet>(scene, frozen.frozen_joint, *bodies_, *world_, host());
+    apply_armature(settings_.armature, *joints_);
     contacts_ = std::make_unique<ContactStage>(settings_, scene.gravity, scene);
     controllers_ = std::make_unique<JointControllers>(*joints_, settings_.position_gains,
                                                       settings_.hold_initial, host());

@@ -1,5 +1,6 @@
 #include "settings.hpp"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -33,6 +34,38 @@ bool read_initial_mode(Plugin& plugin) {
   require(mode == "idle" || mode == "position",
           "parameter 'initial_mode' is '" + mode + "'; use \"idle\" or \"position\"");
   return mode == "position";
+}
+
+// Larger than any robot link's own inertia by orders of magnitude: a bigger value is a typo.
+constexpr double kMaxArmature = 10.0;  // kg m^2
+
+double parse_inertia(const std::string& entry, const std::string& value) {
+  const std::string wrong = "physics_ode: parameter 'armature' entry '" + entry + "' has value '" +
+                            value + "'; give an inertia in (0, 10] kg m^2, e.g. \"icub/r_index_*=0.001\"";
+  size_t used = 0;
+  double inertia = 0;
+  try {
+    inertia = std::stod(value, &used);
+  } catch (const std::exception&) {
+    throw std::invalid_argument(wrong);
+  }
+  if (used != value.size() || !std::isfinite(inertia) || inertia <= 0 || inertia > kMaxArmature)
+    throw std::invalid_argument(wrong);
+  return inertia;
+}
+
+// "PATTERN=VALUE ...": throws naming a malformed entry or value.
+std::vector<ArmatureRule> parse_armature(const std::string& text) {
+  std::vector<ArmatureRule> rules;
+  std::istringstream words(text);
+  for (std::string entry; words >> entry;) {
+    const size_t equals = entry.find('=');
+    if (equals == std::string::npos || equals == 0)
+      throw std::invalid_argument("physics_ode: parameter 'armature' entry '" + entry +
+                                  "' is not PATTERN=VALUE; give e.g. \"icub/r_*=0.001\"");
+    rules.push_back({entry.substr(0, equals), parse_inertia(entry, entry.substr(equals + 1))});
+  }
+  return rules;
 }
 
 }  // namespace
@@ -119,6 +152,7 @@ Settings read_settings(Plugin& plugin) {
   s.hold_initial = read_initial_mode(plugin);
   std::istringstream freeze(plugin.param<std::string>("freeze", ""));
   for (std::string pattern; freeze >> pattern;) s.freeze.push_back(pattern);
+  s.armature = parse_armature(plugin.param<std::string>("armature", ""));
   std::istringstream pairs(plugin.param<std::string>("self_collide", ""));
   bool second = false;
   for (std::string word; pairs >> word;) {

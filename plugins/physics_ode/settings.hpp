@@ -14,6 +14,12 @@ struct PidGains {
   double kd = 0.0;   // dimensionless
 };
 
+// The `armature` parameter's entries: reflected motor inertia added about matching hinges.
+struct ArmatureRule {
+  std::string pattern;  // scene joint names "<robot>/<joint>", '*' = any run of characters
+  double inertia = 0;   // kg m^2 added about the hinge axis
+};
+
 struct Settings {
   double step = 0.001;  // the host's physics step, s
   int substeps = 1;
@@ -57,6 +63,7 @@ struct Settings {
   bool self_collision = false;      // links of one robot collide with each other
   bool hold_initial = false;        // joints start in position mode at their initial position
   std::vector<std::string> freeze;  // joint name patterns whose links become static
+  std::vector<ArmatureRule> armature;  // in order: the first rule matching a hinge applies
   // self_collide "A | B": links of one robot matching A collide with those matching B (body
   // name patterns, e.g. the hands against the torso), even with self_collision off.
   std::vector<std::string> self_collide_a, self_collide_b;

@@ -15,6 +15,7 @@ add_executable(physics_ode_tests
   rolling_test.cpp
   rest_test.cpp
   iterations_test.cpp
+  armature_test.cpp
 
 
 

@@ -1,0 +1,121 @@
+// armature: a motor's reflected inertia added about its hinge. A compound pendulum with
+// armature a swings with period 2 pi sqrt((m L^2 + I + a) / (m g L)); the pendulum's frame is
+// turned about the vertical so that the hinge axis is not the body's own x axis.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "refusal.hpp"
+#include "scene_builder.hpp"
+
+namespace cubsim::test {
+namespace {
+
+using Params = std::initializer_list<std::pair<const std::string, std::string>>;
+
+constexpr double kLength = 0.5;
+constexpr double kMass = 1.0;
+constexpr double kOwnInertia = 3.6e-4;  // about the com, the same about every axis
+constexpr double kStart = 0.05;         // rad
+
+// The link frame is turned by 60 degrees about z, then swung by kStart about x (the hinge): in
+// body coordinates the hinge axis is (cos 60, -sin 60, 0), and an armature added about the
+// world's x axis taken as a body axis would add only a quarter of its inertia.
+Pose swung_and_turned_frame() {
+  const double turn = std::numbers::pi / 3;
+  const double c = std::cos(kStart / 2), s = std::sin(kStart / 2);
+  const double cz = std::cos(turn / 2), sz = std::sin(turn / 2);
+  // (swing about x) * (turn about z)
+  const double w = c * cz, x = cz * s, y = -s * sz, z = c * sz;
+  const double norm = std::sqrt(x * x + y * y + z * z);
+  return at(0, 0, 2.0, 2 * std::acos(w), x / norm, y / norm, z / norm);
+}
+
+SceneBuilder pendulum_scene() {
+  SceneBuilder builder;
+  LinkSpec arm;
+  arm.model = "pendulum";
+  arm.link = "arm";
+  arm.pose = swung_and_turned_frame();
+  arm.mass = kMass;
+  arm.com = {0, 0, -kLength};
+  arm.inertia = {kOwnInertia, 0, 0, kOwnInertia, 0, kOwnInertia};
+  Shape bob = sphere(0.01);
+  bob.pose = at(0, 0, -kLength);
+  arm.shapes = {bob};
+  const int32_t body = builder.link(arm);
+  JointSpec hinge;
+  hinge.model = "pendulum";
+  hinge.name = "hinge";
+  hinge.child = body;
+  hinge.anchor = {0, 0, 2.0};
+  hinge.axis = {1, 0, 0};
+  hinge.initial_position = kStart;
+  builder.joint(hinge);
+  return builder;
+}
+
+double measured_period(Params params) {
+  SceneBuilder builder = pendulum_scene();
+  PhysicsHarness harness(params);
+  harness.build(builder.scene());
+  const auto angle = [&] { return harness.latest<JointState>("/pendulum/state")->position.at(0); };
+  std::vector<double> crossings;
+  double previous = angle();
+  while (harness.time() < 8.0) {
+    harness.step();
+    const double now = angle();
+    if ((previous > 0) != (now > 0))
+      crossings.push_back(harness.time() - harness.dt() * now / (now - previous));
+    previous = now;
+  }
+  if (crossings.size() < 4) return 0;
+  return 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+}
+
+double analytic_period(double armature) {
+  return 2 * std::numbers::pi *
+         std::sqrt((kMass * kLength * kLength + kOwnInertia + armature) / (kMass * 9.81 * kLength));
+}
+
+void expect_configure_refused(const std::string& armature, const std::string& naming) {
+  PhysicsHarness harness({{"armature", armature}});
+  try {
+    harness.configure();
+    ADD_FAILURE() << "armature = \"" << armature << "\" was accepted";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("armature"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find(naming), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+
+TEST(Armature, SlowsAPendulumAsTheAddedInertiaSays) {
+  const double plain = measured_period({});
+  EXPECT_NEAR(plain / analytic_period(0), 1.0, 0.01) << plain;
+  // As much again as the bob's own inertia about the hinge: sqrt(2) times the period.
+  const double geared = measured_period({{"armature", "pendulum/hinge=0.25"}});
+  EXPECT_NEAR(geared / analytic_period(0.25), 1.0, 0.01) << geared;
+  EXPECT_GT(geared / plain, 1.35);
+}
+
+TEST(Armature, TheFirstMatchingRuleApplies) {
+  const double first = measured_period({{"armature", "pendulum/hinge=0.25 pendulum/*=2"}});
+  EXPECT_NEAR(first / analytic_period(0.25), 1.0, 0.01) << first;
+}
+
+TEST(Armature, BadEntriesAreRefusedNamingThem) {
+  expect_configure_refused("pendulum/hinge", "'pendulum/hinge' is not PATTERN=VALUE");
+  expect_configure_refused("=0.1", "'=0.1' is not PATTERN=VALUE");
+  for (const char* value : {"0", "-0.1", "heavy", "0.1kg", "nan", "inf", "11"})
+    expect_configure_refused(std::string("pendulum/hinge=") + value,
+                             std::string("value '") + value + "'");
+  SceneBuilder builder = pendulum_scene();
+  expect_build_refused({{"armature", "pendulum/knee=0.1"}}, builder.scene(),
+                       {"armature", "pendulum/knee", "matches no moving hinge"});
+}
+
+}  // namespace cubsim::test
