@@ -41,7 +41,8 @@ constexpr double kMaxArmature = 10.0;  // kg m^2
 
 double parse_inertia(const std::string& entry, const std::string& value) {
   const std::string wrong = "physics_ode: parameter 'armature' entry '" + entry + "' has value '" +
-                            value + "'; give an inertia in (0, 10] kg m^2, e.g. \"icub/r_index_*=0.001\"";
+                            value +
+                            "'; give an inertia in (0, 10] kg m^2, e.g. \"icub/r_index_*=0.001\"";
   size_t used = 0;
   double inertia = 0;
   try {

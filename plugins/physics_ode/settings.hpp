@@ -60,9 +60,9 @@ struct Settings {
   int max_contacts = 8;                // per geom pair
   double max_speed = 100.0;            // m/s; faster means the simulation blew up
   PidGains position_gains;
-  bool self_collision = false;      // links of one robot collide with each other
-  bool hold_initial = false;        // joints start in position mode at their initial position
-  std::vector<std::string> freeze;  // joint name patterns whose links become static
+  bool self_collision = false;         // links of one robot collide with each other
+  bool hold_initial = false;           // joints start in position mode at their initial position
+  std::vector<std::string> freeze;     // joint name patterns whose links become static
   std::vector<ArmatureRule> armature;  // in order: the first rule matching a hinge applies
   // self_collide "A | B": links of one robot matching A collide with those matching B (body
   // name patterns, e.g. the hands against the torso), even with self_collision off.
