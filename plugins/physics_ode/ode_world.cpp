@@ -20,6 +20,7 @@ OdeWorld::OdeWorld(const Settings& settings, const double gravity[3])
   dWorldSetQuickStepNumIterations(world_, settings.iterations);
   current_iterations_ = settings.iterations;
   dWorldSetQuickStepW(world_, settings.sor_w);
+  sor_w_ = current_sor_w_ = settings.sor_w;
   dWorldSetAutoDisableFlag(world_, 0);
 }
 
@@ -36,6 +37,14 @@ void OdeWorld::step(double dt) {
 }
 
 void OdeWorld::step(double dt, int iterations) {
+  step(dt, iterations, sor_w_);
+}
+
+void OdeWorld::step(double dt, int iterations, double sor_w) {
+  if (sor_w != current_sor_w_) {
+    dWorldSetQuickStepW(world_, sor_w);
+    current_sor_w_ = sor_w;
+  }
   if (iterations != current_iterations_) {
     dWorldSetQuickStepNumIterations(world_, iterations);
     current_iterations_ = iterations;

@@ -27,6 +27,8 @@ class OdeWorld {
   // One solver step of dt seconds (QuickStep with its configured iterations, or these).
   void step(double dt);
   void step(double dt, int iterations);
+  // ... with QuickStep's over-relaxation sor_w for this step only.
+  void step(double dt, int iterations, double sor_w);
   // One step of dt by ODE's direct solver (dWorldStep), whatever the configured solver.
   void step_direct(double dt);
   void clear_contacts() { dJointGroupEmpty(contacts_); }
@@ -40,6 +42,8 @@ class OdeWorld {
   bool quickstep_;
   int iterations_;          // the configured count
   int current_iterations_;  // what ODE was last told
+  double sor_w_;            // the configured over-relaxation
+  double current_sor_w_;    // what ODE was last told
   dWorldID world_ = nullptr;
   dSpaceID space_ = nullptr;
   dSpaceID static_space_ = nullptr;

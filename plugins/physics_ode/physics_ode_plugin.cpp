@@ -152,7 +152,8 @@ class PhysicsOde final : public PhysicsPlugin {
  private:
   bool splits_iterations() const {
     return settings_.untouched_iterations < settings_.iterations ||
-           settings_.object_iterations < settings_.iterations;
+           settings_.object_iterations < settings_.iterations ||
+           settings_.touched_sor_w != settings_.sor_w;
   }
 
   void solve(double sim_time, double h) {
@@ -161,7 +162,9 @@ class PhysicsOde final : public PhysicsPlugin {
     const IterationCounts counts{settings_.iterations, settings_.untouched_iterations,
                                  settings_.object_iterations, kDirectSolver};
     solver_log_->add(sim_time, *islands_, counts);
-    islands_->step(*world_, h, counts);
+    const Relaxations relaxations{settings_.touched_sor_w, settings_.sor_w, settings_.sor_w,
+                                  settings_.sor_w};
+    islands_->step(*world_, h, counts, relaxations);
   }
 
   BodySet& built() {

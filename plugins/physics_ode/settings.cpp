@@ -103,6 +103,13 @@ Settings read_settings(Plugin& plugin) {
   require(
       s.sor_w > 0 && s.sor_w < 2,
       "parameter 'sor_w' (QuickStep's over-relaxation) must be in (0, 2); ODE's default is 1.3");
+  s.touched_sor_w = plugin.param("touched_sor_w", s.sor_w);
+  require(s.touched_sor_w > 0 && s.touched_sor_w < 2,
+          "parameter 'touched_sor_w' (QuickStep's over-relaxation for islands where a robot "
+          "touches an object) must be in (0, 2); by default it is 'sor_w'");
+  require(s.quickstep || s.touched_sor_w == s.sor_w,
+          "parameter 'touched_sor_w' needs solver=\"quickstep\" (the full solver does not "
+          "relax)");
   s.erp = plugin.param("erp", s.erp);
   require(s.erp >= 0 && s.erp <= 1, "parameter 'erp' must be in [0, 1]");
   s.cfm = plugin.param("cfm", s.cfm);
@@ -130,7 +137,8 @@ Settings read_settings(Plugin& plugin) {
   require(s.auto_disable_angular > 0, "parameter 'auto_disable_angular' must be > 0 rad/s");
   s.auto_disable_time = plugin.param("auto_disable_time", s.auto_disable_time);
   require(s.auto_disable_time > 0, "parameter 'auto_disable_time' must be > 0 seconds");
-  const bool split = s.untouched_iterations < s.iterations || s.object_iterations < s.iterations;
+  const bool split = s.untouched_iterations < s.iterations || s.object_iterations < s.iterations ||
+                     s.touched_sor_w != s.sor_w;
   require(!(s.auto_disable && split),
           "parameter 'auto_disable' cannot be combined with 'untouched_iterations' or "
           "'object_iterations' below 'iterations': solving the kinds of island apart restarts "

@@ -40,6 +40,9 @@ struct Settings {
   bool solver_log = false;
   // QuickStep's successive over-relaxation factor; 1.3 is ODE's own default.
   double sor_w = 1.3;
+  // ... for touched islands only (a hand holding an object): a grasp converges in fewer
+  // iterations over-relaxed more, where an arm in free space would overshoot its reach.
+  double touched_sor_w = 1.3;
   double erp = 0.2;
   double cfm = 1e-5;
   double mu = 0.8;  // default Coulomb friction coefficient

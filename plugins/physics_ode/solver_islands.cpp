@@ -182,35 +182,40 @@ void SolverIslands::count_rows(const std::vector<ContactRecord>& contacts) {
   }
 }
 
-void SolverIslands::step(OdeWorld& world, double dt, const IterationCounts& iterations) {
-  const auto solve = [&](int count) {
-    if (count == kDirectSolver)
+void SolverIslands::step(OdeWorld& world, double dt, const IterationCounts& iterations,
+                         const Relaxations& sor_w) {
+  const auto solve = [&](size_t kind) {
+    if (iterations[kind] == kDirectSolver)
       world.step_direct(dt);
     else
-      world.step(dt, count);
+      world.step(dt, iterations[kind], sor_w[kind]);
   };
-  // One call per count among the kinds present (kinds that share a count share the call).
+  const auto same_pass = [&](size_t a, size_t b) {
+    return iterations[a] == iterations[b] &&
+           (iterations[a] == kDirectSolver || sor_w[a] == sor_w[b]);
+  };
+  // One call per pass (count and relaxation) among the kinds present; kinds that share a pass
+  // share the call.
   std::array<bool, kIslandKinds> solved{};
-  int calls = 0, single = iterations[0];
+  int calls = 0;
+  size_t single = 0;
   for (size_t k = 0; k < kIslandKinds; ++k)
-    if (islands_[k] > 0 && (calls == 0 || iterations[k] != single)) ++calls, single = iterations[k];
+    if (islands_[k] > 0 && (calls == 0 || !same_pass(k, single))) ++calls, single = k;
   if (calls <= 1) {
     solve(single);
     return;
   }
   for (size_t k = 0; k < kIslandKinds; ++k) {
     if (islands_[k] == 0 || solved[k]) continue;
-    // Every kind that shares this count is solved in the same call.
     for (int32_t b : dynamic_) {
-      const size_t kb = index(kind_of(b));
-      if (iterations[kb] == iterations[k])
+      if (same_pass(index(kind_of(b)), k))
         dBodyEnable(bodies_[static_cast<size_t>(b)].body);
       else
         dBodyDisable(bodies_[static_cast<size_t>(b)].body);
     }
     for (size_t other = k; other < kIslandKinds; ++other)
-      if (iterations[other] == iterations[k]) solved[other] = true;
-    solve(iterations[k]);
+      if (same_pass(other, k)) solved[other] = true;
+    solve(k);
   }
   for (int32_t b : dynamic_) dBodyEnable(bodies_[static_cast<size_t>(b)].body);
 }

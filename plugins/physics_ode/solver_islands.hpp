@@ -43,6 +43,8 @@ inline constexpr std::array<const char*, kIslandKinds> kIslandKindNames{"touched
 
 // QuickStep iterations per island kind; kDirectSolver: ODE's direct solver instead.
 using IterationCounts = std::array<int, kIslandKinds>;
+// QuickStep's over-relaxation per island kind (the direct solver ignores it).
+using Relaxations = std::array<double, kIslandKinds>;
 inline constexpr int kDirectSolver = 0;
 
 class SolverIslands {
@@ -59,9 +61,10 @@ class SolverIslands {
   // After collision, before the step: groups the dynamic bodies and counts their rows.
   void group(const std::vector<ContactRecord>& contacts);
 
-  // One ODE step of dt, each kind of island with its count (kDirectSolver: dWorldStep); a
-  // single call when the kinds present share one count.
-  void step(OdeWorld& world, double dt, const IterationCounts& iterations);
+  // One ODE step of dt, each kind of island with its count (kDirectSolver: dWorldStep) and
+  // relaxation; a single call when the kinds present share both.
+  void step(OdeWorld& world, double dt, const IterationCounts& iterations,
+            const Relaxations& sor_w);
 
   const SolverRows& rows(IslandKind kind) const { return rows_[index(kind)]; }
   int islands(IslandKind kind) const { return islands_[index(kind)]; }
