@@ -216,4 +216,27 @@ TEST(Iterations, BadUntouchedCountsAreRefusedByName) {
   expect_refused({{"touch_margin", "2"}}, "touch_margin");
 }
 
+TEST(Iterations, TouchedSorWRelaxesOnlyTheTouchedIsland) {
+  const Outcome plain = simulate(true, {{"iterations", "10"}});
+  const Outcome same = simulate(true, {{"iterations", "10"}, {"touched_sor_w", "1.3"}});
+  EXPECT_EQ(plain.lever, same.lever) << "touched_sor_w equal to sor_w changes nothing";
+  EXPECT_EQ(plain.lone_cube, same.lone_cube);
+  // The pressing lever's island relaxed as if sor_w were 1.0 everywhere, the lone cube not.
+  const Outcome touched = simulate(true, {{"iterations", "10"}, {"touched_sor_w", "1.0"}});
+  const Outcome everywhere = simulate(true, {{"iterations", "10"}, {"sor_w", "1.0"}});
+  EXPECT_LT(distance(touched.pressed_cube, everywhere.pressed_cube),
+            0.1 * distance(plain.pressed_cube, everywhere.pressed_cube))
+      << distance(touched.pressed_cube, everywhere.pressed_cube) << " against "
+      << distance(plain.pressed_cube, everywhere.pressed_cube);
+  EXPECT_NEAR(touched.lone_cube[2], 0.05, 1.5e-3);
+  EXPECT_LT(std::hypot(touched.lone_cube[0], touched.lone_cube[1] - 1), 1e-3);
+}
+
+TEST(Iterations, BadTouchedSorWIsRefusedByName) {
+  for (const char* value : {"0", "2", "-1", "fast"})
+    expect_refused({{"touched_sor_w", value}}, "touched_sor_w");
+  expect_refused({{"touched_sor_w", "1.8"}, {"solver", "full"}}, "touched_sor_w");
+  expect_refused({{"touched_sor_w", "1.8"}, {"auto_disable", "true"}}, "auto_disable");
+}
+
 }  // namespace cubsim::test
