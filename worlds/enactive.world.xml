@@ -12,13 +12,14 @@
        solver nothing, and a still torso lets the reach land where it was learnt); the step is 1 ms:
        at 2 ms the table grasp still lifts cubes but lets balls go (1 of 10; docs/performance.md). A nudged ball rolls to a
        stop (rolling_friction). Objects at rest stay in the solver: with auto_disable the hand's
-       closing on a resting ball differs (docs/performance.md). QuickStep's 80 iterations go where they
-       matter: to the hand within 10 cm of an object (touch_margin); the arm in free space gets
-       20, objects on their own 10 (fewer without the margin cost grasps); the head, whose eyes
-       vision measures from, is solved exactly by ODE's direct solver (direct_joints: cheaper
-       than 80 QuickStep iterations on its 36 rows; docs/performance.md). -->
-  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="80"
-           untouched_iterations="20" object_iterations="10" touch_margin="0.1"
+       closing on a resting ball differs (docs/performance.md). QuickStep's full iterations go where
+       they matter: to the hand within 10 cm of an object (touch_margin), 60 of them over-relaxed
+       by 1.6 (touched_sor_w: as many grasps held as 80 at ODE's 1.3; fewer lose the blue ball's
+       grasp); the arm in free space gets 20, objects on their own 10 (fewer without the margin
+       cost grasps); the head, whose eyes vision measures from, is solved exactly by ODE's direct
+       solver (direct_joints: cheaper than QuickStep on its 36 rows; docs/performance.md). -->
+  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="60"
+           touched_sor_w="1.6" untouched_iterations="20" object_iterations="10" touch_margin="0.1"
            direct_joints="icub/neck_* icub/eyes_* icub/*_eye_*"
            erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4" rolling_friction="0.002"
            freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_* icub/torso_* icub/l_shoulder_* icub/l_elbow icub/l_wrist_* icub/l_index_* icub/l_middle_* icub/l_ring_* icub/l_little_* icub/l_thumb_*"/>
