@@ -178,3 +178,19 @@ string(FIND "${err}" "--renditions 9" named)
 if(status EQUAL 0 OR named EQUAL -1)
   message(FATAL_ERROR "--renditions 9 was not refused by name: ${err}")
 endif()
+
+# Named espeak-ng variants (the seventh round's training voices) are voices like m1; a variant
+# espeak-ng does not ship is refused by name rather than said in the plain voice.
+run(${CORPUS_TOOL} --out ${OUT}/named --vocabulary commands --accents en-gb --variants adam,klatt)
+file(GLOB named_files ${OUT}/named/*__en-gb+adam-*.wav ${OUT}/named/*__en-gb+klatt-*.wav)
+list(LENGTH named_files named_count)
+if(NOT named_count EQUAL 72)
+  message(FATAL_ERROR "named variants: ${named_count} files (expected 2 x (28 + 8))")
+endif()
+execute_process(COMMAND ${CORPUS_TOOL} --out ${OUT}/named_bad --vocabulary commands
+                        --accents en-gb --variants m1,nosuchvariant
+                RESULT_VARIABLE status ERROR_VARIABLE err)
+string(FIND "${err}" "nosuchvariant" named)
+if(status EQUAL 0 OR named EQUAL -1)
+  message(FATAL_ERROR "--variants nosuchvariant was not refused by name: ${err}")
+endif()

@@ -2,6 +2,7 @@
 
 #include <espeak-ng/speak_lib.h>
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -26,6 +27,19 @@ std::string voice_file(const std::string& language) {
   return language;
 }
 
+// The variants espeak-ng ships, by the file names it finds them by ("adam" for !v/adam). It
+// says an unknown variant in the plain voice without an error, so they are checked here.
+std::vector<std::string> variant_names() {
+  espeak_VOICE variants{};
+  variants.languages = "variant";
+  std::vector<std::string> names;
+  for (const espeak_VOICE* const* voice = espeak_ListVoices(&variants); voice && *voice; ++voice) {
+    const std::string identifier = (*voice)->identifier;
+    names.push_back(identifier.substr(identifier.rfind('/') + 1));
+  }
+  return names;
+}
+
 }  // namespace
 
 EspeakSynthesiser::EspeakSynthesiser() {
@@ -33,6 +47,7 @@ EspeakSynthesiser::EspeakSynthesiser() {
   if (sample_rate_ <= 0)
     throw std::runtime_error("espeak-ng cannot start: is the espeak-ng-data package installed?");
   espeak_SetSynthCallback(&collect_samples);
+  variants_ = variant_names();
 }
 
 EspeakSynthesiser::~EspeakSynthesiser() {
@@ -40,6 +55,9 @@ EspeakSynthesiser::~EspeakSynthesiser() {
 }
 
 audio::Clip EspeakSynthesiser::say(const std::string& text, const CorpusVoice& voice) {
+  if (std::find(variants_.begin(), variants_.end(), voice.variant) == variants_.end())
+    throw std::runtime_error("espeak-ng has no variant '" + voice.variant + "' (voice " +
+                             voice.name() + "; see espeak-ng --voices=variant, file names)");
   const std::string name = voice_file(voice.accent) + "+" + voice.variant;
   if (espeak_SetVoiceByName(voice.espeak_name().c_str()) != EE_OK &&
       espeak_SetVoiceByName(name.c_str()) != EE_OK)

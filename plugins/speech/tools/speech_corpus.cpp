@@ -2,7 +2,7 @@
 // reject) in many espeak-ng voices as 8 kHz `<label>__<voice>.wav` files.
 //
 //   speech_corpus --out DIR --vocabulary words|phrases|commands
-//                 [--accents en-gb,en-us,...] [--variants m1,f2,...]
+//                 [--accents en-gb,en-us,...] [--variants m1,f2,adam,klatt,...]
 //                 [--renditions N --held-out-accents A,.. --held-out-variants V,..]
 //
 // Each accent and variant pair is one voice; its speed and pitch vary with the pair so that
@@ -72,7 +72,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "folder for the WAV files")->required();
   app.add_option("--vocabulary", vocabulary_name, "words, phrases or commands");
   app.add_option("--accents", accents, "espeak-ng voices")->delimiter(',');
-  app.add_option("--variants", variants, "espeak-ng variants (m1..m7, f1..f4)")->delimiter(',');
+  app.add_option("--variants", variants,
+                 "espeak-ng variants by file name: m1..m8, f1..f5, adam, klatt, steph, ...")
+      ->delimiter(',');
   app.add_option("--sample-rate", sample_rate, "Hz");
   app.add_option("--renditions", renditions.count,
                  "speeds and pitches of each voice not held out, 1..5");

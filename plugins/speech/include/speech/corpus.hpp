@@ -12,7 +12,7 @@ namespace cubsim::speech {
 
 struct CorpusVoice {
   std::string accent;   // espeak-ng voice, e.g. en-gb-scotland
-  std::string variant;  // m1..m7, f1..f4
+  std::string variant;  // m1..m8, f1..f5 or a named espeak-ng variant (adam, klatt, ...)
   int speed = 160;
   int pitch = 50;
 

@@ -5,6 +5,7 @@
 
 #include <microphone/wav_file.hpp>
 #include <string>
+#include <vector>
 
 #include "speech/corpus.hpp"
 
@@ -17,11 +18,13 @@ class EspeakSynthesiser {
   EspeakSynthesiser(const EspeakSynthesiser&) = delete;
   EspeakSynthesiser& operator=(const EspeakSynthesiser&) = delete;
 
-  // Throws naming the voice when espeak-ng does not know it.
+  // Throws naming the voice when espeak-ng does not know its accent or variant (variants by
+  // their file names: m1..m8, f1..f5, adam, Alex, klatt, steph, ...).
   audio::Clip say(const std::string& text, const CorpusVoice& voice);
 
  private:
   int sample_rate_ = 0;
+  std::vector<std::string> variants_;
 };
 
 }  // namespace cubsim::speech

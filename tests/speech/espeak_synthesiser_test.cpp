@@ -1,0 +1,45 @@
+// Named espeak-ng variants (the training voices of the seventh round) are said in their own
+// voice, and a variant espeak-ng does not ship is refused instead of said in the plain voice.
+#include <gtest/gtest.h>
+
+#include <speech/espeak_synthesiser.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+using cubsim::speech::CorpusVoice;
+
+// espeak-ng does not start again in a process once it was terminated: one for both tests.
+cubsim::speech::EspeakSynthesiser& shared_synthesiser() {
+  static cubsim::speech::EspeakSynthesiser synthesiser;
+  return synthesiser;
+}
+
+std::vector<float> said(const std::string& variant) {
+  return shared_synthesiser().say("reach red ball", CorpusVoice{"en-gb", variant, 160, 50}).samples;
+}
+
+TEST(EspeakSynthesiser, NamedVariantsEachSoundTheirOwn) {
+  // espeak-ng says a variant it cannot find in the plain voice, so clips that all differ show
+  // that each variant was found.
+  const std::vector<std::string> variants = {"m3", "adam", "Alex", "klatt", "steph", "belinda"};
+  std::vector<std::vector<float>> clips;
+  for (const auto& variant : variants) clips.push_back(said(variant));
+  for (size_t i = 0; i < clips.size(); ++i)
+    for (size_t j = i + 1; j < clips.size(); ++j)
+      EXPECT_NE(clips[i], clips[j]) << variants[i] << " and " << variants[j] << " sound the same";
+}
+
+TEST(EspeakSynthesiser, RefusesAVariantEspeakDoesNotShipNamingIt) {
+  try {
+    said("nosuchvariant");
+    FAIL() << "an unknown variant was said";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("nosuchvariant"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--voices=variant"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
