@@ -7,25 +7,20 @@
 #include <numbers>
 #include <string>
 
+#include "pendulum.hpp"
 #include "refusal.hpp"
-#include "scene_builder.hpp"
 
 namespace cubsim::test {
 namespace {
 
 using Params = std::initializer_list<std::pair<const std::string, std::string>>;
 
-constexpr double kLength = 0.5;
-constexpr double kMass = 1.0;
-constexpr double kOwnInertia = 3.6e-4;  // about the com, the same about every axis
-constexpr double kStart = 0.05;         // rad
-
-// The link frame is turned by 60 degrees about z, then swung by kStart about x (the hinge): in
-// body coordinates the hinge axis is (cos 60, -sin 60, 0), and an armature added about the
-// world's x axis taken as a body axis would add only a quarter of its inertia.
+// The link frame is turned by 60 degrees about z, then swung by the start angle about x (the
+// hinge): in body coordinates the hinge axis is (cos 60, -sin 60, 0), and an armature added
+// about the world's x axis taken as a body axis would add only a quarter of its inertia.
 Pose swung_and_turned_frame() {
   const double turn = std::numbers::pi / 3;
-  const double c = std::cos(kStart / 2), s = std::sin(kStart / 2);
+  const double c = std::cos(kPendulumStart / 2), s = std::sin(kPendulumStart / 2);
   const double cz = std::cos(turn / 2), sz = std::sin(turn / 2);
   // (swing about x) * (turn about z)
   const double w = c * cz, x = cz * s, y = -s * sz, z = c * sz;
@@ -33,51 +28,22 @@ Pose swung_and_turned_frame() {
   return at(0, 0, 2.0, 2 * std::acos(w), x / norm, y / norm, z / norm);
 }
 
-SceneBuilder pendulum_scene() {
-  SceneBuilder builder;
-  LinkSpec arm;
-  arm.model = "pendulum";
-  arm.link = "arm";
-  arm.pose = swung_and_turned_frame();
-  arm.mass = kMass;
-  arm.com = {0, 0, -kLength};
-  arm.inertia = {kOwnInertia, 0, 0, kOwnInertia, 0, kOwnInertia};
-  Shape bob = sphere(0.01);
-  bob.pose = at(0, 0, -kLength);
-  arm.shapes = {bob};
-  const int32_t body = builder.link(arm);
-  JointSpec hinge;
-  hinge.model = "pendulum";
-  hinge.name = "hinge";
-  hinge.child = body;
-  hinge.anchor = {0, 0, 2.0};
-  hinge.axis = {1, 0, 0};
-  hinge.initial_position = kStart;
-  builder.joint(hinge);
-  return builder;
+SceneBuilder turned_pendulum_scene() {
+  return pendulum_scene(swung_and_turned_frame());
 }
 
 double measured_period(Params params) {
-  SceneBuilder builder = pendulum_scene();
+  SceneBuilder builder = turned_pendulum_scene();
   PhysicsHarness harness(params);
   harness.build(builder.scene());
-  const auto angle = [&] { return harness.latest<JointState>("/pendulum/state")->position.at(0); };
-  std::vector<double> crossings;
-  double previous = angle();
-  while (harness.time() < 8.0) {
-    harness.step();
-    const double now = angle();
-    if ((previous > 0) != (now > 0))
-      crossings.push_back(harness.time() - harness.dt() * now / (now - previous));
-    previous = now;
-  }
-  if (crossings.size() < 4) return 0;
-  return 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  return period_from(zero_crossings(harness, 8.0), 4);
 }
 
 double analytic_period(double armature) {
   return 2 * std::numbers::pi *
-         std::sqrt((kMass * kLength * kLength + kOwnInertia + armature) / (kMass * 9.81 * kLength));
+         std::sqrt(
+             (kPendulumMass * kPendulumLength * kPendulumLength + kPendulumOwnInertia + armature) /
+             (kPendulumMass * 9.81 * kPendulumLength));
 }
 
 void expect_configure_refused(const std::string& armature, const std::string& naming) {
@@ -113,7 +79,7 @@ TEST(Armature, BadEntriesAreRefusedNamingThem) {
   for (const char* value : {"0", "-0.1", "heavy", "0.1kg", "nan", "inf", "11"})
     expect_configure_refused(std::string("pendulum/hinge=") + value,
                              std::string("value '") + value + "'");
-  SceneBuilder builder = pendulum_scene();
+  SceneBuilder builder = turned_pendulum_scene();
   expect_build_refused({{"armature", "pendulum/knee=0.1"}}, builder.scene(),
                        {"armature", "pendulum/knee", "matches no moving hinge"});
 }
