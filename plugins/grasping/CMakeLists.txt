@@ -4,6 +4,7 @@ find_package(OpenCV REQUIRED core imgproc imgcodecs)
 
 add_library(cubsim_grasping_core STATIC
   src/attempt_log.cpp
+  src/finger_stop_rule.cpp
   src/grasp_policy.cpp
   src/hand_layout.cpp
   src/hand_signals.cpp

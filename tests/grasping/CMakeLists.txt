@@ -1,4 +1,4 @@
-add_executable(grasping_tests grasp_policy_test.cpp placement_test.cpp)
+add_executable(grasping_tests finger_stop_rule_test.cpp grasp_policy_test.cpp placement_test.cpp)
 target_link_libraries(grasping_tests PRIVATE cubsim_grasping_core GTest::gtest_main)
 gtest_discover_tests(grasping_tests PROPERTIES LABELS grasping)
 

@@ -52,3 +52,9 @@ expect_refused("arm and carry clients differ" "must name the same"
                --set grasping_train.carry_client=experiment --set grasping_train.arm_client=reaching)
 expect_refused("table pose at no speed" "'posing_speed' must be > 0"
                --set grasping_train.posing_speed=0)
+set(world grasping_eval.world.xml)
+expect_refused("negative stop window" "'stopped_window' must be a number >= 0"
+               --set grasping.stopped_window=-0.1)
+expect_refused("stop window as long as the motion limit"
+               "'stopped_window' .* must be shorter than 'max_motion_time'"
+               --set grasping.stopped_window=3)

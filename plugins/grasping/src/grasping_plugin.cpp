@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "grasping/finger_stop_rule.hpp"
 #include "grasping/grasp_policy.hpp"
 #include "grasping/hand_layout.hpp"
 #include "grasping/hand_signals.hpp"
@@ -47,6 +48,7 @@ class GraspingPlugin : public cubsim::Plugin {
     finger_speed_ = param<double>("finger_speed", 120.0);
     stopped_speed_ = param<double>("stopped_speed", 5.0);
     max_motion_time_ = param<double>("max_motion_time", 3.0);
+    stopped_window_ = param<double>("stopped_window", 0.0);
     // A fixed posture instead of the network: the scripted baseline the learning is compared to.
     fixed_closure_ = param<std::vector<double>>("fixed_closure", {});
     if (!fixed_closure_.empty() && fixed_closure_.size() != kFingerMotors)
@@ -54,6 +56,7 @@ class GraspingPlugin : public cubsim::Plugin {
           "grasping: fixed_closure needs 8 numbers in [0, 1] (Table 16's "
           "finger motors), or none to let the network grasp");
     check_settings();
+    stop_rule_.emplace(stopped_speed_, stopped_window_);
 
     const std::string arm = "/" + robot_ + "/" + hand_ + "_arm";
     signals_.emplace(*this, arm + "/state", "/" + robot_ + "/skin/" + hand_ + "_hand",
@@ -108,6 +111,11 @@ class GraspingPlugin : public cubsim::Plugin {
       throw std::invalid_argument(
           "grasping: network_period, finger_speed, stopped_speed and max_motion_time must be > 0 "
           "and max_network_steps >= 1");
+    // A window as long as the motion limit would never see the fingers stop before it.
+    if (stopped_window_ >= max_motion_time_)
+      throw std::invalid_argument("grasping: 'stopped_window' (" + std::to_string(stopped_window_) +
+                                  " s) must be shorter than 'max_motion_time' (" +
+                                  std::to_string(max_motion_time_) + " s)");
   }
 
   void load_or_create_policy() {
@@ -135,14 +143,14 @@ class GraspingPlugin : public cubsim::Plugin {
       policy_->begin_attempt();
       network_steps_ = 0;
       next_network_time_ = now;
-      motion_start_ = now;
+      begin_motion(now);
       ++grasps_;
       state_ = HandState::Closing;
     } else if (text == "release") {
       if (start_posture_.empty()) start_posture_ = signals_->finger_positions_deg();
       release_index_ = static_cast<int>(sent_.size()) - 1;
       next_network_time_ = now;
-      motion_start_ = now;
+      begin_motion(now);
       state_ = HandState::Releasing;
     } else {
       host().warn("grasping: ignored command '" + text + "' (use grasp or release)");
@@ -172,7 +180,7 @@ class GraspingPlugin : public cubsim::Plugin {
       ++network_steps_;
       answered_touch_ = finger_touch;
       next_network_time_ = now + network_period_;
-      motion_start_ = now;
+      begin_motion(now);
       return;
     }
     if (now + 1e-9 < next_network_time_ && sequencing) return;
@@ -186,13 +194,13 @@ class GraspingPlugin : public cubsim::Plugin {
       send(sent_[static_cast<size_t>(release_index_)]);
       --release_index_;
       next_network_time_ = now + network_period_;
-      motion_start_ = now;
+      begin_motion(now);
       return;
     }
     if (!sent_to_start_) {
       send_degrees(start_posture_);
       sent_to_start_ = true;
-      motion_start_ = now;
+      begin_motion(now);
       return;
     }
     if (fingers_stopped(now)) {
@@ -201,10 +209,17 @@ class GraspingPlugin : public cubsim::Plugin {
     }
   }
 
+  void begin_motion(double now) {
+    motion_start_ = now;
+    stop_rule_->restart();
+  }
+
   bool fingers_stopped(double now) {
     const double moving_for = now - motion_start_;
     if (moving_for < 2 * network_period_) return false;
-    return signals_->max_finger_speed_deg() < stopped_speed_ || moving_for > max_motion_time_;
+    return stop_rule_->stopped(now, signals_->finger_positions_deg(),
+                               signals_->max_finger_speed_deg()) ||
+           moving_for > max_motion_time_;
   }
 
   void finish(HandState state) {
@@ -245,6 +260,7 @@ class GraspingPlugin : public cubsim::Plugin {
   bool learn_ = false, save_model_ = false;
   LearningSettings learning_;
   double network_period_ = 0.2, finger_speed_ = 120, stopped_speed_ = 5, max_motion_time_ = 3;
+  double stopped_window_ = 0;
   int max_network_steps_ = 4;
   std::vector<double> fixed_closure_;
 
@@ -255,6 +271,7 @@ class GraspingPlugin : public cubsim::Plugin {
   cubsim::Output<cubsim::Vector> status_;
   cubsim::nn::Rng rng_;
   std::optional<GraspPolicy> policy_;
+  std::optional<FingerStopRule> stop_rule_;
 
   HandState state_ = HandState::Open;
   bool done_ = true, answered_touch_ = false, sent_to_start_ = false;
