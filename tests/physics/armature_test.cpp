@@ -46,15 +46,8 @@ double analytic_period(double armature) {
              (kPendulumMass * 9.81 * kPendulumLength));
 }
 
-void expect_configure_refused(const std::string& armature, const std::string& naming) {
-  PhysicsHarness harness({{"armature", armature}});
-  try {
-    harness.configure();
-    ADD_FAILURE() << "armature = \"" << armature << "\" was accepted";
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("armature"), std::string::npos) << error.what();
-    EXPECT_NE(std::string(error.what()).find(naming), std::string::npos) << error.what();
-  }
+void expect_armature_refused(const std::string& armature, const std::string& naming) {
+  expect_configure_refused({{"armature", armature}}, {"armature", naming});
 }
 
 }  // namespace
@@ -74,11 +67,11 @@ TEST(Armature, TheFirstMatchingRuleApplies) {
 }
 
 TEST(Armature, BadEntriesAreRefusedNamingThem) {
-  expect_configure_refused("pendulum/hinge", "'pendulum/hinge' is not PATTERN=VALUE");
-  expect_configure_refused("=0.1", "'=0.1' is not PATTERN=VALUE");
+  expect_armature_refused("pendulum/hinge", "'pendulum/hinge' is not PATTERN=VALUE");
+  expect_armature_refused("=0.1", "'=0.1' is not PATTERN=VALUE");
   for (const char* value : {"0", "-0.1", "heavy", "0.1kg", "nan", "inf", "11"})
-    expect_configure_refused(std::string("pendulum/hinge=") + value,
-                             std::string("value '") + value + "'");
+    expect_armature_refused(std::string("pendulum/hinge=") + value,
+                            std::string("value '") + value + "'");
   SceneBuilder builder = turned_pendulum_scene();
   expect_build_refused({{"armature", "pendulum/knee=0.1"}}, builder.scene(),
                        {"armature", "pendulum/knee", "matches no moving hinge"});

@@ -68,16 +68,6 @@ double reported(const Outcome& r, const std::string& key) {
   return std::stod(it->second);
 }
 
-void expect_refused(Params params, const std::string& naming) {
-  PhysicsHarness harness(params);
-  try {
-    harness.configure();
-    ADD_FAILURE() << "accepted; expected an error naming '" << naming << "'";
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find(naming), std::string::npos) << error.what();
-  }
-}
-
 }  // namespace
 
 TEST(Iterations, AnUntouchedCountEqualToIterationsChangesNothing) {
@@ -196,24 +186,29 @@ TEST(Iterations, IslandsNamedInDirectJointsAreSolvedExactly) {
 }
 
 TEST(Iterations, BadDirectJointsAreRefusedByName) {
-  expect_refused({{"direct_joints", "arm/pivot"}, {"solver", "full"}}, "direct_joints");
-  expect_refused({{"direct_joints", "arm/pivot"}, {"auto_disable", "true"}}, "direct_joints");
+  expect_configure_refused({{"direct_joints", "arm/pivot"}, {"solver", "full"}}, "direct_joints");
+  expect_configure_refused({{"direct_joints", "arm/pivot"}, {"auto_disable", "true"}},
+                           "direct_joints");
   LeverScene s = lever_scene(false);
   expect_build_refused({{"direct_joints", "arm/elbow"}}, s.builder.scene(),
                        {"direct_joints", "arm/elbow"});
 }
 
 TEST(Iterations, BadUntouchedCountsAreRefusedByName) {
-  expect_refused({{"untouched_iterations", "0"}}, "untouched_iterations");
-  expect_refused({{"iterations", "40"}, {"untouched_iterations", "41"}}, "untouched_iterations");
-  expect_refused({{"untouched_iterations", "ten"}}, "untouched_iterations");
-  expect_refused({{"untouched_iterations", "10"}, {"auto_disable", "true"}}, "auto_disable");
-  expect_refused({{"untouched_iterations", "10"}, {"solver", "full"}}, "untouched_iterations");
-  expect_refused({{"object_iterations", "0"}}, "object_iterations");
-  expect_refused({{"iterations", "40"}, {"object_iterations", "80"}}, "object_iterations");
-  expect_refused({{"object_iterations", "10"}, {"auto_disable", "true"}}, "auto_disable");
-  expect_refused({{"touch_margin", "-0.01"}}, "touch_margin");
-  expect_refused({{"touch_margin", "2"}}, "touch_margin");
+  expect_configure_refused({{"untouched_iterations", "0"}}, "untouched_iterations");
+  expect_configure_refused({{"iterations", "40"}, {"untouched_iterations", "41"}},
+                           "untouched_iterations");
+  expect_configure_refused({{"untouched_iterations", "ten"}}, "untouched_iterations");
+  expect_configure_refused({{"untouched_iterations", "10"}, {"auto_disable", "true"}},
+                           "auto_disable");
+  expect_configure_refused({{"untouched_iterations", "10"}, {"solver", "full"}},
+                           "untouched_iterations");
+  expect_configure_refused({{"object_iterations", "0"}}, "object_iterations");
+  expect_configure_refused({{"iterations", "40"}, {"object_iterations", "80"}},
+                           "object_iterations");
+  expect_configure_refused({{"object_iterations", "10"}, {"auto_disable", "true"}}, "auto_disable");
+  expect_configure_refused({{"touch_margin", "-0.01"}}, "touch_margin");
+  expect_configure_refused({{"touch_margin", "2"}}, "touch_margin");
 }
 
 TEST(Iterations, TouchedSorWRelaxesOnlyTheTouchedIsland) {
@@ -234,9 +229,9 @@ TEST(Iterations, TouchedSorWRelaxesOnlyTheTouchedIsland) {
 
 TEST(Iterations, BadTouchedSorWIsRefusedByName) {
   for (const char* value : {"0", "2", "-1", "fast"})
-    expect_refused({{"touched_sor_w", value}}, "touched_sor_w");
-  expect_refused({{"touched_sor_w", "1.8"}, {"solver", "full"}}, "touched_sor_w");
-  expect_refused({{"touched_sor_w", "1.8"}, {"auto_disable", "true"}}, "auto_disable");
+    expect_configure_refused({{"touched_sor_w", value}}, "touched_sor_w");
+  expect_configure_refused({{"touched_sor_w", "1.8"}, {"solver", "full"}}, "touched_sor_w");
+  expect_configure_refused({{"touched_sor_w", "1.8"}, {"auto_disable", "true"}}, "auto_disable");
 }
 
 }  // namespace cubsim::test

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "refusal.hpp"
 #include "scene_builder.hpp"
 
 namespace cubsim::test {
@@ -162,15 +163,8 @@ TEST(Reproducibility, OverRelaxationDefaultIsOdesAndOtherValuesReachTheSolver) {
 }
 
 TEST(Reproducibility, OverRelaxationOutsideTheOpenIntervalIsRefusedByName) {
-  for (const char* value : {"0", "2", "-1"}) {
-    PhysicsHarness harness({{"sor_w", value}});
-    try {
-      harness.configure();
-      ADD_FAILURE() << "sor_w = " << value << " was accepted";
-    } catch (const std::runtime_error& error) {
-      EXPECT_NE(std::string(error.what()).find("sor_w"), std::string::npos) << error.what();
-    }
-  }
+  for (const char* value : {"0", "2", "-1"})
+    expect_configure_refused({{"sor_w", value}}, {"sor_w"});
 }
 
 }  // namespace cubsim::test

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "refusal.hpp"
 #include "scene_builder.hpp"
 
 namespace cubsim::test {
@@ -68,15 +69,8 @@ TEST(Rest, AnObjectAtRestWakesWhenStruck) {
 }
 
 TEST(Rest, BadThresholdsAreRefusedByName) {
-  for (const char* name : {"auto_disable_linear", "auto_disable_angular", "auto_disable_time"}) {
-    PhysicsHarness harness({{name, "0"}});
-    try {
-      harness.configure();
-      ADD_FAILURE() << name << " = 0 was accepted";
-    } catch (const std::runtime_error& error) {
-      EXPECT_NE(std::string(error.what()).find(name), std::string::npos) << error.what();
-    }
-  }
+  for (const char* name : {"auto_disable_linear", "auto_disable_angular", "auto_disable_time"})
+    expect_configure_refused({{name, "0"}}, {name});
 }
 
 }  // namespace cubsim::test

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "refusal.hpp"
 #include "scene_builder.hpp"
 
 namespace cubsim::test {
@@ -162,15 +163,8 @@ TEST(Rolling, RollingDownASteeperSlopeIsSlowedByRhoOverR) {
 }
 
 TEST(Rolling, BadCoefficientsAreRefusedByName) {
-  for (const char* name : {"rolling_friction", "spinning_friction"}) {
-    PhysicsHarness harness({{name, "-0.1"}});
-    try {
-      harness.configure();
-      ADD_FAILURE() << name << " = -0.1 was accepted";
-    } catch (const std::runtime_error& error) {
-      EXPECT_NE(std::string(error.what()).find(name), std::string::npos) << error.what();
-    }
-  }
+  for (const char* name : {"rolling_friction", "spinning_friction"})
+    expect_configure_refused({{name, "-0.1"}}, {name});
 }
 
 }  // namespace cubsim::test
