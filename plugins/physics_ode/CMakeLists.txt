@@ -11,5 +11,6 @@ cubsim_add_plugin(physics_ode
   freeze_plan.cpp
   solver_islands.cpp
   solver_log.cpp
-  armature.cpp)
+  armature.cpp
+  substep_plan.cpp)
 target_link_libraries(physics_ode PRIVATE PkgConfig::ODE Eigen3::Eigen nlohmann_json::nlohmann_json)

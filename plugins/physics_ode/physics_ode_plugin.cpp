@@ -19,11 +19,13 @@
 #include "settings.hpp"
 #include "solver_islands.hpp"
 #include "solver_log.hpp"
+#include "substep_plan.hpp"
 
 namespace cubsim::ode {
 namespace {
 
-constexpr uint32_t kStateVersion = 2;  // 2: joint goals know whether their target held
+constexpr uint32_t kStateVersion = 3;  // 2: joint goals know whether their target held
+                                       // 3: the substep plan's fine-step hold
 constexpr const char* kPluginName = "physics_ode";
 
 template <typename F>
@@ -68,6 +70,9 @@ class PhysicsOde final : public PhysicsPlugin {
       solver_log_ = std::make_unique<SolverLog>(
           settings_.solver_log ? host().output_dir() + "/solver_rows.csv" : "");
     }
+    const SubstepRule rule{settings_.substeps, settings_.free_substeps, settings_.free_margin,
+                           settings_.free_hold};
+    if (rule.adaptive()) substep_plan_ = std::make_unique<SubstepPlan>(*bodies_, rule);
     poses_message_.names.clear();
     for (size_t i = 0; i < bodies_->size(); ++i) poses_message_.names.push_back((*bodies_)[i].name);
   }
@@ -82,10 +87,13 @@ class PhysicsOde final : public PhysicsPlugin {
       throw std::invalid_argument("physics_ode: the host asked for a step of " +
                                   std::to_string(dt) + " s");
     model_ports_->read_commands(*controllers_);
-    const double h = dt / settings_.substeps;
-    for (int s = 0; s < settings_.substeps; ++s) {
-      controllers_->apply(h);
+    int substeps = settings_.substeps;
+    for (int s = 0; s < substeps; ++s) {
       timed(collide_time_s_, [&] { contacts_->collide(world_->space(), world_->static_space()); });
+      if (s == 0 && substep_plan_)
+        substeps = substep_plan_->substeps(sim_time, contacts_->contacts());
+      const double h = dt / substeps;
+      controllers_->apply(h);
       contacts_->create_joints(world_->world(), world_->contact_group());
       timed(step_time_s_, [&] { solve(sim_time + s * h, h); });
       joints_->measure_efforts();
@@ -105,6 +113,8 @@ class PhysicsOde final : public PhysicsPlugin {
     bodies_->save(out);
     controllers_->save(out);
     out.put(static_cast<uint64_t>(world_->random_seed()));
+    out.put(substep_plan_ != nullptr);
+    if (substep_plan_) substep_plan_->save(out);
     return out.bytes();
   }
 
@@ -114,6 +124,7 @@ class PhysicsOde final : public PhysicsPlugin {
     bodies_->load(in);
     controllers_->load(in, in.version());
     world_->set_random_seed(static_cast<unsigned long>(in.get<uint64_t>()));
+    if (in.version() >= 3) load_substep_plan(in);
     if (!in.at_end()) throw std::runtime_error("physics_ode: the state has trailing bytes");
   }
 
@@ -122,6 +133,8 @@ class PhysicsOde final : public PhysicsPlugin {
     host().report(
         "mean_contacts_per_step",
         ode_steps_ ? static_cast<double>(total_contacts_) / static_cast<double>(ode_steps_) : 0.0);
+    host().report("ode_steps", static_cast<double>(ode_steps_));
+    if (substep_plan_) host().report("fine_step_fraction", substep_plan_->fine_step_fraction());
     host().report("step_time_s", step_time_s_);
     host().report("collide_time_s", collide_time_s_);
     host().report_json("final_positions", final_positions().dump());
@@ -150,6 +163,14 @@ class PhysicsOde final : public PhysicsPlugin {
   }
 
  private:
+  // A state saved with or without the plan loads into a run with or without it (without a
+  // saved hold the fine step starts from none, as at the start of a run).
+  void load_substep_plan(StateReader& in) {
+    if (!in.get<bool>()) return;
+    const double fine_until = in.get<double>();
+    if (substep_plan_) substep_plan_->restore(fine_until);
+  }
+
   bool splits_iterations() const {
     return settings_.untouched_iterations < settings_.iterations ||
            settings_.object_iterations < settings_.iterations ||
@@ -227,6 +248,7 @@ class PhysicsOde final : public PhysicsPlugin {
   std::unique_ptr<ModelPorts> model_ports_;
   std::unique_ptr<SolverIslands> islands_;  // only when the iterations differ or are logged
   std::unique_ptr<SolverLog> solver_log_;
+  std::unique_ptr<SubstepPlan> substep_plan_;  // only when free_substeps < substeps
   Output<Poses> poses_port_;
   Output<Contacts> contacts_port_;
   std::vector<cubsim_contact> contact_items_;

@@ -69,6 +69,26 @@ std::vector<ArmatureRule> parse_armature(const std::string& text) {
   return rules;
 }
 
+// The coarser step where no robot link touches or nears an object: off unless asked for.
+void read_free_substeps(Plugin& plugin, Settings& s) {
+  s.free_substeps = plugin.param("free_substeps", s.substeps);
+  require(s.free_substeps >= 1 && s.free_substeps <= s.substeps,
+          "parameter 'free_substeps' is " + std::to_string(s.free_substeps) +
+              "; it must be 1 to 'substeps' (" + std::to_string(s.substeps) +
+              "): the ODE steps per physics step while no robot link touches or nears a world "
+              "object (= substeps: always the fine step)");
+  s.free_margin = plugin.param("free_margin", s.free_margin);
+  require(std::isfinite(s.free_margin) && s.free_margin >= 0 && s.free_margin < 1,
+          "parameter 'free_margin' is " + std::to_string(s.free_margin) +
+              "; it must be a distance in [0, 1) metres: a robot link this close to a world "
+              "object gets the fine step (0 = only contacts)");
+  s.free_hold = plugin.param("free_hold", s.free_hold);
+  require(std::isfinite(s.free_hold) && s.free_hold >= 0 && s.free_hold <= 10,
+          "parameter 'free_hold' is " + std::to_string(s.free_hold) +
+              "; it must be 0 to 10 seconds: how long the fine step lasts after a robot link "
+              "last touched or neared a world object");
+}
+
 }  // namespace
 
 Settings read_settings(Plugin& plugin) {
@@ -77,6 +97,7 @@ Settings read_settings(Plugin& plugin) {
   require(s.step > 0, "parameter 'step' must be > 0 seconds");
   s.substeps = plugin.param("substeps", s.substeps);
   require(s.substeps >= 1 && s.substeps <= 1000, "parameter 'substeps' must be 1 to 1000");
+  read_free_substeps(plugin, s);
   s.quickstep = read_solver(plugin);
   s.iterations = plugin.param("iterations", s.iterations);
   require(s.iterations >= 1, "parameter 'iterations' must be >= 1");
@@ -146,6 +167,9 @@ Settings read_settings(Plugin& plugin) {
   require(!(s.auto_disable && !s.direct_joints.empty()),
           "parameter 'auto_disable' cannot be combined with 'direct_joints': solving the direct "
           "islands apart restarts every object's rest timer; drop one of them");
+  require(!(s.auto_disable && s.free_substeps < s.substeps),
+          "parameter 'auto_disable' cannot be combined with 'free_substeps' below 'substeps': "
+          "its rest time is counted in ODE steps of one length; drop one of them");
   require(s.quickstep || s.direct_joints.empty(),
           "parameter 'direct_joints' needs solver=\"quickstep\" (with solver=\"full\" every "
           "island is solved by the direct solver already)");

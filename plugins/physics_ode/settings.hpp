@@ -23,8 +23,13 @@ struct ArmatureRule {
 struct Settings {
   double step = 0.001;  // the host's physics step, s
   int substeps = 1;
-  bool quickstep = true;  // false: dWorldStep, the full (slow, exact) solver
-  int iterations = 50;    // QuickStep iterations
+  // ODE steps per physics step while no robot link touches or nears a world object (below
+  // substeps: a coarser step in free space, the fine one for contact; see SubstepPlan).
+  int free_substeps = 1;
+  double free_margin = 0.01;  // m between bounding boxes that still needs the fine step
+  double free_hold = 0.05;    // s the fine step lasts after the last touch or approach
+  bool quickstep = true;      // false: dWorldStep, the full (slow, exact) solver
+  int iterations = 50;        // QuickStep iterations
   // QuickStep iterations for islands in which no robot link touches a world object (an arm in
   // free space, the head, objects resting alone); equal to iterations = one count for all.
   int untouched_iterations = 50;

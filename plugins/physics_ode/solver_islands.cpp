@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bounding_boxes.hpp"
 #include "freeze_plan.hpp"
 
 namespace cubsim::ode {
@@ -79,15 +80,9 @@ std::vector<int32_t> SolverIslands::links_of(const std::vector<std::string>& pat
 // Bounding boxes (ODE's, fresh after collision) closer than the margin on every axis.
 void SolverIslands::mark_near_links() {
   if (touch_margin_ <= 0) return;
-  const double m = touch_margin_;
   for (const auto& [link, body] : link_geoms_) {
-    dReal a[6];
-    dGeomGetAABB(link, a);
     for (dGeomID object : object_geoms_) {
-      dReal b[6];
-      dGeomGetAABB(object, b);
-      if (a[0] - m <= b[1] && b[0] - m <= a[1] && a[2] - m <= b[3] && b[2] - m <= a[3] &&
-          a[4] - m <= b[5] && b[4] - m <= a[5]) {
+      if (boxes_within(link, object, touch_margin_)) {
         kind_[static_cast<size_t>(root(body))] = IslandKind::touched;
         break;
       }
