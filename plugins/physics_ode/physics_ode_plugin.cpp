@@ -71,7 +71,7 @@ class PhysicsOde final : public PhysicsPlugin {
           settings_.solver_log ? host().output_dir() + "/solver_rows.csv" : "");
     }
     const SubstepRule rule{settings_.substeps, settings_.free_substeps, settings_.free_margin,
-                           settings_.free_hold};
+                           settings_.free_hold, settings_.free_speed};
     if (rule.adaptive()) substep_plan_ = std::make_unique<SubstepPlan>(*bodies_, rule);
     poses_message_.names.clear();
     for (size_t i = 0; i < bodies_->size(); ++i) poses_message_.names.push_back((*bodies_)[i].name);

@@ -87,6 +87,11 @@ void read_free_substeps(Plugin& plugin, Settings& s) {
           "parameter 'free_hold' is " + std::to_string(s.free_hold) +
               "; it must be 0 to 10 seconds: how long the fine step lasts after a robot link "
               "last touched or neared a world object");
+  s.free_speed = plugin.param("free_speed", s.free_speed);
+  require(std::isfinite(s.free_speed) && s.free_speed > 0,
+          "parameter 'free_speed' is " + std::to_string(s.free_speed) +
+              "; it must be > 0 m/s: a world object moving faster (falling, toppling, rolling) "
+              "keeps the fine step");
 }
 
 }  // namespace

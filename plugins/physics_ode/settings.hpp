@@ -28,6 +28,7 @@ struct Settings {
   int free_substeps = 1;
   double free_margin = 0.01;  // m between bounding boxes that still needs the fine step
   double free_hold = 0.05;    // s the fine step lasts after the last touch or approach
+  double free_speed = 0.02;   // m/s: a world object faster than this keeps the fine step
   bool quickstep = true;      // false: dWorldStep, the full (slow, exact) solver
   int iterations = 50;        // QuickStep iterations
   // QuickStep iterations for islands in which no robot link touches a world object (an arm in

@@ -9,6 +9,7 @@ SubstepPlan::SubstepPlan(const BodySet& bodies, const SubstepRule& rule)
   for (size_t i = 0; i < bodies.size(); ++i) {
     dBodyID body = bodies[i].body;
     if (body == nullptr) continue;
+    if (bodies[i].is_object) objects_.push_back(body);
     for (dGeomID g = dBodyGetFirstGeom(body); g != nullptr; g = dBodyGetNextGeom(g))
       (bodies[i].is_object ? object_geoms_ : link_geoms_).push_back(g);
   }
@@ -24,7 +25,16 @@ int SubstepPlan::substeps(double sim_time, const std::vector<ContactRecord>& con
 }
 
 bool SubstepPlan::engaged(const std::vector<ContactRecord>& contacts) const {
-  return touching(contacts) || near();
+  return touching(contacts) || near() || objects_moving();
+}
+
+bool SubstepPlan::objects_moving() const {
+  const double limit = rule_.speed * rule_.speed;
+  for (dBodyID body : objects_) {
+    const dReal* v = dBodyGetLinearVel(body);
+    if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > limit) return true;
+  }
+  return false;
 }
 
 // A moving body of the kind asked for: frozen links and static objects are scenery here.

@@ -79,8 +79,9 @@ double distance(const Pose& a, const Pose& b) {
 }  // namespace
 
 TEST(FreeSubsteps, AFallingBodyWithNothingNearTakesTheCoarseStep) {
-  const Fall adaptive =
-      drop_ball({{"step", "0.002"}, {"substeps", "2"}, {"free_substeps", "1"}}, 500);
+  // A falling object would keep the fine step (free_speed); here its speed is let be.
+  const Fall adaptive = drop_ball(
+      {{"step", "0.002"}, {"substeps", "2"}, {"free_substeps", "1"}, {"free_speed", "1000"}}, 500);
   const Fall coarse = drop_ball({{"step", "0.002"}}, 500);
   EXPECT_EQ(adaptive.fine_fraction, 0.0);
   EXPECT_EQ(adaptive.ode_steps, 500);
@@ -144,7 +145,8 @@ TEST(FreeSubsteps, TheFineStepOutlastsAnApproachByTheHold) {
                             {"substeps", "2"},
                             {"free_substeps", "1"},
                             {"free_margin", "0.02"},
-                            {"free_hold", hold}});
+                            {"free_hold", hold},
+                            {"free_speed", "1000"}});
     harness.build(builder.scene());
     harness.step(400);
     harness.stop();
@@ -156,6 +158,18 @@ TEST(FreeSubsteps, TheFineStepOutlastsAnApproachByTheHold) {
   EXPECT_NEAR(fine_steps("0.1") - passing, 0.1 / 0.002, 1.01);
 }
 
+TEST(FreeSubsteps, AnObjectMovingFasterThanFreeSpeedKeepsTheFineStep) {
+  const Params adaptive = {{"step", "0.002"}, {"substeps", "2"}, {"free_substeps", "1"}};
+  // Dropped from rest it passes 0.02 m/s after ceil(0.02 / (9.81 x 0.002)) = 2 coarse steps.
+  const Fall falling = drop_ball(adaptive, 500);
+  EXPECT_NEAR(falling.fine_fraction, 498.0 / 500.0, 1e-12);
+  EXPECT_EQ(falling.ode_steps, 2 * 500 - 2);
+  // A cube resting on the ground, beside a lever swinging down onto the ground: coarse
+  // once the cube has settled from the 1 mm it was put above its rest (within 0.1 s).
+  const LeverRun resting = drop_lever(false, adaptive);
+  EXPECT_LT(resting.fine_fraction, 0.1);
+}
+
 TEST(FreeSubsteps, BadValuesAreRefusedNamingTheValue) {
   expect_configure_refused({{"substeps", "2"}, {"free_substeps", "3"}},
                            {"'free_substeps' is 3", "'substeps' (2)"});
@@ -164,6 +178,8 @@ TEST(FreeSubsteps, BadValuesAreRefusedNamingTheValue) {
                            {"'free_margin' is -0.01", "metres"});
   expect_configure_refused({{"substeps", "2"}, {"free_substeps", "1"}, {"free_hold", "11"}},
                            {"'free_hold' is 11", "seconds"});
+  expect_configure_refused({{"substeps", "2"}, {"free_substeps", "1"}, {"free_speed", "0"}},
+                           {"'free_speed' is 0", "m/s"});
   expect_configure_refused({{"substeps", "2"}, {"free_substeps", "1"}, {"auto_disable", "true"}},
                            {"'auto_disable'", "'free_substeps'"});
 }
