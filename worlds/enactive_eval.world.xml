@@ -8,8 +8,11 @@
 <world name="enactive_eval" seed="1" gravity="0 0 -9.81" ground="true" duration="100000">
   <!-- The grasping worlds' contact settings: the hand holds the objects it lifts. Only the head
        and the right arm move here: the base, legs, torso and left arm are frozen (they cost the
-       solver nothing, and a still torso lets the reach land where it was learnt); the step is 1 ms:
-       at 2 ms the table grasp still lifts cubes but lets balls go (1 of 10; docs/performance.md). A nudged ball rolls to a
+       solver nothing, and a still torso lets the reach land where it was learnt); ODE steps 1 ms:
+       at 2 ms the table grasp still lifts cubes but lets balls go (1 of 10; docs/performance.md).
+       The host ticks every 10 ms (step 0.01, 10 substeps), the period of the fastest plugin
+       (100 Hz): the same run to the bit as a 1 ms tick for less CPU (docs/performance.md,
+       "Fifth round: physics"). A nudged ball rolls to a
        stop (rolling_friction). Objects at rest stay in the solver: with auto_disable the hand's
        closing on a resting ball differs (docs/performance.md). QuickStep's full iterations go where
        they matter: to the hand within 10 cm of an object (touch_margin), 60 of them over-relaxed
@@ -17,7 +20,7 @@
        grasp); the arm in free space gets 20, objects on their own 10 (fewer without the margin
        cost grasps); the head, whose eyes vision measures from, is solved exactly by ODE's direct
        solver (direct_joints: cheaper than QuickStep on its 36 rows; docs/performance.md). -->
-  <physics plugin="physics_ode" step="0.001" substeps="1" solver="quickstep" iterations="60"
+  <physics plugin="physics_ode" step="0.01" substeps="10" solver="quickstep" iterations="60"
            touched_sor_w="1.6" untouched_iterations="20" object_iterations="10" touch_margin="0.1"
            direct_joints="icub/neck_* icub/eyes_* icub/*_eye_*"
            erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4" rolling_friction="0.002"
