@@ -5,7 +5,9 @@
 #include <bit>
 #include <chrono>
 #include <cstring>
+#include <ctime>
 #include <cubsim/plugin.hpp>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -65,6 +67,28 @@ void rgba_to_rgb(const std::vector<uint8_t>& rgba, std::vector<uint8_t>& rgb) {
   for (; i < pixels; ++i, in += 4, out += 3) std::memcpy(out, in, 3);
 }
 
+// The calling thread's CPU time, ms: on a shared machine wall time would count other jobs too.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+// Adds the CPU time since the last lap to a stage's total.
+class StageClock {
+ public:
+  explicit StageClock(std::map<std::string, double>& totals) : totals_(totals) {}
+  void lap(const char* stage) {
+    const double now = thread_cpu_ms();
+    totals_[stage] += now - last_;
+    last_ = now;
+  }
+
+ private:
+  std::map<std::string, double>& totals_;
+  double last_ = thread_cpu_ms();
+};
+
 }  // namespace
 
 class CameraOsmesa : public cubsim::Plugin {
@@ -100,8 +124,10 @@ class CameraOsmesa : public cubsim::Plugin {
 
   void step(double sim_time, double) override {
     const auto begin = std::chrono::steady_clock::now();
+    StageClock clock(stage_totals_);
     read_body_poses();
     renderer_->pose_bodies(body_poses_);
+    clock.lap("pose");
     for (auto& camera : cameras_) {
       // A view nobody reads or records costs a render and serves no one (the wide view of a
       // run without --record, the eyes of a world without vision).
@@ -113,7 +139,7 @@ class CameraOsmesa : public cubsim::Plugin {
       // one current.
       context_->draw_into(rgba_, camera->intrinsics.width, camera->intrinsics.height);
       update_screen(sim_time);
-      render(*camera);
+      render(*camera, clock);
     }
     render_seconds_ +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -124,6 +150,7 @@ class CameraOsmesa : public cubsim::Plugin {
     host().report("frames", static_cast<double>(frames_));
     host().report("unread_views_skipped", static_cast<double>(unread_skipped_));
     if (frames_ > 1) host().report("mean_render_ms", 1000 * render_seconds_ / (frames_ - 1));
+    report_stages();
     if (views_ > 0)
       host().report("mean_drawn_triangles", static_cast<double>(renderer_->drawn_triangles()) /
                                                 static_cast<double>(views_));
@@ -248,17 +275,37 @@ class CameraOsmesa : public cubsim::Plugin {
     }
   }
 
-  void render(Camera& camera) {
+  void render(Camera& camera, StageClock& clock) {
     const Eigen::Isometry3d world_from_camera =
         camera.mount.body < 0
             ? camera.mount.offset
             : body_poses_[static_cast<size_t>(camera.mount.body)] * camera.mount.offset;
     renderer_->render(camera.intrinsics, world_from_camera, screen_.get(), cull_);
+    clock.lap("draw");
+    renderer_->finish();
+    clock.lap("finish");
     ++views_;
     rgba_to_rgb(rgba_, camera.image.pixels);
+    clock.lap("convert");
     const PoseArray pose = to_pose(world_from_camera);
     std::copy(pose.begin(), pose.end(), camera.image.pose.begin());
     camera.port.publish(camera.image);
+    clock.lap("publish");
+  }
+
+  // Mean CPU milliseconds per step of each stage, all cameras together (the first frame, which
+  // compiles llvmpipe's shaders, included).
+  void report_stages() {
+    if (frames_ == 0) return;
+    std::ostringstream stages;
+    stages << "{";
+    const char* separator = "";
+    for (const auto& [stage, ms] : stage_totals_) {
+      stages << separator << "\"" << stage << "\":" << ms / static_cast<double>(frames_);
+      separator = ",";
+    }
+    stages << "}";
+    host().report_json("stage_cpu_ms", stages.str());
   }
 
   std::string robot_;
@@ -275,6 +322,7 @@ class CameraOsmesa : public cubsim::Plugin {
   std::unique_ptr<SceneRenderer> renderer_;
   std::unique_ptr<Screen> screen_;
   std::vector<Eigen::Isometry3d> body_poses_;
+  std::map<std::string, double> stage_totals_;
   double render_seconds_ = 0;
   long long frames_ = 0;
   bool render_unread_ = false;

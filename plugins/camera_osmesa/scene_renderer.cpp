@@ -1,5 +1,7 @@
 #include "scene_renderer.hpp"
 
+#include <map>
+
 #include "pose_math.hpp"
 
 namespace camera_osmesa {
@@ -81,17 +83,36 @@ void SceneRenderer::compile_body(const cubsim_body& body, const Tessellation& de
     }
     triangles_ += mesh.triangle_count();
     DrawnGeom d;
-    d.first = local_positions_.size() / 3;
-    d.count = mesh.positions.size() / 3;
+    d.first_vertex = local_positions_.size() / 3;
+    d.first_index = indices_.size();
     d.pose = to_isometry(geom.pose);
     bound(mesh.positions, d.centre, d.radius);
-    local_positions_.insert(local_positions_.end(), mesh.positions.begin(), mesh.positions.end());
-    local_normals_.insert(local_normals_.end(), mesh.normals.begin(), mesh.normals.end());
-    for (size_t v = 0; v < d.count; ++v)
-      colours_.insert(colours_.end(), {geom.rgba[0], geom.rgba[1], geom.rgba[2]});
+    add_shared_vertices(mesh, geom.rgba);
+    d.vertex_count = local_positions_.size() / 3 - d.first_vertex;
+    d.index_count = indices_.size() - d.first_index;
     drawn.push_back(d);
   }
   bodies_.push_back(std::move(drawn));
+}
+
+// A vertex repeated in a mesh's triangles (same position and normal, to the bit) is stored once
+// and its triangles index it: OpenGL then lights and transforms it once per draw instead of once
+// per triangle, and the triangles it hands on are the same.
+void SceneRenderer::add_shared_vertices(const Mesh& mesh, const float* rgba) {
+  std::map<std::array<float, 6>, GLuint> index_of;
+  for (size_t v = 0; v < mesh.positions.size() / 3; ++v) {
+    const std::array<float, 6> key{mesh.positions[3 * v],     mesh.positions[3 * v + 1],
+                                   mesh.positions[3 * v + 2], mesh.normals[3 * v],
+                                   mesh.normals[3 * v + 1],   mesh.normals[3 * v + 2]};
+    const auto [it, added] =
+        index_of.try_emplace(key, static_cast<GLuint>(local_positions_.size() / 3));
+    if (added) {
+      local_positions_.insert(local_positions_.end(), key.begin(), key.begin() + 3);
+      local_normals_.insert(local_normals_.end(), key.begin() + 3, key.end());
+      colours_.insert(colours_.end(), {rgba[0], rgba[1], rgba[2]});
+    }
+    indices_.push_back(it->second);
+  }
 }
 
 void SceneRenderer::pose_bodies(const std::vector<Eigen::Isometry3d>& body_poses) {
@@ -101,7 +122,8 @@ void SceneRenderer::pose_bodies(const std::vector<Eigen::Isometry3d>& body_poses
       geom.world_centre = world * geom.centre;
       // In double, as the geometry is placed at load time by a program drawing in world
       // coordinates; rounded to float once.
-      for (size_t i = 3 * geom.first; i < 3 * (geom.first + geom.count); i += 3) {
+      for (size_t i = 3 * geom.first_vertex; i < 3 * (geom.first_vertex + geom.vertex_count);
+           i += 3) {
         const Eigen::Vector3d p =
             world * Eigen::Map<const Eigen::Vector3f>(&local_positions_[i]).cast<double>();
         const Eigen::Vector3d n =
@@ -211,27 +233,37 @@ void SceneRenderer::render(const Intrinsics& k, const Eigen::Isometry3d& camera,
     glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
   }
+}
+
+void SceneRenderer::finish() const {
   glFinish();
 }
 
-// Runs of consecutive geoms in view, one draw each: the triangles go in their usual order.
+// Runs of consecutive geoms in view, one draw each: the triangles go in their usual order. A run's
+// vertices are consecutive too, so OpenGL is told their range and need not scan the indices.
 void SceneRenderer::draw_geoms(const Intrinsics& k, const Eigen::Isometry3d& camera, bool cull) {
   const Eigen::Isometry3d camera_from_world = camera.inverse();
-  size_t run_first = 0, run_count = 0;
+  const DrawnGeom* run_first = nullptr;
+  const DrawnGeom* run_last = nullptr;
   const auto flush = [&] {
-    if (run_count == 0) return;
-    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(run_first), static_cast<GLsizei>(run_count));
-    drawn_vertices_ += run_count;
-    run_count = 0;
+    if (run_first == nullptr) return;
+    const size_t count = run_last->first_index + run_last->index_count - run_first->first_index;
+    glDrawRangeElements(GL_TRIANGLES, static_cast<GLuint>(run_first->first_vertex),
+                        static_cast<GLuint>(run_last->first_vertex + run_last->vertex_count - 1),
+                        static_cast<GLsizei>(count), GL_UNSIGNED_INT,
+                        indices_.data() + run_first->first_index);
+    drawn_vertices_ += count;
+    run_first = run_last = nullptr;
   };
   for (const auto& body : bodies_) {
     for (const DrawnGeom& geom : body) {
+      if (geom.index_count == 0) continue;
       if (cull && !in_view(camera_from_world * geom.world_centre, geom.radius, k)) {
         flush();
         continue;
       }
-      if (run_count == 0) run_first = geom.first;
-      run_count += geom.count;
+      if (run_first == nullptr) run_first = &geom;
+      run_last = &geom;
     }
   }
   flush();

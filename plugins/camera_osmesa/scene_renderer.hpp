@@ -42,14 +42,18 @@ class SceneRenderer {
   // not handed to OpenGL (they would draw no pixel; the others are drawn in the same order).
   void render(const Intrinsics& k, const Eigen::Isometry3d& camera, Screen* screen,
               bool cull = true);
+  // Waits for the rasteriser: the image is in the colour buffer after it.
+  void finish() const;
   size_t triangle_count() const { return triangles_; }
   // Triangles of geoms handed to OpenGL, over all render calls.
   size_t drawn_triangles() const { return drawn_vertices_ / 3; }
 
  private:
   struct DrawnGeom {
-    size_t first = 0;  // first vertex in the vertex arrays
-    size_t count = 0;
+    size_t first_vertex = 0;  // in the vertex arrays
+    size_t vertex_count = 0;
+    size_t first_index = 0;  // in indices_: its triangles
+    size_t index_count = 0;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // relative to the body
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();        // of its bounding sphere, geom frame
     double radius = 0;
@@ -58,6 +62,7 @@ class SceneRenderer {
 
   void compile_body(const cubsim_body& body, const Tessellation& detail,
                     std::vector<std::string>& warnings);
+  void add_shared_vertices(const Mesh& mesh, const float* rgba);
   void compile_floor();
   void setup_lights() const;
   void draw_geoms(const Intrinsics& k, const Eigen::Isometry3d& camera, bool cull);
@@ -69,6 +74,7 @@ class SceneRenderer {
   // camera then draws them all with one call instead of a matrix change and a call per geom.
   std::vector<float> local_positions_, local_normals_;
   std::vector<float> positions_, normals_, colours_;
+  std::vector<GLuint> indices_;  // three per triangle, into the vertex arrays
   GLuint floor_list_ = 0;
   size_t triangles_ = 0;
   size_t drawn_vertices_ = 0;

@@ -54,6 +54,38 @@ double circular_mean_hue(const cv::Mat1f& hue, const cv::Mat1b& blob, const cv::
   return degrees < 0 ? degrees + 360.0 : degrees;
 }
 
+// Per colour class: how many pixels it labels and the box holding them, from one pass over the
+// labels (instead of a full-image mask per class).
+struct ClassExtent {
+  int pixels = 0;
+  int x0 = INT_MAX, y0 = INT_MAX, x1 = -1, y1 = -1;  // inclusive
+};
+
+std::vector<ClassExtent> class_extents(const cv::Mat1s& labels, size_t colour_count) {
+  std::vector<ClassExtent> extents(colour_count);
+  for (int y = 0; y < labels.rows; ++y) {
+    const int16_t* row = labels.ptr<int16_t>(y);
+    for (int x = 0; x < labels.cols; ++x) {
+      const int k = row[x];
+      if (k < 0 || static_cast<size_t>(k) >= colour_count) continue;
+      ClassExtent& e = extents[static_cast<size_t>(k)];
+      ++e.pixels;
+      e.x0 = std::min(e.x0, x), e.x1 = std::max(e.x1, x);
+      e.y0 = std::min(e.y0, y), e.y1 = std::max(e.y1, y);
+    }
+  }
+  return extents;
+}
+
+// The class's box grown by two pixels (within the image): the 3x3 opening and the contour
+// tracing see there exactly what they see in the whole image, which is empty beyond the box.
+cv::Rect working_region(const ClassExtent& e, const cv::Size& size) {
+  constexpr int kPad = 2;
+  const int x0 = std::max(0, e.x0 - kPad), y0 = std::max(0, e.y0 - kPad);
+  const int x1 = std::min(size.width - 1, e.x1 + kPad), y1 = std::min(size.height - 1, e.y1 + kPad);
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
 }  // namespace
 
 std::vector<FoundObject> find_objects(const cv::Mat1s& labels, const cv::Mat1f& hue,
@@ -62,13 +94,17 @@ std::vector<FoundObject> find_objects(const cv::Mat1s& labels, const cv::Mat1f& 
                                       const EdgeSettings& edge_settings) {
   std::vector<FoundObject> found;
   const cv::Mat open_kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3});
+  const std::vector<ClassExtent> extents = class_extents(labels, colour_count);
   cv::Mat1b mask;
   for (size_t k = 0; k < colour_count; ++k) {
-    cv::compare(labels, static_cast<int>(k), mask, cv::CMP_EQ);
-    if (cv::countNonZero(mask) < settings.min_area) continue;
+    if (extents[k].pixels < settings.min_area) continue;
+    // Only the region holding the class is worked on: a mask of its own (not a view into a
+    // whole-image one, whose neighbouring pixels the filters would read).
+    const cv::Rect region = working_region(extents[k], labels.size());
+    cv::compare(labels(region), static_cast<int>(k), mask, cv::CMP_EQ);
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, open_kernel);
     std::vector<std::vector<cv::Point>> outlines;
-    cv::findContours(mask, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    cv::findContours(mask, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, region.tl());
     for (auto& outline : outlines) {
       const double area = cv::contourArea(outline);
       if (area < settings.min_area || area > settings.max_area) continue;
@@ -89,8 +125,8 @@ std::vector<FoundObject> find_objects(const cv::Mat1s& labels, const cv::Mat1f& 
       cv::Mat1b blob(box.size(), uint8_t{0});
       cv::drawContours(blob, std::vector<std::vector<cv::Point>>{outline}, 0, 255, cv::FILLED,
                        cv::LINE_8, cv::noArray(), INT_MAX, -box.tl());
-      cv::bitwise_and(blob, mask(box), blob);
-      object.mean_hue = circular_mean_hue(hue, blob, box);
+      cv::bitwise_and(blob, mask(box - region.tl()), blob);
+      object.mean_hue = hue.empty() ? 0.0 : circular_mean_hue(hue, blob, box);
       object.outline = std::move(outline);
       found.push_back(std::move(object));
     }

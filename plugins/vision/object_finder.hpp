@@ -32,7 +32,7 @@ struct FoundObject {
 };
 
 // edges empty: no closure test, and blobs cut by the border kept with `cut` set (the other eye's
-// blobs, only matched against).
+// blobs, only matched against); hue empty: mean_hue 0.
 std::vector<FoundObject> find_objects(const cv::Mat1s& labels, const cv::Mat1f& hue,
                                       const cv::Mat1b& edges, size_t colour_count,
                                       const ObjectSettings& settings,

@@ -78,10 +78,10 @@ StereoFrame VisionPipeline::process(const cv::Mat3b& left, const cv::Mat3b& righ
 
   std::vector<FoundObject> found = find_objects(
       frame.labels, hue, frame.edges, settings_.colours.size(), settings_.objects, settings_.edges);
-  const cv::Mat1f no_hue(right.size(), 0.0f);
+  // The right eye's blobs are only matched against: their hue is not needed.
   const std::vector<FoundObject> right_found =
-      find_objects(right_labels, no_hue, cv::Mat1b(), settings_.colours.size(), settings_.objects,
-                   settings_.edges);
+      find_objects(right_labels, cv::Mat1f(), cv::Mat1b(), settings_.colours.size(),
+                   settings_.objects, settings_.edges);
   triangulate_objects(found, right_found, left_camera, right_camera, settings_.matching);
   for (FoundObject& f : found) {
     SeenObject seen;
