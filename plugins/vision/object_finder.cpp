@@ -1,5 +1,6 @@
 #include "object_finder.hpp"
 
+#include <algorithm>
 #include <array>
 #include <climits>
 #include <cmath>
@@ -54,36 +55,13 @@ double circular_mean_hue(const cv::Mat1f& hue, const cv::Mat1b& blob, const cv::
   return degrees < 0 ? degrees + 360.0 : degrees;
 }
 
-// Per colour class: how many pixels it labels and the box holding them, from one pass over the
-// labels (instead of a full-image mask per class).
-struct ClassExtent {
-  int pixels = 0;
-  int x0 = INT_MAX, y0 = INT_MAX, x1 = -1, y1 = -1;  // inclusive
-};
-
-std::vector<ClassExtent> class_extents(const cv::Mat1s& labels, size_t colour_count) {
-  std::vector<ClassExtent> extents(colour_count);
-  for (int y = 0; y < labels.rows; ++y) {
-    const int16_t* row = labels.ptr<int16_t>(y);
-    for (int x = 0; x < labels.cols; ++x) {
-      const int k = row[x];
-      if (k < 0 || static_cast<size_t>(k) >= colour_count) continue;
-      ClassExtent& e = extents[static_cast<size_t>(k)];
-      ++e.pixels;
-      e.x0 = std::min(e.x0, x), e.x1 = std::max(e.x1, x);
-      e.y0 = std::min(e.y0, y), e.y1 = std::max(e.y1, y);
-    }
-  }
-  return extents;
-}
-
-// The class's box grown by two pixels (within the image): the 3x3 opening and the contour
-// tracing see there exactly what they see in the whole image, which is empty beyond the box.
-cv::Rect working_region(const ClassExtent& e, const cv::Size& size) {
+// The box holding a mask's pixels grown by two pixels (within the image): the 3x3 opening and the
+// contour tracing see there exactly what they see in the whole image, which is empty beyond it.
+cv::Rect working_region(const cv::Mat1b& mask) {
   constexpr int kPad = 2;
-  const int x0 = std::max(0, e.x0 - kPad), y0 = std::max(0, e.y0 - kPad);
-  const int x1 = std::min(size.width - 1, e.x1 + kPad), y1 = std::min(size.height - 1, e.y1 + kPad);
-  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+  const cv::Rect box = cv::boundingRect(mask);
+  const cv::Rect grown(box.x - kPad, box.y - kPad, box.width + 2 * kPad, box.height + 2 * kPad);
+  return grown & cv::Rect(0, 0, mask.cols, mask.rows);
 }
 
 }  // namespace
@@ -94,14 +72,14 @@ std::vector<FoundObject> find_objects(const cv::Mat1s& labels, const cv::Mat1f& 
                                       const EdgeSettings& edge_settings) {
   std::vector<FoundObject> found;
   const cv::Mat open_kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3});
-  const std::vector<ClassExtent> extents = class_extents(labels, colour_count);
-  cv::Mat1b mask;
+  cv::Mat1b class_pixels, mask;
   for (size_t k = 0; k < colour_count; ++k) {
-    if (extents[k].pixels < settings.min_area) continue;
-    // Only the region holding the class is worked on: a mask of its own (not a view into a
-    // whole-image one, whose neighbouring pixels the filters would read).
-    const cv::Rect region = working_region(extents[k], labels.size());
-    cv::compare(labels(region), static_cast<int>(k), mask, cv::CMP_EQ);
+    cv::compare(labels, static_cast<int>(k), class_pixels, cv::CMP_EQ);
+    if (cv::countNonZero(class_pixels) < settings.min_area) continue;
+    // The opening and the contours are worked out in the region holding the class only, on a
+    // copy of its own (a view into the whole mask would let the filters read its neighbours).
+    const cv::Rect region = working_region(class_pixels);
+    class_pixels(region).copyTo(mask);
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, open_kernel);
     std::vector<std::vector<cv::Point>> outlines;
     cv::findContours(mask, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, region.tl());

@@ -32,18 +32,26 @@ class StageClock {
 VisionPipeline::VisionPipeline(const PipelineSettings& settings)
     : settings_(settings), matcher_(settings.disparity) {}
 
-cv::Mat1b label_boundaries(const cv::Mat1s& labels) {
-  cv::Mat1b out(labels.size(), uint8_t{0});
+// Both pixels of every pair of 4-neighbours whose labels differ are marked. Labels change
+// rarely along a row, so the branch is well predicted and only the marks are written.
+void mark_label_boundaries(const cv::Mat1s& labels, cv::Mat1b& marks) {
+  CV_Assert(marks.size() == labels.size());
   for (int y = 0; y < labels.rows; ++y) {
     const int16_t* row = labels.ptr<int16_t>(y);
     const int16_t* below = y + 1 < labels.rows ? labels.ptr<int16_t>(y + 1) : nullptr;
-    uint8_t* o = out.ptr<uint8_t>(y);
+    uint8_t* out = marks.ptr<uint8_t>(y);
+    uint8_t* out_below = below ? marks.ptr<uint8_t>(y + 1) : nullptr;
     for (int x = 0; x < labels.cols; ++x) {
       const int16_t here = row[x];
-      if (x + 1 < labels.cols && row[x + 1] != here) o[x] = o[x + 1] = 255;
-      if (below && below[x] != here) o[x] = 255, out(y + 1, x) = 255;
+      if (x + 1 < labels.cols && row[x + 1] != here) out[x] = out[x + 1] = 255;
+      if (below && below[x] != here) out[x] = out_below[x] = 255;
     }
   }
+}
+
+cv::Mat1b label_boundaries(const cv::Mat1s& labels) {
+  cv::Mat1b out(labels.size(), uint8_t{0});
+  mark_label_boundaries(labels, out);
   return out;
 }
 
@@ -73,7 +81,7 @@ StereoFrame VisionPipeline::process(const cv::Mat3b& left, const cv::Mat3b& righ
   clock.lap("colour");
 
   frame.edges = edge_map(left_grey, frame.discontinuities, settings_.edges);
-  cv::bitwise_or(frame.edges, label_boundaries(frame.labels), frame.edges);
+  mark_label_boundaries(frame.labels, frame.edges);
   clock.lap("edges");
 
   std::vector<FoundObject> found = find_objects(

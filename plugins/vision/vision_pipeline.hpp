@@ -37,6 +37,8 @@ struct SeenObject {
 // the colour regions' own boundaries, so that an object whose luminance matches its background
 // still has a closed outline.
 cv::Mat1b label_boundaries(const cv::Mat1s& labels);
+// The same boundaries marked (255) into an image of the labels' size that already holds others.
+void mark_label_boundaries(const cv::Mat1s& labels, cv::Mat1b& marks);
 
 struct StereoFrame {
   std::vector<SeenObject> objects;

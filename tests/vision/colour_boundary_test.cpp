@@ -30,3 +30,37 @@ TEST(ColourBoundary, GreenOnBrownIsClosedByItsColourBoundary) {
 }
 
 }  // namespace
+
+namespace {
+
+// The boundaries as first defined, pixel by pixel: the reference the faster marking must equal.
+cv::Mat1b reference_boundaries(const cv::Mat1s& labels) {
+  cv::Mat1b out(labels.size(), uint8_t{0});
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x) {
+      if (x + 1 < labels.cols && labels(y, x + 1) != labels(y, x)) out(y, x) = out(y, x + 1) = 255;
+      if (y + 1 < labels.rows && labels(y + 1, x) != labels(y, x)) out(y, x) = out(y + 1, x) = 255;
+    }
+  return out;
+}
+
+TEST(ColourBoundary, BoundariesAreEveryPairOfNeighboursWithDifferentLabels) {
+  cv::RNG random(3);
+  for (const cv::Size size : {cv::Size(1, 1), cv::Size(7, 1), cv::Size(1, 5), cv::Size(33, 17)}) {
+    cv::Mat1s labels(size);
+    // Mostly unlabelled with patches of classes, as a real image gives.
+    for (int y = 0; y < size.height; ++y)
+      for (int x = 0; x < size.width; ++x)
+        labels(y, x) = static_cast<int16_t>(random.uniform(0, 3) == 0 ? random.uniform(0, 4) : -1);
+    const cv::Mat1b expected = reference_boundaries(labels);
+    EXPECT_EQ(cv::countNonZero(vision::label_boundaries(labels) != expected), 0) << size;
+    cv::Mat1b marks(size, uint8_t{0});
+    marks(0, 0) = 255;  // a mark already there stays
+    vision::mark_label_boundaries(labels, marks);
+    cv::Mat1b with_mark = expected.clone();
+    with_mark(0, 0) = 255;
+    EXPECT_EQ(cv::countNonZero(marks != with_mark), 0) << size;
+  }
+}
+
+}  // namespace
