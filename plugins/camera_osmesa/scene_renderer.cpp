@@ -1,6 +1,8 @@
 #include "scene_renderer.hpp"
 
+#include <cmath>
 #include <map>
+#include <utility>
 
 #include "pose_math.hpp"
 
@@ -63,10 +65,6 @@ SceneRenderer::SceneRenderer(const cubsim_scene& scene, const Tessellation& deta
   positions_.resize(local_positions_.size());
   normals_.resize(local_normals_.size());
   if (scene.ground_plane) compile_floor();
-}
-
-SceneRenderer::~SceneRenderer() {
-  if (floor_list_ != 0) glDeleteLists(floor_list_, 1);
 }
 
 void SceneRenderer::compile_body(const cubsim_body& body, const Tessellation& detail,
@@ -137,25 +135,49 @@ void SceneRenderer::pose_bodies(const std::vector<Eigen::Isometry3d>& body_poses
 }
 
 void SceneRenderer::compile_floor() {
-  floor_list_ = glGenLists(1);
-  glNewList(floor_list_, GL_COMPILE);
-  glBegin(GL_QUADS);
   const int tiles = static_cast<int>(look_.floor_half_size / look_.floor_tile);
   for (int i = -tiles; i < tiles; ++i) {
     for (int j = -tiles; j < tiles; ++j) {
       const auto& c = ((i + j) % 2 == 0) ? look_.floor_light : look_.floor_dark;
-      glColor3f(c[0], c[1], c[2]);
       const double x0 = i * look_.floor_tile, y0 = j * look_.floor_tile;
       const double x1 = x0 + look_.floor_tile, y1 = y0 + look_.floor_tile;
-      glVertex3d(x0, y0, 0);
-      glVertex3d(x1, y0, 0);
-      glVertex3d(x1, y1, 0);
-      glVertex3d(x0, y1, 0);
+      for (const auto& [x, y] : {std::pair{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}) {
+        floor_positions_.insert(floor_positions_.end(),
+                                {static_cast<float>(x), static_cast<float>(y), 0.0f});
+        floor_colours_.insert(floor_colours_.end(), c.begin(), c.end());
+      }
+      floor_tile_centres_.emplace_back((x0 + x1) / 2, (y0 + y1) / 2, 0);
       triangles_ += 2;
     }
   }
-  glEnd();
-  glEndList();
+}
+
+// Runs of consecutive tiles in view, one draw each, in their usual order: a tile wholly outside
+// the view would draw no pixel.
+void SceneRenderer::draw_floor(const Intrinsics& k, const Eigen::Isometry3d& camera, bool cull) {
+  const Eigen::Isometry3d camera_from_world = camera.inverse();
+  const double radius = look_.floor_tile * std::sqrt(0.5);  // a tile's half diagonal
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, floor_positions_.data());
+  glColorPointer(3, GL_FLOAT, 0, floor_colours_.data());
+  size_t run_first = 0, run_count = 0;
+  const auto flush = [&] {
+    if (run_count == 0) return;
+    glDrawArrays(GL_QUADS, static_cast<GLint>(4 * run_first), static_cast<GLsizei>(4 * run_count));
+    run_count = 0;
+  };
+  for (size_t t = 0; t < floor_tile_centres_.size(); ++t) {
+    if (cull && !in_view(camera_from_world * floor_tile_centres_[t], radius, k)) {
+      flush();
+      continue;
+    }
+    if (run_count == 0) run_first = t;
+    ++run_count;
+  }
+  flush();
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
 }
 
 void SceneRenderer::setup_lights() const {
@@ -209,10 +231,10 @@ void SceneRenderer::render(const Intrinsics& k, const Eigen::Isometry3d& camera,
   // The floor is a background layer: everything above z = 0 is nearer along any
   // ray from a camera above it, so it needs no depth test, and distant floor
   // cannot z-fight.
-  if (floor_list_ != 0) {
+  if (!floor_tile_centres_.empty()) {
     glDisable(GL_LIGHTING);
     glDisable(GL_DEPTH_TEST);
-    glCallList(floor_list_);
+    draw_floor(k, camera, cull);
   }
   glEnable(GL_DEPTH_TEST);
   if (screen != nullptr) screen->draw();

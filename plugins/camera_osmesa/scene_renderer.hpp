@@ -31,7 +31,6 @@ class SceneRenderer {
   // Needs a current OpenGL context; tessellates every visible geom once.
   SceneRenderer(const cubsim_scene& scene, const Tessellation& detail, const Look& look,
                 std::vector<std::string>& warnings);
-  ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
@@ -64,6 +63,7 @@ class SceneRenderer {
                     std::vector<std::string>& warnings);
   void add_shared_vertices(const Mesh& mesh, const float* rgba);
   void compile_floor();
+  void draw_floor(const Intrinsics& k, const Eigen::Isometry3d& camera, bool cull);
   void setup_lights() const;
   void draw_geoms(const Intrinsics& k, const Eigen::Isometry3d& camera, bool cull);
 
@@ -75,7 +75,9 @@ class SceneRenderer {
   std::vector<float> local_positions_, local_normals_;
   std::vector<float> positions_, normals_, colours_;
   std::vector<GLuint> indices_;  // three per triangle, into the vertex arrays
-  GLuint floor_list_ = 0;
+  // The floor's tiles: four corners each (quads), their colours and centres.
+  std::vector<float> floor_positions_, floor_colours_;
+  std::vector<Eigen::Vector3d> floor_tile_centres_;
   size_t triangles_ = 0;
   size_t drawn_vertices_ = 0;
 };
