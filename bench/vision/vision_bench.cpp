@@ -3,13 +3,18 @@
 // pinhole cameras the simulator's eyes have, 68 mm apart and verged on the table), processed
 // again and again; the median CPU time of each stage over the frames (the pipeline's own thread
 // CPU clock, so other jobs on the machine do not count), with dense disparity and without.
-//   bench_vision [--frames N]
+// With --images DIR (a folder written by `cubsim run WORLD --record DIR`), the recorded eye
+// images instead, every pair once per repeat, without dense disparity (the enactive worlds'
+// setting; the cameras' poses are the synthetic ones, which only move the triangulated centres).
+//   bench_vision [--frames N] [--images DIR]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -89,15 +94,71 @@ void measure(const char* name, bool dense, int max_disparity, bool three_way, in
   std::printf(" | total %.2f ms = %.0f stereo frames/s\n", total, 1000.0 / total);
 }
 
+// The recorded pairs of a --record folder: DIR/icub_cam_left/000001.png with
+// DIR/icub_cam_right/000001.png, and so on, as RGB.
+std::vector<std::pair<cv::Mat3b, cv::Mat3b>> recorded_pairs(const std::filesystem::path& dir) {
+  std::vector<std::pair<cv::Mat3b, cv::Mat3b>> pairs;
+  const auto read_rgb = [](const std::filesystem::path& file) {
+    cv::Mat3b rgb;
+    if (!std::filesystem::exists(file)) return rgb;
+    const cv::Mat bgr = cv::imread(file.string(), cv::IMREAD_COLOR);
+    if (!bgr.empty()) cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    return rgb;
+  };
+  for (int i = 1;; ++i) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d.png", i);
+    const cv::Mat3b left = read_rgb(dir / "icub_cam_left" / name);
+    const cv::Mat3b right = read_rgb(dir / "icub_cam_right" / name);
+    if (left.empty() || right.empty()) break;
+    pairs.emplace_back(left, right);
+  }
+  return pairs;
+}
+
+void measure_recorded(const std::filesystem::path& dir, int repeats,
+                      const vision::PinholeCamera& lc, const vision::PinholeCamera& rc) {
+  const auto pairs = recorded_pairs(dir);
+  if (pairs.empty()) {
+    std::fprintf(stderr,
+                 "bench_vision: no recorded pairs in %s (expected icub_cam_left/000001.png and "
+                 "icub_cam_right/000001.png, as cubsim run --record writes)\n",
+                 dir.string().c_str());
+    std::exit(2);
+  }
+  vision::PipelineSettings settings;
+  settings.dense_disparity = false;
+  vision::VisionPipeline pipeline(settings);
+  std::map<std::string, std::vector<double>> stages;
+  std::vector<double> totals;
+  for (int r = 0; r < repeats; ++r)
+    for (const auto& [left, right] : pairs) {
+      const vision::StereoFrame frame = pipeline.process(left, right, lc, rc);
+      double total = 0;
+      for (const auto& [stage, ms] : frame.stage_ms) stages[stage].push_back(ms), total += ms;
+      totals.push_back(total);
+    }
+  std::printf("%zu recorded pairs x %d, no dense disparity:", pairs.size(), repeats);
+  for (const auto& [stage, ms] : stages) std::printf(" %s %.3f", stage.c_str(), median(ms));
+  std::printf(" | total %.3f ms\n", median(totals));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int frames = 100;
-  for (int i = 1; i + 1 < argc; i += 2)
+  std::string images;
+  for (int i = 1; i + 1 < argc; i += 2) {
     if (std::string(argv[i]) == "--frames") frames = std::max(1, std::atoi(argv[i + 1]));
+    if (std::string(argv[i]) == "--images") images = argv[i + 1];
+  }
   cv::setNumThreads(1);  // one core
   const double verge = std::atan2(0.034, 0.5);
   const auto left_camera = eye(0.034, -verge), right_camera = eye(-0.034, verge);
+  if (!images.empty()) {
+    measure_recorded(images, std::max(1, frames / 20), left_camera, right_camera);
+    return 0;
+  }
   const std::vector<Ball> balls{{{0.35, 0.08, 0.58}, 0.03, {230, 30, 30}},
                                 {{0.42, -0.05, 0.57}, 0.025, {25, 205, 50}},
                                 {{0.30, -0.10, 0.58}, 0.03, {25, 50, 230}},
