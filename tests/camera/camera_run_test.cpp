@@ -59,6 +59,13 @@ TEST(EyeCameras, GeomsOutOfViewAreLeftOutWithoutChangingAPixel) {
   EXPECT_DOUBLE_EQ(all.camera["mean_drawn_triangles"].get<double>(), triangles - 800)
       << "everything but the floor's 800 (drawn apart) when nothing is left out";
   EXPECT_LT(culled.camera["mean_drawn_triangles"].get<double>(), 0.7 * (triangles - 800));
+  // Where a step's CPU went, per stage; drawing and rasterising are never free.
+  const auto& stages = culled.camera["stage_cpu_ms"];
+  for (const char* stage : {"pose", "draw", "finish", "convert", "publish"}) {
+    ASSERT_TRUE(stages.contains(stage)) << stage << " in " << stages.dump();
+    EXPECT_GE(stages[stage].get<double>(), 0.0) << stage;
+  }
+  EXPECT_GT(stages["draw"].get<double>() + stages["finish"].get<double>(), 0.0);
 
   const auto bad = run_world(kWorld, "cull_bad", "--set camera.cull=sometimes");
   EXPECT_NE(bad.exit_code, 0);
