@@ -7,6 +7,7 @@ add_library(camera_osmesa_render STATIC
   mesh.cpp
   pinhole_camera.cpp
   osmesa_context.cpp
+  rgba_to_rgb.cpp
   scene_renderer.cpp
   screen.cpp)
 set_target_properties(camera_osmesa_render PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -2,9 +2,7 @@
 // rendered offscreen with OSMesa and published as RGB images with intrinsics,
 // world pose and stamp. The host calls step at the rate of the <plugin>
 // element; every call renders every camera.
-#include <bit>
 #include <chrono>
-#include <cstring>
 #include <ctime>
 #include <cubsim/plugin.hpp>
 #include <map>
@@ -14,6 +12,7 @@
 
 #include "osmesa_context.hpp"
 #include "pose_math.hpp"
+#include "rgba_to_rgb.hpp"
 #include "scene_renderer.hpp"
 #include "screen.hpp"
 #include "screen_feed.hpp"
@@ -45,26 +44,6 @@ Eigen::Isometry3d pose_param(const std::vector<double>& v, const char* name) {
 // forward, y down).
 Eigen::Isometry3d optical_from_link() {
   return from_xyz_rpy({0, 0, 0}, {-EIGEN_PI / 2, 0, -EIGEN_PI / 2});
-}
-
-// Drops the alpha byte, four pixels (16 bytes in, 12 out) at a time in 32-bit
-// words.
-void rgba_to_rgb(const std::vector<uint8_t>& rgba, std::vector<uint8_t>& rgb) {
-  static_assert(std::endian::native == std::endian::little,
-                "the word shuffle assumes little endian");
-  const size_t pixels = rgba.size() / 4;
-  rgb.resize(pixels * 3);
-  const uint8_t* in = rgba.data();
-  uint8_t* out = rgb.data();
-  size_t i = 0;
-  for (; i + 4 <= pixels; i += 4, in += 16, out += 12) {
-    uint32_t p[4];
-    std::memcpy(p, in, sizeof p);
-    const uint32_t w[3] = {(p[0] & 0xffffffu) | (p[1] << 24), (p[1] >> 8 & 0xffffu) | (p[2] << 16),
-                           (p[2] >> 16 & 0xffu) | (p[3] << 8)};
-    std::memcpy(out, w, sizeof w);
-  }
-  for (; i < pixels; ++i, in += 4, out += 3) std::memcpy(out, in, 3);
 }
 
 // The calling thread's CPU time, ms: on a shared machine wall time would count other jobs too.

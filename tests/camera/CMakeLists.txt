@@ -6,8 +6,9 @@ target_link_libraries(camera_probe PRIVATE cubsim_sdk)
 set_target_properties(camera_probe PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CAMERA_TEST_PLUGIN_DIR})
 
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs videoio)
-add_executable(camera_tests camera_projection_test.cpp camera_run_test.cpp image_recorder_test.cpp)
-target_link_libraries(camera_tests PRIVATE cubsim_host_core GTest::gtest_main
+add_executable(camera_tests camera_projection_test.cpp camera_run_test.cpp image_recorder_test.cpp
+  rgba_to_rgb_test.cpp)
+target_link_libraries(camera_tests PRIVATE cubsim_host_core camera_osmesa_render GTest::gtest_main
   nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core opencv_imgcodecs opencv_videoio)
 target_compile_definitions(camera_tests PRIVATE
   CUBSIM_EXE="env -u DISPLAY CUBSIM_PLUGIN_PATH=${CAMERA_TEST_PLUGIN_DIR} $<TARGET_FILE:cubsim>"
