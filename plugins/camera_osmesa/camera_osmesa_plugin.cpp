@@ -2,16 +2,17 @@
 // rendered offscreen with OSMesa and published as RGB images with intrinsics,
 // world pose and stamp. The host calls step at the rate of the <plugin>
 // element; every call renders every camera.
-#include <bit>
 #include <chrono>
-#include <cstring>
+#include <ctime>
 #include <cubsim/plugin.hpp>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
 
 #include "osmesa_context.hpp"
 #include "pose_math.hpp"
+#include "rgba_to_rgb.hpp"
 #include "scene_renderer.hpp"
 #include "screen.hpp"
 #include "screen_feed.hpp"
@@ -45,25 +46,27 @@ Eigen::Isometry3d optical_from_link() {
   return from_xyz_rpy({0, 0, 0}, {-EIGEN_PI / 2, 0, -EIGEN_PI / 2});
 }
 
-// Drops the alpha byte, four pixels (16 bytes in, 12 out) at a time in 32-bit
-// words.
-void rgba_to_rgb(const std::vector<uint8_t>& rgba, std::vector<uint8_t>& rgb) {
-  static_assert(std::endian::native == std::endian::little,
-                "the word shuffle assumes little endian");
-  const size_t pixels = rgba.size() / 4;
-  rgb.resize(pixels * 3);
-  const uint8_t* in = rgba.data();
-  uint8_t* out = rgb.data();
-  size_t i = 0;
-  for (; i + 4 <= pixels; i += 4, in += 16, out += 12) {
-    uint32_t p[4];
-    std::memcpy(p, in, sizeof p);
-    const uint32_t w[3] = {(p[0] & 0xffffffu) | (p[1] << 24), (p[1] >> 8 & 0xffffu) | (p[2] << 16),
-                           (p[2] >> 16 & 0xffu) | (p[3] << 8)};
-    std::memcpy(out, w, sizeof w);
-  }
-  for (; i < pixels; ++i, in += 4, out += 3) std::memcpy(out, in, 3);
+// The calling thread's CPU time, ms: on a shared machine wall time would count other jobs too.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
+
+// Adds the CPU time since the last lap to a stage's total.
+class StageClock {
+ public:
+  explicit StageClock(std::map<std::string, double>& totals) : totals_(totals) {}
+  void lap(const char* stage) {
+    const double now = thread_cpu_ms();
+    totals_[stage] += now - last_;
+    last_ = now;
+  }
+
+ private:
+  std::map<std::string, double>& totals_;
+  double last_ = thread_cpu_ms();
+};
 
 }  // namespace
 
@@ -100,8 +103,10 @@ class CameraOsmesa : public cubsim::Plugin {
 
   void step(double sim_time, double) override {
     const auto begin = std::chrono::steady_clock::now();
+    StageClock clock(stage_totals_);
     read_body_poses();
     renderer_->pose_bodies(body_poses_);
+    clock.lap("pose");
     for (auto& camera : cameras_) {
       // A view nobody reads or records costs a render and serves no one (the wide view of a
       // run without --record, the eyes of a world without vision).
@@ -113,7 +118,7 @@ class CameraOsmesa : public cubsim::Plugin {
       // one current.
       context_->draw_into(rgba_, camera->intrinsics.width, camera->intrinsics.height);
       update_screen(sim_time);
-      render(*camera);
+      render(*camera, clock);
     }
     render_seconds_ +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -124,6 +129,7 @@ class CameraOsmesa : public cubsim::Plugin {
     host().report("frames", static_cast<double>(frames_));
     host().report("unread_views_skipped", static_cast<double>(unread_skipped_));
     if (frames_ > 1) host().report("mean_render_ms", 1000 * render_seconds_ / (frames_ - 1));
+    report_stages();
     if (views_ > 0)
       host().report("mean_drawn_triangles", static_cast<double>(renderer_->drawn_triangles()) /
                                                 static_cast<double>(views_));
@@ -248,17 +254,37 @@ class CameraOsmesa : public cubsim::Plugin {
     }
   }
 
-  void render(Camera& camera) {
+  void render(Camera& camera, StageClock& clock) {
     const Eigen::Isometry3d world_from_camera =
         camera.mount.body < 0
             ? camera.mount.offset
             : body_poses_[static_cast<size_t>(camera.mount.body)] * camera.mount.offset;
     renderer_->render(camera.intrinsics, world_from_camera, screen_.get(), cull_);
+    clock.lap("draw");
+    renderer_->finish();
+    clock.lap("finish");
     ++views_;
     rgba_to_rgb(rgba_, camera.image.pixels);
+    clock.lap("convert");
     const PoseArray pose = to_pose(world_from_camera);
     std::copy(pose.begin(), pose.end(), camera.image.pose.begin());
     camera.port.publish(camera.image);
+    clock.lap("publish");
+  }
+
+  // Mean CPU milliseconds per step of each stage, all cameras together (the first frame, which
+  // compiles llvmpipe's shaders, included).
+  void report_stages() {
+    if (frames_ == 0) return;
+    std::ostringstream stages;
+    stages << "{";
+    const char* separator = "";
+    for (const auto& [stage, ms] : stage_totals_) {
+      stages << separator << "\"" << stage << "\":" << ms / static_cast<double>(frames_);
+      separator = ",";
+    }
+    stages << "}";
+    host().report_json("stage_cpu_ms", stages.str());
   }
 
   std::string robot_;
@@ -275,6 +301,7 @@ class CameraOsmesa : public cubsim::Plugin {
   std::unique_ptr<SceneRenderer> renderer_;
   std::unique_ptr<Screen> screen_;
   std::vector<Eigen::Isometry3d> body_poses_;
+  std::map<std::string, double> stage_totals_;
   double render_seconds_ = 0;
   long long frames_ = 0;
   bool render_unread_ = false;

@@ -1,5 +1,6 @@
 #include "object_finder.hpp"
 
+#include <algorithm>
 #include <array>
 #include <climits>
 #include <cmath>
@@ -54,6 +55,15 @@ double circular_mean_hue(const cv::Mat1f& hue, const cv::Mat1b& blob, const cv::
   return degrees < 0 ? degrees + 360.0 : degrees;
 }
 
+// The box holding a mask's pixels grown by two pixels (within the image): the 3x3 opening and the
+// contour tracing see there exactly what they see in the whole image, which is empty beyond it.
+cv::Rect working_region(const cv::Mat1b& mask) {
+  constexpr int kPad = 2;
+  const cv::Rect box = cv::boundingRect(mask);
+  const cv::Rect grown(box.x - kPad, box.y - kPad, box.width + 2 * kPad, box.height + 2 * kPad);
+  return grown & cv::Rect(0, 0, mask.cols, mask.rows);
+}
+
 }  // namespace
 
 std::vector<FoundObject> find_objects(const cv::Mat1s& labels, const cv::Mat1f& hue,
@@ -62,13 +72,17 @@ std::vector<FoundObject> find_objects(const cv::Mat1s& labels, const cv::Mat1f& 
                                       const EdgeSettings& edge_settings) {
   std::vector<FoundObject> found;
   const cv::Mat open_kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3});
-  cv::Mat1b mask;
+  cv::Mat1b class_pixels, mask;
   for (size_t k = 0; k < colour_count; ++k) {
-    cv::compare(labels, static_cast<int>(k), mask, cv::CMP_EQ);
-    if (cv::countNonZero(mask) < settings.min_area) continue;
+    cv::compare(labels, static_cast<int>(k), class_pixels, cv::CMP_EQ);
+    if (cv::countNonZero(class_pixels) < settings.min_area) continue;
+    // The opening and the contours are worked out in the region holding the class only, on a
+    // copy of its own (a view into the whole mask would let the filters read its neighbours).
+    const cv::Rect region = working_region(class_pixels);
+    class_pixels(region).copyTo(mask);
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, open_kernel);
     std::vector<std::vector<cv::Point>> outlines;
-    cv::findContours(mask, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    cv::findContours(mask, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, region.tl());
     for (auto& outline : outlines) {
       const double area = cv::contourArea(outline);
       if (area < settings.min_area || area > settings.max_area) continue;
@@ -89,8 +103,8 @@ std::vector<FoundObject> find_objects(const cv::Mat1s& labels, const cv::Mat1f& 
       cv::Mat1b blob(box.size(), uint8_t{0});
       cv::drawContours(blob, std::vector<std::vector<cv::Point>>{outline}, 0, 255, cv::FILLED,
                        cv::LINE_8, cv::noArray(), INT_MAX, -box.tl());
-      cv::bitwise_and(blob, mask(box), blob);
-      object.mean_hue = circular_mean_hue(hue, blob, box);
+      cv::bitwise_and(blob, mask(box - region.tl()), blob);
+      object.mean_hue = hue.empty() ? 0.0 : circular_mean_hue(hue, blob, box);
       object.outline = std::move(outline);
       found.push_back(std::move(object));
     }
