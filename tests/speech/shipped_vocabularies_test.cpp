@@ -2,7 +2,7 @@
 // at test time: every word of the vocabulary and every unknown word, spoken with espeak-ng in
 // voices of the held-out accents and variants, at speeds and pitches the corpus does not use.
 // The floors are the accuracy and rejection measured on these samples (words 0.74 and 0.83,
-// phrases 0.92 and 0.84, commands (the ensemble of four restarts, its templates of 174 training
+// phrases (their templates and rule of 174 training voices) 0.90 and 0.97, commands (the ensemble of four restarts, its templates of 174 training
 // voices, its rule chosen to reject in every validation accent) 0.92 and 1.00; chance 0.05,
 // 0.08, 0.04) less about 0.1 for other espeak-ng versions; docs/speech.md has the full
 // held-out figures.
@@ -103,7 +103,7 @@ TEST(ShippedSpeechModels, AreOfTheCurrentFileVersion) {
 
 INSTANTIATE_TEST_SUITE_P(Vocabularies, ShippedSpeechModel,
                          testing::Values(ShippedVocabulary{"words", 0.63, 0.72},
-                                         ShippedVocabulary{"phrases", 0.82, 0.74},
+                                         ShippedVocabulary{"phrases", 0.80, 0.87},
                                          ShippedVocabulary{"commands", 0.82, 0.90}),
                          [](const auto& info) { return info.param.name; });
 
