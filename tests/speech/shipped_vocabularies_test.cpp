@@ -2,10 +2,10 @@
 // at test time: every word of the vocabulary and every unknown word, spoken with espeak-ng in
 // voices of the held-out accents and variants, at speeds and pitches the corpus does not use.
 // The floors are the accuracy and rejection measured on these samples (words 0.74 and 0.83,
-// phrases (their templates and rule of 174 training voices) 0.90 and 0.97, commands (the ensemble of four restarts, its templates of 174 training
-// voices, its rule chosen to reject in every validation accent) 0.92 and 1.00; chance 0.05,
-// 0.08, 0.04) less about 0.1 for other espeak-ng versions; docs/speech.md has the full
-// held-out figures.
+// phrases (their templates and rule of 174 training voices) 0.90 and 0.97, commands (the
+// ensemble of four restarts, its templates of 174 training voices, its rule chosen to reject in
+// every validation accent) 0.92 and 1.00; chance 0.05, 0.08, 0.04) less about 0.1 for other
+// espeak-ng versions; docs/speech.md has the full held-out figures.
 #include <gtest/gtest.h>
 
 #include <cubsim/nn/model_file.hpp>
