@@ -3,8 +3,8 @@
 // world pose and stamp. The host calls step at the rate of the <plugin>
 // element; every call renders every camera.
 #include <chrono>
-#include <ctime>
 #include <cubsim/plugin.hpp>
+#include <cubsim/stage_clock.hpp>
 #include <map>
 #include <memory>
 #include <optional>
@@ -46,29 +46,9 @@ Eigen::Isometry3d optical_from_link() {
   return from_xyz_rpy({0, 0, 0}, {-EIGEN_PI / 2, 0, -EIGEN_PI / 2});
 }
 
-// The calling thread's CPU time, ms: on a shared machine wall time would count other jobs too.
-double thread_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
-}
-
-// Adds the CPU time since the last lap to a stage's total.
-class StageClock {
- public:
-  explicit StageClock(std::map<std::string, double>& totals) : totals_(totals) {}
-  void lap(const char* stage) {
-    const double now = thread_cpu_ms();
-    totals_[stage] += now - last_;
-    last_ = now;
-  }
-
- private:
-  std::map<std::string, double>& totals_;
-  double last_ = thread_cpu_ms();
-};
-
 }  // namespace
+
+using cubsim::StageClock;
 
 class CameraOsmesa : public cubsim::Plugin {
  public:

@@ -18,7 +18,8 @@ add_library(vision_core STATIC
   vision_pipeline.cpp)
 set_target_properties(vision_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(vision_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(vision_core PUBLIC opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs)
+target_link_libraries(vision_core PUBLIC opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs
+                      PRIVATE cubsim_sdk)
 
 cubsim_add_plugin(vision vision_plugin.cpp vision_settings.cpp)
 target_link_libraries(vision PRIVATE vision_core cubsim_sdk)

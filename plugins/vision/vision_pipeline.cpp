@@ -1,33 +1,11 @@
 #include "vision_pipeline.hpp"
 
-#include <ctime>
+#include <cubsim/stage_clock.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace vision {
 
-namespace {
-// The calling thread's CPU time, ms: on a machine shared with other jobs, wall time would count
-// their work too.
-double thread_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
-}
-
-class StageClock {
- public:
-  explicit StageClock(std::map<std::string, double>& out) : out_(out) {}
-  void lap(const std::string& stage) {
-    const double now = thread_cpu_ms();
-    out_[stage] = now - last_;
-    last_ = now;
-  }
-
- private:
-  std::map<std::string, double>& out_;
-  double last_ = thread_cpu_ms();
-};
-}  // namespace
+using cubsim::StageClock;
 
 VisionPipeline::VisionPipeline(const PipelineSettings& settings)
     : settings_(settings), matcher_(settings.disparity) {}
