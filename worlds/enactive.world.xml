@@ -71,10 +71,15 @@
       <param name="home_head" value="-38 0 -18 -22 0 0"/>
       <param name="command_clients" value="reaching grasping"/>
     </plugin>
-    <!-- The eye cameras and a wide view from the front right (for watching, like Figure 68). -->
+    <!-- The eye cameras and a wide view from the front right (for watching, like Figure 68). The
+         robot's own spheres and cylinders are coarser than the objects' (8 x 6 instead of
+         16 x 10): vision measures only the objects, and the arm's triangles cost llvmpipe time
+         (docs/performance.md, "Sixth round: cameras and vision"). -->
     <plugin name="camera_osmesa" instance="camera" rate="20">
       <param name="wide_pose" value="1.3 -0.9 1.25 0 0.45 2.55"/>
       <param name="wide_size" value="480 360"/>
+      <param name="robot_slices" value="8"/>
+      <param name="robot_stacks" value="6"/>
     </plugin>
     <!-- The experimenter says the command (espeak-ng, a voice the speech model never heard) and
          judges from the simulator's truth whether the blue cube ended in the basket. -->

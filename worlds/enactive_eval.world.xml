@@ -68,7 +68,11 @@
       <param name="home_head" value="-38 0 -18 -22 0 0"/>
       <param name="command_clients" value="reaching grasping"/>
     </plugin>
-    <plugin name="camera_osmesa" instance="camera" rate="20"/>
+    <!-- The robot's own spheres and cylinders coarser than the objects', as in enactive.world.xml. -->
+    <plugin name="camera_osmesa" instance="camera" rate="20">
+      <param name="robot_slices" value="8"/>
+      <param name="robot_stacks" value="6"/>
+    </plugin>
     <!-- Voices held out of training: the West Midlands and Caribbean accents, and variants m7
          and f4 of the others (docs/speech.md). -->
     <plugin name="enactive_eval" rate="100">

@@ -58,8 +58,10 @@ class CameraOsmesa : public cubsim::Plugin {
     robot_ = param<std::string>("robot", "icub");
     detail_.slices = param<int>("slices", detail_.slices);
     detail_.stacks = param<int>("stacks", detail_.stacks);
-    if (detail_.slices < 3 || detail_.stacks < 2)
-      throw std::runtime_error("camera_osmesa: 'slices' must be >= 3 and 'stacks' >= 2");
+    check_tessellation(detail_, "slices", "stacks");
+    robot_detail_.slices = param<int>("robot_slices", detail_.slices);
+    robot_detail_.stacks = param<int>("robot_stacks", detail_.stacks);
+    check_tessellation(robot_detail_, "robot_slices", "robot_stacks");
     render_unread_ = param<bool>("render_unread", false);
     cull_ = param<bool>("cull", true);
     if (param<bool>("eyes", true)) configure_eyes();
@@ -74,7 +76,8 @@ class CameraOsmesa : public cubsim::Plugin {
     context_->draw_into(rgba_, cameras_.front()->intrinsics.width,
                         cameras_.front()->intrinsics.height);
     std::vector<std::string> warnings;
-    renderer_ = std::make_unique<SceneRenderer>(host().scene(), detail_, Look{}, warnings);
+    renderer_ = std::make_unique<SceneRenderer>(
+        host().scene(), SceneDetail{detail_, robot_detail_, robot_}, Look{}, warnings);
     for (const auto& w : warnings) host().warn(w);
     if (screen_pose_)
       screen_ = std::make_unique<Screen>(*screen_pose_, screen_size_[0], screen_size_[1]);
@@ -119,6 +122,14 @@ class CameraOsmesa : public cubsim::Plugin {
   }
 
  private:
+  static void check_tessellation(const Tessellation& detail, const char* slices,
+                                 const char* stacks) {
+    if (detail.slices < 3 || detail.stacks < 2)
+      throw std::runtime_error(std::string("camera_osmesa: '") + slices + "' must be >= 3 and '" +
+                               stacks + "' >= 2 (got " + std::to_string(detail.slices) + " and " +
+                               std::to_string(detail.stacks) + ")");
+  }
+
   Intrinsics eye_intrinsics() {
     const int width = param<int>("width", 320), height = param<int>("height", 240);
     if (width <= 0 || height <= 0)
@@ -269,6 +280,7 @@ class CameraOsmesa : public cubsim::Plugin {
 
   std::string robot_;
   Tessellation detail_;
+  Tessellation robot_detail_;  // the robot's own links (robot_slices, robot_stacks)
   std::vector<std::unique_ptr<Camera>> cameras_;
   std::vector<uint8_t> rgba_;  // OSMesa's colour buffer, shared by the cameras
   std::optional<Eigen::Isometry3d> screen_pose_;

@@ -58,10 +58,14 @@ bool in_view(const Eigen::Vector3d& c, double radius, const Intrinsics& k) {
 
 }  // namespace
 
-SceneRenderer::SceneRenderer(const cubsim_scene& scene, const Tessellation& detail,
-                             const Look& look, std::vector<std::string>& warnings)
+SceneRenderer::SceneRenderer(const cubsim_scene& scene, const SceneDetail& detail, const Look& look,
+                             std::vector<std::string>& warnings)
     : scene_(scene), look_(look) {
-  for (uint32_t b = 0; b < scene.body_count; ++b) compile_body(scene.bodies[b], detail, warnings);
+  for (uint32_t b = 0; b < scene.body_count; ++b) {
+    const cubsim_body& body = scene.bodies[b];
+    const bool robot_link = body.model != nullptr && detail.robot_name == body.model;
+    compile_body(body, robot_link ? detail.robot : detail.objects, warnings);
+  }
   positions_.resize(local_positions_.size());
   normals_.resize(local_normals_.size());
   if (scene.ground_plane) compile_floor();

@@ -26,10 +26,18 @@ struct Look {
   float ambient = 0.4f;         // keeps faces turned away from the light in their colour class
 };
 
+// How finely spheres and cylinders are tessellated: the robot's own links may be coarser than the
+// objects, whose outlines vision measures.
+struct SceneDetail {
+  Tessellation objects;
+  Tessellation robot;
+  std::string robot_name;  // the bodies of this model get `robot`
+};
+
 class SceneRenderer {
  public:
   // Needs a current OpenGL context; tessellates every visible geom once.
-  SceneRenderer(const cubsim_scene& scene, const Tessellation& detail, const Look& look,
+  SceneRenderer(const cubsim_scene& scene, const SceneDetail& detail, const Look& look,
                 std::vector<std::string>& warnings);
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;

@@ -72,6 +72,42 @@ TEST(EyeCameras, GeomsOutOfViewAreLeftOutWithoutChangingAPixel) {
   EXPECT_NE(bad.output.find("cull"), std::string::npos) << bad.output;
 }
 
+// The robot's own links can be tessellated more coarsely than the objects: the robot's triangles
+// fall, the objects' spheres keep theirs and look the same to the pixel.
+TEST(EyeCameras, RobotLinksTakeTheirOwnTessellation) {
+  const auto fine = run_world(kWorld, "robot_fine", "--seed 7");
+  const auto coarse = run_world(kWorld, "robot_coarse",
+                                "--seed 7 --set camera.robot_slices=8 --set camera.robot_stacks=6");
+  const auto coarse_objects =
+      run_world(kWorld, "objects_coarse",
+                "--seed 7 --set camera.slices=8 --set camera.stacks=6 --set camera.robot_slices=16 "
+                "--set camera.robot_stacks=10");
+  ASSERT_TRUE(fine.camera.is_object() && coarse.camera.is_object() &&
+              coarse_objects.camera.is_object())
+      << fine.output << coarse.output << coarse_objects.output;
+  const double triangles = fine.camera["triangles"].get<double>();
+  EXPECT_LT(coarse.camera["triangles"].get<double>(), triangles);
+  // The world's three spheres alone follow slices and stacks: 16 x (2 x 10 - 2) triangles each
+  // at 16 x 10, 8 x (2 x 6 - 2) at 8 x 6.
+  EXPECT_DOUBLE_EQ(coarse_objects.camera["triangles"].get<double>(),
+                   triangles - 3 * (16 * 18 - 8 * 10));
+  for (const char* eye : {"left", "right"}) {
+    EXPECT_EQ(coarse.probe[eye]["pixels"], fine.probe[eye]["pixels"]) << eye;
+    EXPECT_EQ(coarse.probe[eye]["u"], fine.probe[eye]["u"]) << eye;
+    EXPECT_EQ(coarse.probe[eye]["v"], fine.probe[eye]["v"]) << eye;
+  }
+
+  const auto bad = run_world(kWorld, "robot_slices_bad", "--set camera.robot_slices=2");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("'robot_slices' must be >= 3"), std::string::npos) << bad.output;
+  const auto bad_stacks = run_world(kWorld, "robot_stacks_bad", "--set camera.robot_stacks=1");
+  EXPECT_NE(bad_stacks.exit_code, 0);
+  EXPECT_NE(bad_stacks.output.find("'robot_stacks' >= 2"), std::string::npos) << bad_stacks.output;
+  const auto bad_number = run_world(kWorld, "robot_slices_nan", "--set camera.robot_slices=fine");
+  EXPECT_NE(bad_number.exit_code, 0);
+  EXPECT_NE(bad_number.output.find("robot_slices"), std::string::npos) << bad_number.output;
+}
+
 TEST(EyeCameras, UnknownEyeSensorIsAClearError) {
   const auto run = run_world(kWorld, "unknown_sensor", "--set camera.left_sensor=third_eye");
   EXPECT_NE(run.exit_code, 0);
