@@ -167,9 +167,11 @@ Eigen::Vector3d ContactStage::rolling_axis(const dContactGeom& g,
   return axis.norm() < 1e-6 ? Eigen::Vector3d::Zero() : axis;
 }
 
-void ContactStage::create_joints(dWorldID world, dJointGroupID group) {
+void ContactStage::create_joints(dWorldID world, dJointGroupID group, double soft_cfm) {
   feedback_.assign(contacts_.size(), dJointFeedback{});
   for (size_t i = 0; i < contacts_.size(); ++i) {
+    dSurfaceParameters& surface = contacts_[i].contact.surface;
+    if (surface.mode & dContactSoftCFM) surface.soft_cfm = soft_cfm;
     const dContactGeom& g = contacts_[i].contact.geom;
     dJointID joint = dJointCreateContact(world, group, &contacts_[i].contact);
     dJointAttach(joint, dGeomGetBody(g.g1), dGeomGetBody(g.g2));

@@ -31,8 +31,9 @@ class ContactStage {
   // Finds the contacts of this configuration without creating joints: the moving geoms with
   // each other and with the static ones.
   void collide(dSpaceID moving, dSpaceID fixed);
-  // Turns them into contact joints for the next step.
-  void create_joints(dWorldID world, dJointGroupID group);
+  // Turns them into contact joints for the next step, those with soft_cfm with this CFM (the
+  // step's own: see StepSoftness).
+  void create_joints(dWorldID world, dJointGroupID group, double soft_cfm);
   // After the step: the normal force of each contact and the total on each body.
   void measure_forces();
 

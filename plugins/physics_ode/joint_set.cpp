@@ -154,6 +154,19 @@ void JointSet::add_effort(size_t i, double effort) {
   r.added_effort += effort;
 }
 
+void JointSet::set_stop_softness(double erp, double cfm) {
+  for (const JointRecord& r : joints_) {
+    if (r.frozen || !r.joint) continue;
+    if (is_hinge(r.type)) {
+      dJointSetHingeParam(r.joint, dParamStopERP, erp);
+      dJointSetHingeParam(r.joint, dParamStopCFM, cfm);
+    } else if (r.type == CUBSIM_JOINT_PRISMATIC) {
+      dJointSetSliderParam(r.joint, dParamStopERP, erp);
+      dJointSetSliderParam(r.joint, dParamStopCFM, cfm);
+    }
+  }
+}
+
 void JointSet::begin_step() {
   for (JointRecord& r : joints_) {
     r.added_effort = 0;

@@ -52,6 +52,10 @@ class JointSet {
   // A torque (hinge) or force (slider) for the next ODE step only.
   void add_effort(size_t i, double effort);
 
+  // The ERP and CFM of every moving hinge's and slider's stops (ODE gives them the world's
+  // values when the joint is made).
+  void set_stop_softness(double erp, double cfm);
+
   void begin_step();       // forget the efforts added for the previous ODE step
   void measure_efforts();  // after the ODE step, from the joint feedback
 

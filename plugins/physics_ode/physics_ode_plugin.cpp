@@ -19,6 +19,7 @@
 #include "settings.hpp"
 #include "solver_islands.hpp"
 #include "solver_log.hpp"
+#include "step_softness.hpp"
 #include "substep_plan.hpp"
 
 namespace cubsim::ode {
@@ -57,6 +58,8 @@ class PhysicsOde final : public PhysicsPlugin {
     joints_ = std::make_unique<JointSet>(scene, frozen.frozen_joint, *bodies_, *world_, host());
     apply_armature(settings_.armature, *joints_);
     contacts_ = std::make_unique<ContactStage>(settings_, scene.gravity, scene);
+    softness_ = std::make_unique<StepSoftness>(Softness{settings_.erp, settings_.cfm},
+                                               settings_.soft_cfm, settings_.reference_step);
     controllers_ = std::make_unique<JointControllers>(*joints_, settings_.position_gains,
                                                       settings_.hold_initial, host());
     model_ports_ = std::make_unique<ModelPorts>(*this, scene, *joints_);
@@ -94,7 +97,8 @@ class PhysicsOde final : public PhysicsPlugin {
         substeps = substep_plan_->substeps(sim_time, contacts_->contacts());
       const double h = dt / substeps;
       controllers_->apply(h);
-      contacts_->create_joints(world_->world(), world_->contact_group());
+      softness_->prepare(world_->world(), *joints_, h);
+      contacts_->create_joints(world_->world(), world_->contact_group(), softness_->contact_cfm());
       timed(step_time_s_, [&] { solve(sim_time + s * h, h); });
       joints_->measure_efforts();
       contacts_->measure_forces();
@@ -244,6 +248,7 @@ class PhysicsOde final : public PhysicsPlugin {
   std::unique_ptr<BodySet> bodies_;
   std::unique_ptr<JointSet> joints_;
   std::unique_ptr<ContactStage> contacts_;
+  std::unique_ptr<StepSoftness> softness_;
   std::unique_ptr<JointControllers> controllers_;
   std::unique_ptr<ModelPorts> model_ports_;
   std::unique_ptr<SolverIslands> islands_;  // only when the iterations differ or are logged

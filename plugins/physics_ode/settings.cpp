@@ -94,6 +94,19 @@ void read_free_substeps(Plugin& plugin, Settings& s) {
               "keeps the fine step");
 }
 
+// Longer than any ODE step that integrates a robot stably: a bigger value is a unit mistake.
+constexpr double kMaxReferenceStep = 0.1;  // s
+
+void read_reference_step(Plugin& plugin, Settings& s) {
+  s.reference_step = plugin.param("reference_step", s.reference_step);
+  require(std::isfinite(s.reference_step) && s.reference_step >= 0 &&
+              s.reference_step <= kMaxReferenceStep,
+          "parameter 'reference_step' is " + std::to_string(s.reference_step) +
+              "; it must be 0 to 0.1 seconds: the ODE step at which 'erp', 'cfm' and 'soft_cfm' "
+              "were tuned, e.g. 0.001 (steps of another length then get the same stiffness and "
+              "damping; 0 = the values as given at every step)");
+}
+
 }  // namespace
 
 Settings read_settings(Plugin& plugin) {
@@ -140,6 +153,7 @@ Settings read_settings(Plugin& plugin) {
   require(s.erp >= 0 && s.erp <= 1, "parameter 'erp' must be in [0, 1]");
   s.cfm = plugin.param("cfm", s.cfm);
   require(s.cfm >= 0, "parameter 'cfm' must be >= 0");
+  read_reference_step(plugin, s);
   s.mu = plugin.param("mu", s.mu);
   require(s.mu >= 0, "parameter 'mu' must be >= 0");
   s.bounce = plugin.param("bounce", s.bounce);

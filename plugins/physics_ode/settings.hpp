@@ -51,6 +51,9 @@ struct Settings {
   double touched_sor_w = 1.3;
   double erp = 0.2;
   double cfm = 1e-5;
+  // s: the ODE step at which erp, cfm and soft_cfm hold as given; steps of another length get the
+  // ERP and CFM of the same stiffness and damping (StepSoftness). 0: as given at every step.
+  double reference_step = 0.0;
   double mu = 0.8;  // default Coulomb friction coefficient
   double bounce = 0.0;
   double surface_layer = 0.001;  // m of allowed penetration

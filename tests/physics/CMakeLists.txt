@@ -17,6 +17,7 @@ add_executable(physics_ode_tests
   iterations_test.cpp
   armature_test.cpp
   substeps_test.cpp
+  step_softness_test.cpp
 
 
 
