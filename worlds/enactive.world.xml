@@ -10,7 +10,9 @@
   <!-- The grasping worlds' contact settings: the hand holds the objects it lifts. Only the head
        and the right arm move here: the base, legs, torso and left arm are frozen (they cost the
        solver nothing, and a still torso lets the reach land where it was learnt); ODE steps 1 ms:
-       at 2 ms the table grasp still lifts cubes but lets balls go (1 of 10; docs/performance.md).
+       at 2 ms the table grasp still lifts cubes but lets balls go (1 of 10; docs/performance.md);
+       they hold at 2 ms only with reference_step and twice the touched iterations, which saves
+       1.02-1.14 x of the CPU and loses the marginal grasp below 160 ("Sixth round: the step").
        The host ticks every 10 ms (step 0.01, 10 substeps), the period of the fastest plugin
        (100 Hz): the same run to the bit as a 1 ms tick for less CPU (docs/performance.md,
        "Fifth round: physics"). A nudged ball rolls to a
