@@ -12,6 +12,7 @@ cubsim_add_plugin(physics_ode
   solver_islands.cpp
   solver_log.cpp
   armature.cpp
+  effort_limits.cpp
   substep_plan.cpp
   step_softness.cpp)
 target_link_libraries(physics_ode PRIVATE PkgConfig::ODE Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -23,7 +23,7 @@ void add_axial_inertia(dBodyID body, const dVector3 axis, double inertia) {
 
 }  // namespace
 
-void apply_armature(const std::vector<ArmatureRule>& rules, const JointSet& joints) {
+void apply_armature(const std::vector<JointRule>& rules, const JointSet& joints) {
   std::vector<bool> used(rules.size(), false);
   for (size_t j = 0; j < joints.size(); ++j) {
     const JointRecord& joint = joints[j];
@@ -36,7 +36,7 @@ void apply_armature(const std::vector<ArmatureRule>& rules, const JointSet& join
       applied = true;
       dVector3 axis;
       dJointGetHingeAxis(joint.joint, axis);
-      add_axial_inertia(dJointGetBody(joint.joint, 0), axis, rules[r].inertia);
+      add_axial_inertia(dJointGetBody(joint.joint, 0), axis, rules[r].value);
     }
   }
   for (size_t r = 0; r < rules.size(); ++r)

@@ -15,6 +15,6 @@ namespace cubsim::ode {
 
 // Adds each rule's inertia to the child of every moving hinge it matches (the first matching
 // rule wins). Throws naming a pattern that matches no moving hinge.
-void apply_armature(const std::vector<ArmatureRule>& rules, const JointSet& joints);
+void apply_armature(const std::vector<JointRule>& rules, const JointSet& joints);
 
 }  // namespace cubsim::ode

@@ -49,6 +49,8 @@ class JointSet {
 
   // The motor drives the joint towards `speed` with at most `max_effort`; 0 switches it off.
   void set_motor(size_t i, double speed, double max_effort);
+  // The most the joint's motor may apply from now on (N m or N); <= 0: unlimited.
+  void set_effort_limit(size_t i, double limit) { joints_[i].effort_limit = limit; }
   // A torque (hinge) or force (slider) for the next ODE step only.
   void add_effort(size_t i, double effort);
 

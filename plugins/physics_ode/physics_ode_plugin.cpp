@@ -11,6 +11,7 @@
 #include "armature.hpp"
 #include "body_set.hpp"
 #include "contact_stage.hpp"
+#include "effort_limits.hpp"
 #include "freeze_plan.hpp"
 #include "joint_controllers.hpp"
 #include "joint_set.hpp"
@@ -57,6 +58,7 @@ class PhysicsOde final : public PhysicsPlugin {
     bodies_ = std::make_unique<BodySet>(scene, frozen.static_body, settings_, *world_, host());
     joints_ = std::make_unique<JointSet>(scene, frozen.frozen_joint, *bodies_, *world_, host());
     apply_armature(settings_.armature, *joints_);
+    apply_effort_limits(settings_.effort_limits, *joints_);
     contacts_ = std::make_unique<ContactStage>(settings_, scene.gravity, scene);
     softness_ = std::make_unique<StepSoftness>(Softness{settings_.erp, settings_.cfm},
                                                settings_.soft_cfm, settings_.reference_step);

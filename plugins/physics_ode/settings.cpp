@@ -36,35 +36,50 @@ bool read_initial_mode(Plugin& plugin) {
   return mode == "position";
 }
 
-// Larger than any robot link's own inertia by orders of magnitude: a bigger value is a typo.
-constexpr double kMaxArmature = 10.0;  // kg m^2
+// A "PATTERN=VALUE ..." joint parameter's allowed values, for its checks and messages.
+struct RuleValues {
+  const char* parameter;
+  double max;           // a larger value is a typo
+  const char* meaning;  // "an inertia in (0, 10] kg m^2"
+  const char* example;  // "icub/r_index_*=0.001"
+};
 
-double parse_inertia(const std::string& entry, const std::string& value) {
-  const std::string wrong = "physics_ode: parameter 'armature' entry '" + entry + "' has value '" +
-                            value +
-                            "'; give an inertia in (0, 10] kg m^2, e.g. \"icub/r_index_*=0.001\"";
+// Larger than any robot link's own inertia by orders of magnitude.
+constexpr RuleValues kArmatureValues{"armature", 10.0, "an inertia in (0, 10] kg m^2",
+                                     "icub/r_index_*=0.001"};
+// Larger than any motor of a child-sized robot (the iCub's hip gives 60 N m).
+constexpr RuleValues kEffortValues{
+    "effort_limits", 1000.0, "a torque (N m) or force (N) in (0, 1000]", "icub/r_index_*=0.5"};
+
+double parse_rule_value(const RuleValues& allowed, const std::string& entry,
+                        const std::string& value) {
+  const std::string wrong = std::string("physics_ode: parameter '") + allowed.parameter +
+                            "' entry '" + entry + "' has value '" + value + "'; give " +
+                            allowed.meaning + ", e.g. \"" + allowed.example + "\"";
   size_t used = 0;
-  double inertia = 0;
+  double number = 0;
   try {
-    inertia = std::stod(value, &used);
+    number = std::stod(value, &used);
   } catch (const std::exception&) {
     throw std::invalid_argument(wrong);
   }
-  if (used != value.size() || !std::isfinite(inertia) || inertia <= 0 || inertia > kMaxArmature)
+  if (used != value.size() || !std::isfinite(number) || number <= 0 || number > allowed.max)
     throw std::invalid_argument(wrong);
-  return inertia;
+  return number;
 }
 
 // "PATTERN=VALUE ...": throws naming a malformed entry or value.
-std::vector<ArmatureRule> parse_armature(const std::string& text) {
-  std::vector<ArmatureRule> rules;
+std::vector<JointRule> parse_joint_rules(const RuleValues& allowed, const std::string& text) {
+  std::vector<JointRule> rules;
   std::istringstream words(text);
   for (std::string entry; words >> entry;) {
     const size_t equals = entry.find('=');
     if (equals == std::string::npos || equals == 0)
-      throw std::invalid_argument("physics_ode: parameter 'armature' entry '" + entry +
-                                  "' is not PATTERN=VALUE; give e.g. \"icub/r_*=0.001\"");
-    rules.push_back({entry.substr(0, equals), parse_inertia(entry, entry.substr(equals + 1))});
+      throw std::invalid_argument(std::string("physics_ode: parameter '") + allowed.parameter +
+                                  "' entry '" + entry + "' is not PATTERN=VALUE; give e.g. \"" +
+                                  allowed.example + "\"");
+    rules.push_back(
+        {entry.substr(0, equals), parse_rule_value(allowed, entry, entry.substr(equals + 1))});
   }
   return rules;
 }
@@ -204,7 +219,9 @@ Settings read_settings(Plugin& plugin) {
   s.hold_initial = read_initial_mode(plugin);
   std::istringstream freeze(plugin.param<std::string>("freeze", ""));
   for (std::string pattern; freeze >> pattern;) s.freeze.push_back(pattern);
-  s.armature = parse_armature(plugin.param<std::string>("armature", ""));
+  s.armature = parse_joint_rules(kArmatureValues, plugin.param<std::string>("armature", ""));
+  s.effort_limits =
+      parse_joint_rules(kEffortValues, plugin.param<std::string>("effort_limits", ""));
   std::istringstream pairs(plugin.param<std::string>("self_collide", ""));
   bool second = false;
   for (std::string word; pairs >> word;) {

@@ -14,10 +14,10 @@ struct PidGains {
   double kd = 0.0;   // dimensionless
 };
 
-// The `armature` parameter's entries: reflected motor inertia added about matching hinges.
-struct ArmatureRule {
+// An entry of a "PATTERN=VALUE ..." joint parameter (`armature`, `effort_limits`).
+struct JointRule {
   std::string pattern;  // scene joint names "<robot>/<joint>", '*' = any run of characters
-  double inertia = 0;   // kg m^2 added about the hinge axis
+  double value = 0;     // armature: kg m^2 about the hinge axis; effort_limits: N m or N
 };
 
 struct Settings {
@@ -72,10 +72,13 @@ struct Settings {
   int max_contacts = 8;                // per geom pair
   double max_speed = 100.0;            // m/s; faster means the simulation blew up
   PidGains position_gains;
-  bool self_collision = false;         // links of one robot collide with each other
-  bool hold_initial = false;           // joints start in position mode at their initial position
-  std::vector<std::string> freeze;     // joint name patterns whose links become static
-  std::vector<ArmatureRule> armature;  // in order: the first rule matching a hinge applies
+  bool self_collision = false;      // links of one robot collide with each other
+  bool hold_initial = false;        // joints start in position mode at their initial position
+  std::vector<std::string> freeze;  // joint name patterns whose links become static
+  std::vector<JointRule> armature;  // in order: the first rule matching a hinge applies
+  // Replace the robot file's effort limits (the motors' torque or force) of matching joints;
+  // the first matching rule applies.
+  std::vector<JointRule> effort_limits;
   // self_collide "A | B": links of one robot matching A collide with those matching B (body
   // name patterns, e.g. the hands against the torso), even with self_collision off.
   std::vector<std::string> self_collide_a, self_collide_b;

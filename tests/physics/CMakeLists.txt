@@ -16,6 +16,7 @@ add_executable(physics_ode_tests
   rest_test.cpp
   iterations_test.cpp
   armature_test.cpp
+  effort_limits_test.cpp
   substeps_test.cpp
   step_softness_test.cpp
 
