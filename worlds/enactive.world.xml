@@ -9,23 +9,25 @@
 <world name="enactive" seed="1" gravity="0 0 -9.81" ground="true" duration="60">
   <!-- The grasping worlds' contact settings: the hand holds the objects it lifts. Only the head
        and the right arm move here: the base, legs, torso and left arm are frozen (they cost the
-       solver nothing, and a still torso lets the reach land where it was learnt); ODE steps 1 ms:
-       at 2 ms the table grasp still lifts cubes but lets balls go (1 of 10; docs/performance.md);
-       they hold at 2 ms only with reference_step and twice the touched iterations, which saves
-       1.02-1.14 x of the CPU and loses the marginal grasp below 160 ("Sixth round: the step").
-       The host ticks every 10 ms (step 0.01, 10 substeps), the period of the fastest plugin
-       (100 Hz): the same run to the bit as a 1 ms tick for less CPU (docs/performance.md,
-       "Fifth round: physics"). A nudged ball rolls to a
+       solver nothing, and a still torso lets the reach land where it was learnt). The right
+       hand's finger motors give 0.5 N m (effort_limits; the robot file's 3 N m squeezed a 50 g
+       ball with 70-180 N), so a grasp is a soft problem QuickStep solves at a coarser step: ODE
+       steps 2.5 ms (step 0.01, 4 substeps; the host ticks every 10 ms, the period of the fastest
+       plugin), with erp, cfm and soft_cfm read as tuned at 1 ms (reference_step), so joints and
+       contacts are as stiff as at 1 ms. The table grasp lifts as many cubes, balls and bears as
+       at 1 ms with the file's efforts (10, 9, 9 of 10), 30 text episodes 30 of 30, for 2.6 x
+       less physics CPU (docs/performance.md, "Seventh round: soft fingers"). With the file's
+       3 N m a coarser step loses the balls ("Sixth round: the step"). A nudged ball rolls to a
        stop (rolling_friction). Objects at rest stay in the solver: with auto_disable the hand's
        closing on a resting ball differs (docs/performance.md). QuickStep's full iterations go where
        they matter: to the hand within 10 cm of an object (touch_margin), 60 of them over-relaxed
-       by 1.6 (touched_sor_w: as many grasps held as 80 at ODE's 1.3; fewer lose the blue ball's
-       grasp); the arm in free space gets 20, objects on their own 10 (fewer without the margin
-       cost grasps); the head, whose eyes vision measures from, is solved exactly by ODE's direct
-       solver (direct_joints: cheaper than QuickStep on its 36 rows; docs/performance.md). -->
-  <physics plugin="physics_ode" step="0.01" substeps="10" solver="quickstep" iterations="60"
+       by 1.6 (touched_sor_w); the arm in free space gets 20, objects on their own 10; the head,
+       whose eyes vision measures from, is solved exactly by ODE's direct solver (direct_joints:
+       cheaper than QuickStep on its 36 rows; docs/performance.md). -->
+  <physics plugin="physics_ode" step="0.01" substeps="4" reference_step="0.001" solver="quickstep" iterations="60"
            touched_sor_w="1.6" untouched_iterations="20" object_iterations="10" touch_margin="0.1"
            direct_joints="icub/neck_* icub/eyes_* icub/*_eye_*"
+           effort_limits="icub/r_index_*=0.5 icub/r_middle_*=0.5 icub/r_ring_*=0.5 icub/r_little_*=0.5 icub/r_thumb_*=0.5"
            erp="0.2" cfm="1e-5" mu="1.0" bounce="0.0" soft_cfm="1e-4" rolling_friction="0.002"
            freeze="icub/world_fixed icub/*_hip_* icub/*_knee icub/*_ankle_* icub/torso_* icub/l_shoulder_* icub/l_elbow icub/l_wrist_* icub/l_index_* icub/l_middle_* icub/l_ring_* icub/l_little_* icub/l_thumb_*"/>
   <light position="1.5 -1.0 2.5" color="1 1 1" directional="false"/>
