@@ -1,42 +1,21 @@
-// effort_limits: the world replaces a robot file's motor limits. The arm of joint_control_test
-// held horizontal needs m g L = 2.45 N m: a robot file's 10 N m holds it, a world's 1 N m lets it
-// sag with the motor at exactly that torque, and a world's 10 N m holds an arm whose file gives
-// only 1 N m.
+// effort_limits: the world replaces a robot file's motor limits. The joint-control tests' arm
+// (arm.hpp) held horizontal needs m g L = 2.45 N m: a robot file's 10 N m holds it, a world's 1 N m
+// lets it sag with the motor at exactly that torque, and a world's 10 N m holds an arm whose file
+// gives only 1 N m.
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "arm.hpp"
 #include "refusal.hpp"
-#include "scene_builder.hpp"
 
 namespace cubsim::test {
 namespace {
 
-constexpr double kArm = 0.25;  // m from the hinge to the arm's mass
-constexpr double kMass = 1.0;  // kg
-
 SceneBuilder horizontal_arm(double file_effort) {
-  SceneBuilder builder;
-  LinkSpec arm;
-  arm.model = "arm";
-  arm.link = "forearm";
-  arm.pose = at(0, 0, 1);
-  arm.mass = kMass;
-  arm.com = {0, kArm, 0};
-  arm.inertia = {4e-4, 0, 0, 4e-4, 0, 4e-4};
-  Shape hand = sphere(0.03);
-  hand.pose = at(0, kArm, 0);
-  arm.shapes = {hand};
-  JointSpec joint;
-  joint.model = "arm";
-  joint.name = "elbow";
-  joint.type = CUBSIM_JOINT_REVOLUTE;
-  joint.child = builder.link(arm);
-  joint.anchor = {0, 0, 1};
-  joint.axis = {1, 0, 0};
-  joint.effort = file_effort;
-  builder.joint(joint);
-  return builder;
+  ArmOptions options;
+  options.effort = file_effort;
+  return arm_scene(options);
 }
 
 struct Held {

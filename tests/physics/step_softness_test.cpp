@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "lever.hpp"
 #include "refusal.hpp"
 #include "scene_builder.hpp"
 
@@ -102,12 +103,7 @@ TEST(StepSoftness, AtTheReferenceStepTheRunIsTheSameToTheBit) {
   const auto swing = [](Params params) {
     SceneBuilder builder;
     builder.ground(true);
-    LinkSpec lever = link_at("arm", "lever", at(0, 0, 0.14), 0.5);
-    lever.com = {0.15, 0, 0};
-    Shape bar = box(0.3, 0.04, 0.02);
-    bar.pose = at(0.15, 0, 0);
-    lever.shapes = {bar};
-    const int32_t link = builder.link(lever);
+    const int32_t link = add_lever(builder);
     JointSpec pivot = hinge("arm", "pivot", -1, link, {0, 0, 0.14}, {0, 1, 0}, 0);
     pivot.has_limits = true;
     pivot.lower = -0.3;

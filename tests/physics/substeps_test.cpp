@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "lever.hpp"
 #include "pendulum.hpp"
 #include "refusal.hpp"
 #include "scene_builder.hpp"
@@ -55,12 +56,7 @@ LeverRun drop_lever(bool over_cube, Params params, int steps = 750) {
   builder.ground(true);
   const int32_t cube =
       builder.object("cube", box(0.1, 0.1, 0.1), at(over_cube ? 0.25 : 0.8, 0, 0.05), 0.2);
-  LinkSpec lever = link_at("arm", "lever", at(0, 0, 0.14), 0.5);
-  lever.com = {0.15, 0, 0};
-  Shape bar = box(0.3, 0.04, 0.02);
-  bar.pose = at(0.15, 0, 0);
-  lever.shapes = {bar};
-  const int32_t link = builder.link(lever);
+  const int32_t link = add_lever(builder);
   builder.joint(hinge("arm", "pivot", -1, link, {0, 0, 0.14}, {0, 1, 0}, 0));
   PhysicsHarness harness(params);
   harness.build(builder.scene());
