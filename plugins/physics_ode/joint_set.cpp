@@ -37,6 +37,15 @@ void check_joint(const cubsim_joint& j, bool frozen, const BodySet& bodies) {
                                 "' has a non-finite anchor or a zero axis; fix its origin/axis");
 }
 
+// A parameter of the joint's one axis (motor, stops), whether it is a hinge or a slider; fixed
+// joints have none.
+void set_axis_param(const JointRecord& r, int param, double value) {
+  if (is_hinge(r.type))
+    dJointSetHingeParam(r.joint, param, value);
+  else if (r.type == CUBSIM_JOINT_PRISMATIC)
+    dJointSetSliderParam(r.joint, param, value);
+}
+
 }  // namespace
 
 JointSet::JointSet(const cubsim_scene& scene, const std::vector<bool>& frozen,
@@ -133,13 +142,8 @@ double JointSet::velocity(size_t i) const {
 void JointSet::set_motor(size_t i, double speed, double max_effort) {
   const JointRecord& r = joints_[i];
   if (r.frozen) return;
-  if (is_hinge(r.type)) {
-    dJointSetHingeParam(r.joint, dParamVel, speed);
-    dJointSetHingeParam(r.joint, dParamFMax, max_effort);
-  } else if (r.type == CUBSIM_JOINT_PRISMATIC) {
-    dJointSetSliderParam(r.joint, dParamVel, speed);
-    dJointSetSliderParam(r.joint, dParamFMax, max_effort);
-  }
+  set_axis_param(r, dParamVel, speed);
+  set_axis_param(r, dParamFMax, max_effort);
 }
 
 void JointSet::add_effort(size_t i, double effort) {
@@ -157,13 +161,8 @@ void JointSet::add_effort(size_t i, double effort) {
 void JointSet::set_stop_softness(double erp, double cfm) {
   for (const JointRecord& r : joints_) {
     if (r.frozen || !r.joint) continue;
-    if (is_hinge(r.type)) {
-      dJointSetHingeParam(r.joint, dParamStopERP, erp);
-      dJointSetHingeParam(r.joint, dParamStopCFM, cfm);
-    } else if (r.type == CUBSIM_JOINT_PRISMATIC) {
-      dJointSetSliderParam(r.joint, dParamStopERP, erp);
-      dJointSetSliderParam(r.joint, dParamStopCFM, cfm);
-    }
+    set_axis_param(r, dParamStopERP, erp);
+    set_axis_param(r, dParamStopCFM, cfm);
   }
 }
 
