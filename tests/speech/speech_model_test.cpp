@@ -149,14 +149,14 @@ TEST(SpeechModel, ChoosesByErrorAndTemplateDistanceAndRejectsAboveTheTrainingQua
   cubsim::speech::FeatureExtractor extractor({});
   const auto training = two_speaker_groups(extractor);
   auto model = quick_model(extractor).model;
-  std::vector<cubsim::nn::Sequence> known;
-  for (const auto& u : training) known.push_back(model.som_trajectory(u.patterns));
+  std::vector<Eigen::MatrixXd> known;
+  for (const auto& u : training) known.push_back(u.patterns);
   model.recognition().template_weight = 1e6;  // the template distance alone decides
   model.recognition().combined_rejection =
       cubsim::speech::combined_score_quantile(model, known, 1.0);
   for (const auto& label : kLabels) {
     const auto patterns = extractor.temporal_patterns(word(label, 1.0));
-    const auto scores = model.word_scores(model.som_trajectory(*patterns));
+    const auto scores = model.word_scores(*patterns);
     const auto nearest = std::min_element(scores.begin(), scores.end(), [](auto& a, auto& b) {
       return a.template_distance < b.template_distance;
     });
@@ -229,6 +229,49 @@ TEST(TrajectoryTemplates, TimeWarpedDistanceToleratesAVoiceAStepLater) {
                std::invalid_argument);
 }
 
+// Beyond the thesis (file version 9): templates of the band patterns the SOM is fed instead of
+// its 2-D trajectory. The templates then compare 24-band patterns, choose the word alone at a
+// huge weight, and keep what they hold through a reload; a sweep unlike every word stays out
+// of reach.
+TEST(SpeechModel, ComparesTheBandPatternsWhenItsTemplatesHoldThem) {
+  cubsim::speech::FeatureExtractor extractor({});
+  const auto training = two_speaker_groups(extractor);
+  auto model = quick_model(extractor).model;
+  std::vector<std::vector<std::vector<cubsim::nn::Sequence>>> by_word(kLabels.size());
+  for (auto& groups : by_word) groups.resize(2);
+  for (const auto& u : training) {
+    const auto w =
+        static_cast<size_t>(std::find(kLabels.begin(), kLabels.end(), u.label) - kLabels.begin());
+    by_word[w][u.group == "low" ? 0 : 1].push_back(u.patterns);
+  }
+  using cubsim::speech::TemplateFeatures;
+  model.templates() = cubsim::speech::TrajectoryTemplates::fit_groups(
+      by_word, 0.95, 1.0, {1, 1, TemplateFeatures::BandPatterns});
+  model.recognition().template_weight = 1e6;
+  const auto rise = extractor.temporal_patterns(word("rise", 1.0));
+  ASSERT_TRUE(rise);
+  EXPECT_EQ(model.template_input(*rise).cols(), extractor.config().bands);
+  EXPECT_EQ(model.template_input(*rise).rows(), extractor.config().patterns);
+  for (const auto& label : kLabels)
+    EXPECT_EQ(model.recognise(extractor.temporal_patterns(word(label, 1.0))).label, label);
+  const auto sweep = model.recognise(extractor.temporal_patterns(up_and_down_sweep()));
+  EXPECT_GT(sweep.template_distance, 1.0) << sweep.label;
+
+  const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_patterns.speech-model";
+  cubsim::nn::save_model(path, model);
+  const auto loaded = cubsim::speech::load_speech_model(path);
+  EXPECT_EQ(loaded.templates().metric().features, TemplateFeatures::BandPatterns);
+  EXPECT_EQ(loaded.templates().metric().band, 1);
+  const auto again = loaded.recognise(rise), before = model.recognise(rise);
+  EXPECT_EQ(again.label, before.label);
+  EXPECT_DOUBLE_EQ(again.template_distance, before.template_distance);
+  // The SOM trajectory's templates, the only kind before version 9, stay the default.
+  EXPECT_EQ(quick_model(extractor).model.templates().metric().features,
+            TemplateFeatures::SomTrajectory);
+  EXPECT_EQ(cubsim::speech::parse_template_features("patterns"), TemplateFeatures::BandPatterns);
+  EXPECT_THROW(cubsim::speech::parse_template_features("spectra"), std::invalid_argument);
+}
+
 // Beyond the thesis: an utterance whose best word is not clearly ahead of the runner-up is
 // rejected; the confidence threshold is kept in the model file and refused outside [0, 1).
 TEST(SpeechModel, RejectsWhenTheBestWordIsNotClearlyAheadAndKeepsTheThreshold) {
@@ -297,8 +340,8 @@ TEST(SpeechModel, AveragesItsEnsembleMembersScoresAndKeepsThemWhenReloaded) {
   ensemble.add_member(other);
   const auto patterns = extractor.temporal_patterns(word("fall", 1.0));
   ASSERT_TRUE(patterns);
-  const auto own = model.word_scores(model.som_trajectory(*patterns));
-  const auto theirs = other.word_scores(other.som_trajectory(*patterns));
+  const auto own = model.word_scores(*patterns);
+  const auto theirs = other.word_scores(*patterns);
   const auto averaged = ensemble.ensemble_word_scores(*patterns);
   ASSERT_EQ(averaged.size(), kLabels.size());
   for (size_t w = 0; w < kLabels.size(); ++w) {

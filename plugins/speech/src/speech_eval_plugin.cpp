@@ -57,6 +57,9 @@ class SpeechEvalPlugin : public cubsim::Plugin {
         param("combined_rejection_quantile", s.combined_rejection_quantile);
     s.template_metric.band = param("template_band", s.template_metric.band);
     s.template_metric.neighbours = param("template_neighbours", s.template_metric.neighbours);
+    s.template_metric.features = cubsim::speech::parse_template_features(
+        param<std::string>("template_features", "trajectory"));
+    s.without_members = param("without_members", s.without_members);
     s.validation.accents = param("validation_accents", s.validation.accents);
     s.validation.variants = param("validation_variants", s.validation.variants);
     s.validation.unknown_rejection =

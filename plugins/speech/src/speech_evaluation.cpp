@@ -249,6 +249,8 @@ struct TrajectoryBounds {
   double nearest_trajectory = 0, nearest_word_mean = 0, nearest_accent_mean = 0, nearest_three = 0;
   // With several warps: the nearest training trajectory over every warp of the heard utterance.
   double nearest_trajectory_any_warp = 0;
+  // The same nearest-neighbour test on the band patterns themselves, before the SOM.
+  double nearest_patterns = 0, nearest_patterns_any_warp = 0;
 };
 
 // How much of the word the SOM trajectories carry at all, whatever the RNNPB makes of them,
@@ -280,6 +282,22 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
       ++count;
     }
   }
+  std::vector<Eigen::MatrixXd> known_patterns;
+  for (const Utterance& u : training) {
+    const auto patterns = extractor.temporal_patterns(u.samples);
+    known_patterns.push_back(patterns ? *patterns : Eigen::MatrixXd());
+  }
+  // The word of the training utterance whose patterns lie nearest any of these.
+  const auto nearest_patterns_word = [&](const std::vector<Eigen::MatrixXd>& heard_patterns) {
+    std::pair<double, size_t> best{std::numeric_limits<double>::infinity(), model.labels().size()};
+    for (const Eigen::MatrixXd& patterns : heard_patterns)
+      for (size_t k = 0; k < known_patterns.size(); ++k)
+        if (known_patterns[k].size())
+          best =
+              std::min(best, {trajectory_distance(patterns, known_patterns[k], band), word_of[k]});
+    return best.second;
+  };
+  long patterns_correct = 0, patterns_any_warp_correct = 0;
   const auto nearest_word = [&](const std::vector<std::pair<double, size_t>>& candidates) {
     const auto best = std::min_element(candidates.begin(), candidates.end());
     return best == candidates.end() ? labels.size() : best->second;
@@ -297,6 +315,11 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
       }
       any_warp_correct += best.second == right;
     }
+    patterns_correct +=
+        nearest_patterns_word(extractor.patterns_per_warp(test[t].samples, false)) == right;
+    if (warping)
+      patterns_any_warp_correct +=
+          nearest_patterns_word(extractor.patterns_per_warp(test[t].samples)) == right;
     std::vector<std::vector<double>> per_word(labels.size());
     std::vector<std::pair<double, size_t>> nearest, means, accents, three;
     for (size_t k = 0; k < known.size(); ++k) {
@@ -321,8 +344,13 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
     three_correct += nearest_word(three) == right;
   }
   const auto share = [&](long n) { return fraction(n, static_cast<long>(heard.size())); };
-  return {share(correct), share(mean_correct), share(accent_correct), share(three_correct),
-          share(any_warp_correct)};
+  return {share(correct),
+          share(mean_correct),
+          share(accent_correct),
+          share(three_correct),
+          share(any_warp_correct),
+          share(patterns_correct),
+          share(patterns_any_warp_correct)};
 }
 
 // The template test for a model trained without it (or with one mean per word), from the
@@ -336,7 +364,9 @@ TrajectoryTemplates fit_templates(const SpeechModel& model, FeatureExtractor& ex
     const auto word = std::find(labels.begin(), labels.end(), u.entry.label) - labels.begin();
     if (const auto patterns = extractor.temporal_patterns(u.samples))
       by_word[static_cast<size_t>(word)][prototype_group(u.entry.voice, settings.template_groups)]
-          .push_back(model.som_trajectory(*patterns));
+          .push_back(settings.template_metric.features == TemplateFeatures::BandPatterns
+                         ? *patterns
+                         : model.som_trajectory(*patterns));
   }
   std::vector<std::vector<std::vector<nn::Sequence>>> groups(labels.size());
   for (size_t w = 0; w < labels.size(); ++w)
@@ -372,6 +402,8 @@ void report_bounds(std::map<std::string, double>& m, const std::string& prefix,
   m[key + "accent_mean_trajectory" + suffix] = bounds.nearest_accent_mean;
   m[key + "three_trajectories" + suffix] = bounds.nearest_three;
   m[key + "training_trajectory_any_warp" + suffix] = bounds.nearest_trajectory_any_warp;
+  m[key + "training_patterns" + suffix] = bounds.nearest_patterns;
+  m[key + "training_patterns_any_warp" + suffix] = bounds.nearest_patterns_any_warp;
 }
 
 // The word an utterance's scores choose under a template weight, its score and confidence.
@@ -555,10 +587,9 @@ void set_combined_rejection(SpeechModel& model, FeatureExtractor& extractor,
   if (model.templates().empty())
     throw std::invalid_argument(
         "a template weight needs the template test: set a template margin above 0");
-  std::vector<nn::Sequence> known;
+  std::vector<Eigen::MatrixXd> known;
   for (const Utterance& u : training)
-    if (const auto patterns = extractor.temporal_patterns(u.samples))
-      known.push_back(model.som_trajectory(*patterns));
+    if (const auto patterns = extractor.temporal_patterns(u.samples)) known.push_back(*patterns);
   recognition.combined_rejection =
       combined_score_quantile(model, known, settings.combined_rejection_quantile);
 }
@@ -638,6 +669,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   const CorpusSplit split = split_corpus(corpus, vocabulary, settings);
   std::optional<SpeechModel> given;
   if (!settings.trained_model.empty()) given = load_speech_model(settings.trained_model);
+  if (given && settings.without_members) given->members().clear();
   prototype_group("en-gb+m1-s160-p50", settings.prototype_groups);  // a bad setting fails first
   try {
     prototype_group("en-gb+m1-s160-p50", settings.template_groups);

@@ -62,6 +62,11 @@ nn::Sequence SpeechModel::som_trajectory(const Eigen::MatrixXd& patterns) const 
   return trajectory;
 }
 
+nn::Sequence SpeechModel::template_input(const Eigen::MatrixXd& patterns) const {
+  return templates_.metric().features == TemplateFeatures::BandPatterns ? patterns
+                                                                        : som_trajectory(patterns);
+}
+
 void SpeechModel::set_warps(std::vector<double> warps, bool by_templates) {
   for (const double w : warps)
     if (!(w > 0.8 && w < 1.25))
@@ -95,9 +100,9 @@ FeatureExtractor::WarpCriterion SpeechModel::template_fit_criterion() const {
   return [model = std::make_shared<const SpeechModel>(*this)](const Eigen::MatrixXd& patterns) {
     std::vector<double> distance(model->labels().size(), 0.0);
     const auto add = [&](const SpeechModel& m) {
-      const nn::Sequence trajectory = m.som_trajectory(patterns);
+      const nn::Sequence heard = m.template_input(patterns);
       for (size_t w = 0; w < distance.size(); ++w)
-        distance[w] += m.templates().relative_distance(trajectory, w);
+        distance[w] += m.templates().relative_distance(heard, w);
     };
     add(*model);
     for (const SpeechModel& member : model->members()) add(member);
@@ -133,10 +138,10 @@ std::vector<std::pair<const PbPrototype*, double>> SpeechModel::best_prototypes(
 }
 
 std::vector<WordScore> SpeechModel::ensemble_word_scores(const Eigen::MatrixXd& patterns) const {
-  std::vector<WordScore> scores = word_scores(som_trajectory(patterns));
+  std::vector<WordScore> scores = word_scores(patterns);
   if (members_.empty()) return scores;
   for (const SpeechModel& member : members_) {
-    const std::vector<WordScore> theirs = member.word_scores(member.som_trajectory(patterns));
+    const std::vector<WordScore> theirs = member.word_scores(patterns);
     for (size_t w = 0; w < scores.size(); ++w)
       scores[w].error += theirs[w].error,
           scores[w].template_distance += theirs[w].template_distance;
@@ -165,11 +170,13 @@ void SpeechModel::add_member(SpeechModel member) {
   members_.push_back(std::move(member));
 }
 
-std::vector<WordScore> SpeechModel::word_scores(const nn::Sequence& trajectory) const {
+std::vector<WordScore> SpeechModel::word_scores(const Eigen::MatrixXd& patterns) const {
+  const nn::Sequence trajectory = som_trajectory(patterns);
   const auto best = best_prototypes(trajectory);
+  const nn::Sequence heard = template_input(patterns);
   std::vector<WordScore> scores(labels_.size());
   for (size_t w = 0; w < labels_.size(); ++w)
-    scores[w] = {best[w].second, templates_.relative_distance(trajectory, w)};
+    scores[w] = {best[w].second, templates_.relative_distance(heard, w)};
   return scores;
 }
 
@@ -353,15 +360,15 @@ SpeechModel SpeechModel::load(StateReader& in) {
   return model;
 }
 
-double combined_score_quantile(const SpeechModel& model, const std::vector<nn::Sequence>& known,
+double combined_score_quantile(const SpeechModel& model, const std::vector<Eigen::MatrixXd>& known,
                                double quantile) {
   if (known.empty() || !(quantile > 0 && quantile <= 1))
     throw std::invalid_argument(
-        "the combined rejection needs known trajectories and a quantile in (0, 1]");
+        "the combined rejection needs known utterances and a quantile in (0, 1]");
   const double weight = model.recognition().template_weight;
   std::vector<double> best;
-  for (const nn::Sequence& trajectory : known) {
-    const std::vector<WordScore> scores = model.word_scores(trajectory);
+  for (const Eigen::MatrixXd& patterns : known) {
+    const std::vector<WordScore> scores = model.word_scores(patterns);
     best.push_back(std::min_element(scores.begin(), scores.end(), [&](auto& a, auto& b) {
                      return a.combined(weight) < b.combined(weight);
                    })->combined(weight));

@@ -99,6 +99,18 @@ double distance_of_cost(double cost, const nn::Sequence& a) {
 
 }  // namespace
 
+TemplateFeatures parse_template_features(const std::string& name) {
+  if (name == "trajectory") return TemplateFeatures::SomTrajectory;
+  if (name == "patterns") return TemplateFeatures::BandPatterns;
+  throw std::invalid_argument("template features '" + name +
+                              "': use trajectory (the SOM trajectory) or patterns (the band "
+                              "patterns the SOM is fed)");
+}
+
+const char* template_features_name(TemplateFeatures features) {
+  return features == TemplateFeatures::BandPatterns ? "patterns" : "trajectory";
+}
+
 double trajectory_distance(const nn::Sequence& a, const nn::Sequence& b, int band) {
   if (!alignable(a, b, band)) return std::numeric_limits<double>::infinity();
   if (band == 0) return std::sqrt((a - b).squaredNorm() / static_cast<double>(a.size()));
@@ -244,6 +256,7 @@ void TrajectoryTemplates::save(StateWriter& out) const {
   }
   out.put(static_cast<int32_t>(metric_.band));
   out.put(static_cast<int32_t>(metric_.neighbours));
+  out.put(static_cast<int32_t>(metric_.features));
 }
 
 namespace {
@@ -286,6 +299,12 @@ TrajectoryTemplates TrajectoryTemplates::load(StateReader& in) {
     if (templates.metric_.band < 0 || templates.metric_.band > 19 ||
         templates.metric_.neighbours < 1 || templates.metric_.neighbours > 1000)
       throw std::runtime_error("implausible trajectory template metric");
+  }
+  if (in.version() >= 9) {
+    const auto features = in.get<int32_t>();
+    if (features != 0 && features != 1)
+      throw std::runtime_error("unknown template features in a speech model");
+    templates.metric_.features = static_cast<TemplateFeatures>(features);
   }
   for (const double reach : templates.reach_)
     if (!(reach > 0)) throw std::runtime_error("a trajectory template of the wrong reach");

@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
                  "with --evaluate and validation voices: other restarts whose scores are averaged "
                  "with the model's (ensemble members, beyond the thesis)")
       ->delimiter(',');
+  app.add_option("--without-members", settings.without_members,
+                 "with --evaluate: 1 hears with the model alone, without its ensemble members");
   app.add_option("--recognition-feedback", settings.recognition_feedback,
                  "recognise with this feedback instead of the model's");
   app.add_option("--rejection-scale", settings.rejection_scale,
@@ -62,6 +64,11 @@ int main(int argc, char** argv) {
                  "template distance time-warped within this many steps (0 = position by position)");
   app.add_option("--template-neighbours", settings.template_metric.neighbours,
                  "template distance: mean over the word's this many nearest means");
+  std::string template_features = "trajectory";
+  app.add_option("--template-features", template_features,
+                 "what the templates compare: trajectory (the SOM trajectory) or patterns (the "
+                 "band patterns the SOM is fed)")
+      ->check(CLI::IsMember({"trajectory", "patterns"}));
   app.add_option("--validation-accents", settings.validation.accents,
                  "training voices of these accents choose the rule, as --validation-variants")
       ->delimiter(',');
@@ -133,6 +140,7 @@ int main(int argc, char** argv) {
     }
     if (corpus.empty()) throw std::invalid_argument("--corpus is required");
     settings.features.band_scale = cubsim::speech::band_scale_from_name(band_scale);
+    settings.template_metric.features = cubsim::speech::parse_template_features(template_features);
     cubsim::nn::Rng rng(seed);
     const auto vocabulary = cubsim::speech::vocabulary(vocabulary_name);
     const auto report = cubsim::speech::evaluate_speech(corpus, vocabulary, settings, rng, model);

@@ -79,6 +79,8 @@ struct EvaluationSettings {
   // With trained_model and validation voices: other restarts added to it as ensemble members
   // (SpeechModel::add_member); their templates are fitted as the model's are.
   std::vector<std::filesystem::path> ensemble_members;
+  // With trained_model: hear without the ensemble members it was saved with (the model alone).
+  bool without_members = false;
   double recognition_feedback = -1;  // >= 0: recognise with this feedback instead of the model's
   double rejection_scale = 1.0;      // multiplies the model's rejection thresholds
   double template_weight = -1;       // >= 0: RecognitionSettings::template_weight instead

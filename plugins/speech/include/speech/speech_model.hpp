@@ -97,8 +97,9 @@ class SpeechModel {
   // Version 3 added the prototypes, the pre-emphasis and the templates, version 4 the analysis
   // window, version 5 the template weight, version 6 the templates' time-warped distance and
   // the confidence rejection, version 7 the band scale, the log compression and the frequency
-  // warps, version 8 the ensemble members; older files (from version 2) still load.
-  static constexpr uint32_t kVersion = 8;
+  // warps, version 8 the ensemble members, version 9 the templates' features (SOM trajectory
+  // or band patterns); older files (from version 2) still load.
+  static constexpr uint32_t kVersion = 9;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.
@@ -108,10 +109,13 @@ class SpeechModel {
 
   // The trajectory of the most active SOM units, coordinates scaled into [0.1, 0.9].
   nn::Sequence som_trajectory(const Eigen::MatrixXd& patterns) const;
+  // What the templates compare for these patterns (TemplateMetric::features): the SOM
+  // trajectory, or the patterns themselves.
+  nn::Sequence template_input(const Eigen::MatrixXd& patterns) const;
   Recognition recognise_patterns(const Eigen::MatrixXd& patterns) const;
   Recognition recognise(const std::optional<Eigen::MatrixXd>& patterns) const;
   // One score per word, in the order of labels(), of this model alone.
-  std::vector<WordScore> word_scores(const nn::Sequence& trajectory) const;
+  std::vector<WordScore> word_scores(const Eigen::MatrixXd& patterns) const;
   // The scores the word is chosen by: this model's, averaged with every member's on its own SOM
   // trajectory of the same patterns (without members, this model's alone).
   std::vector<WordScore> ensemble_word_scores(const Eigen::MatrixXd& patterns) const;
@@ -170,8 +174,8 @@ class SpeechModel {
 };
 
 // The rejection threshold on the combined score (RecognitionSettings::combined_rejection):
-// the `quantile` of the chosen word's combined score over these (known) trajectories.
-double combined_score_quantile(const SpeechModel& model, const std::vector<nn::Sequence>& known,
+// the `quantile` of the chosen word's combined score over these (known) utterances' patterns.
+double combined_score_quantile(const SpeechModel& model, const std::vector<Eigen::MatrixXd>& known,
                                double quantile);
 
 // Loads a model file of any version from kOldestVersion to kVersion; throws nn::ModelFileError

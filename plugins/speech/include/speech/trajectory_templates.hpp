@@ -11,6 +11,7 @@
 
 #include <cubsim/nn/rnnpb.hpp>
 #include <cubsim/state.hpp>
+#include <string>
 #include <vector>
 
 namespace cubsim::speech {
@@ -23,10 +24,22 @@ namespace cubsim::speech {
 // further apart than the band.
 double trajectory_distance(const nn::Sequence& a, const nn::Sequence& b, int band);
 
+// What a template holds (beyond the thesis, speech model file version 9): the SOM trajectory
+// (20 steps of the 2-D position of the most active units), or the band patterns the SOM is fed
+// (20 steps of 24 log band energies). The 2-D trajectory keeps only where on the map each sound
+// falls; the patterns keep the whole spectral envelope, so words that the map folds onto one
+// path stay apart.
+enum class TemplateFeatures : int32_t { SomTrajectory = 0, BandPatterns = 1 };
+
+// "trajectory" or "patterns"; throws naming the choices otherwise.
+TemplateFeatures parse_template_features(const std::string& name);
+const char* template_features_name(TemplateFeatures features);
+
 // How a trajectory's distance to a word is measured (beyond the thesis).
 struct TemplateMetric {
   int band = 0;        // trajectory_distance's band
   int neighbours = 1;  // the mean of the distances to the word's `neighbours` nearest means
+  TemplateFeatures features = TemplateFeatures::SomTrajectory;
 };
 
 class TrajectoryTemplates {
