@@ -229,6 +229,28 @@ TEST(TrajectoryTemplates, TimeWarpedDistanceToleratesAVoiceAStepLater) {
                std::invalid_argument);
 }
 
+// Beyond the thesis: with a shared reach a word's relative distance is its absolute distance
+// over one reach for all words, so the nearest template wins; with each word's own reach a
+// word whose voices lie far apart looks near to everything.
+TEST(TrajectoryTemplates, ASharedReachLetsTheNearestTemplateWin) {
+  const auto constant = [](double v) { return cubsim::nn::Sequence::Constant(20, 1, v); };
+  std::vector<std::vector<std::vector<cubsim::nn::Sequence>>> groups(2);
+  for (int g = 0; g < 4; ++g) {
+    groups[0].push_back({constant(0.01 * g)});       // voices close together
+    groups[1].push_back({constant(1.0 + 0.3 * g)});  // voices far apart
+  }
+  using cubsim::speech::TrajectoryTemplates;
+  const auto own = TrajectoryTemplates::fit_groups(groups, 1.0, 1.0, {0, 1});
+  cubsim::speech::TemplateMetric shared_metric{0, 1};
+  shared_metric.shared_reach = true;
+  const auto shared = TrajectoryTemplates::fit_groups(groups, 1.0, 1.0, shared_metric);
+  const auto heard = constant(0.5);  // 0.47 from word 0's nearest voice, 0.5 from word 1's
+  EXPECT_GT(own.relative_distance(heard, 0), own.relative_distance(heard, 1));
+  EXPECT_LT(shared.relative_distance(heard, 0), shared.relative_distance(heard, 1));
+  EXPECT_NEAR(shared.relative_distance(heard, 0) / shared.relative_distance(heard, 1), 0.47 / 0.5,
+              1e-6);
+}
+
 // Beyond the thesis (file version 9): templates of the band patterns the SOM is fed instead of
 // its 2-D trajectory. The templates then compare 24-band patterns, choose the word alone at a
 // huge weight, and keep what they hold through a reload; a sweep unlike every word stays out

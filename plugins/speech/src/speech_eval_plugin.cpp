@@ -60,6 +60,7 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.template_metric.features = cubsim::speech::parse_template_features(
         param<std::string>("template_features", "trajectory"));
     s.without_members = param("without_members", s.without_members);
+    s.template_metric.shared_reach = param("template_shared_reach", s.template_metric.shared_reach);
     s.validation.accents = param("validation_accents", s.validation.accents);
     s.validation.variants = param("validation_variants", s.validation.variants);
     s.validation.unknown_rejection =

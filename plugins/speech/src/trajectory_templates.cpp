@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 namespace cubsim::speech {
@@ -179,6 +180,11 @@ TrajectoryTemplates TrajectoryTemplates::fit_groups(
       templates.means_.push_back(std::move(mean));
       templates.word_of_.push_back(w);
     }
+  }
+  if (metric.shared_reach) {
+    const double mean = std::accumulate(templates.reach_.begin(), templates.reach_.end(), 0.0) /
+                        static_cast<double>(templates.reach_.size());
+    std::fill(templates.reach_.begin(), templates.reach_.end(), mean);
   }
   templates.index_means_by_word();
   return templates;

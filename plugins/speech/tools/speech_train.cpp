@@ -69,6 +69,8 @@ int main(int argc, char** argv) {
                  "what the templates compare: trajectory (the SOM trajectory) or patterns (the "
                  "band patterns the SOM is fed)")
       ->check(CLI::IsMember({"trajectory", "patterns"}));
+  app.add_option("--template-shared-reach", settings.template_metric.shared_reach,
+                 "1: every word's template reach is the mean of the words' reaches");
   app.add_option("--validation-accents", settings.validation.accents,
                  "training voices of these accents choose the rule, as --validation-variants")
       ->delimiter(',');

@@ -40,6 +40,10 @@ struct TemplateMetric {
   int band = 0;        // trajectory_distance's band
   int neighbours = 1;  // the mean of the distances to the word's `neighbours` nearest means
   TemplateFeatures features = TemplateFeatures::SomTrajectory;
+  // When fitting: every word gets the mean of the words' reaches, so that a heard utterance's
+  // nearest word is its nearest template, not the one whose own voices lie furthest apart.
+  // Kept in the model only as the reaches it gives.
+  bool shared_reach = false;
 };
 
 class TrajectoryTemplates {
