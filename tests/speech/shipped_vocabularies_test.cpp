@@ -3,7 +3,7 @@
 // voices of the held-out accents and variants, at speeds and pitches the corpus does not use.
 // The floors are the accuracy and rejection measured on these samples (since the ninth round,
 // templates of the band patterns from 174 training voices and the rule chosen on the validation
-// voices: words 0.85 and 0.80, phrases 0.94 and 0.91, commands (seed 3 alone) 0.97 and 0.94;
+// voices: words 0.89 and 0.88, phrases 0.94 and 0.91, commands (seed 3 alone) 0.96 and 0.97;
 // chance 0.05, 0.08, 0.04) less about 0.1 for other espeak-ng versions; docs/speech.md has the
 // full held-out figures.
 #include <gtest/gtest.h>
