@@ -116,6 +116,42 @@ TEST(Features, TheWarpThatFitsTheTrainedPatternsBestIsChosen) {
   EXPECT_EQ(warping.last_warp(), 1.1);
 }
 
+// Beyond the thesis (model file version 10): template cepstra follow the bands the SOM hears,
+// which stay exactly as without them. They are the orthonormal DCT of the band log energies,
+// less their mean over the utterance, so c0 follows the loudness the standardised bands drop.
+TEST(Features, TemplateCepstraFollowTheBandsAndKeepTheLoudness) {
+  std::vector<float> clip(8000, 0.0f);
+  const auto tone = sine(700, 4000);
+  for (size_t i = 0; i < tone.size(); ++i)  // loud first half, 10 dB quieter second half
+    clip[2000 + i] = tone[i] * (i < tone.size() / 2 ? 1.0f : std::sqrt(0.1f));
+  cubsim::speech::FeatureConfig config;
+  cubsim::speech::FeatureExtractor plain(config);
+  config.template_cepstra = 13;
+  cubsim::speech::FeatureExtractor with_cepstra(config);
+  const Eigen::MatrixXd bands = *plain.temporal_patterns(clip);
+  const Eigen::MatrixXd all = *with_cepstra.temporal_patterns(clip);
+  ASSERT_EQ(all.cols(), config.bands + 13);
+  EXPECT_EQ(cubsim::speech::som_part(all, config.bands), bands);
+  const Eigen::MatrixXd cepstra = cubsim::speech::cepstra_part(all, config.bands);
+  EXPECT_LT(cepstra.colwise().mean().cwiseAbs().maxCoeff(), 1e-9);
+  // c0 is sqrt(bands) times the mean log energy: 10 dB is ln(10) in power.
+  const double step = std::log(10.0) * std::sqrt(double(config.bands));
+  EXPECT_NEAR(cepstra(2, 0) - cepstra(17, 0), step, 0.1 * step);
+
+  config.template_energy_weight = 2;
+  cubsim::speech::FeatureExtractor weighted(config);
+  const Eigen::MatrixXd heavier =
+      cubsim::speech::cepstra_part(*weighted.temporal_patterns(clip), config.bands);
+  EXPECT_TRUE(heavier.col(0).isApprox(2 * cepstra.col(0)));
+  EXPECT_EQ(heavier.rightCols(12), cepstra.rightCols(12));
+
+  config.template_cepstra = 25;  // more than the 24 bands
+  EXPECT_THROW(cubsim::speech::FeatureExtractor{config}, std::invalid_argument);
+  config.template_cepstra = 13;
+  config.template_energy_weight = 0;
+  EXPECT_THROW(cubsim::speech::FeatureExtractor{config}, std::invalid_argument);
+}
+
 TEST(Corpus, VoiceNamesAndFileNamesRoundTrip) {
   const auto voice = cubsim::speech::parse_voice("en-gb-x-gbclan+f2-s150-p60");
   EXPECT_EQ(voice.accent, "en-gb-x-gbclan");

@@ -294,6 +294,50 @@ TEST(SpeechModel, ComparesTheBandPatternsWhenItsTemplatesHoldThem) {
   EXPECT_THROW(cubsim::speech::parse_template_features("spectra"), std::invalid_argument);
 }
 
+// Beyond the thesis (file version 10): templates of the template cepstra. The SOM and RNNPB
+// hear the bands as before (the same prediction errors); the templates compare the cepstra,
+// choose the word at a huge weight and survive a reload with the front end that makes them.
+TEST(SpeechModel, ComparesTheCepstraWhenItsFrontEndAddsThem) {
+  cubsim::speech::FeatureExtractor plain({});
+  auto model = quick_model(plain).model;
+  cubsim::speech::FeatureConfig config = model.features();
+  config.template_cepstra = 13;
+  config.template_energy_weight = 2;
+  cubsim::speech::FeatureExtractor extractor(config);
+  EXPECT_THROW(model.set_template_cepstra(30, 1), std::invalid_argument);
+  model.set_template_cepstra(13, 2);
+  std::vector<std::vector<std::vector<cubsim::nn::Sequence>>> by_word(kLabels.size());
+  for (auto& groups : by_word) groups.resize(1);
+  for (double shift : {0.9, 1.0, 1.1})
+    for (size_t w = 0; w < kLabels.size(); ++w)
+      by_word[w][0].push_back(
+          model.template_input(*extractor.temporal_patterns(word(kLabels[w], shift)),
+                               cubsim::speech::TemplateFeatures::Cepstra));
+  using cubsim::speech::TemplateFeatures;
+  model.templates() = cubsim::speech::TrajectoryTemplates::fit_groups(
+      by_word, 0.95, 1.0, {1, 1, TemplateFeatures::Cepstra});
+  model.recognition().template_weight = 1e6;
+  const auto rise = extractor.temporal_patterns(word("rise", 1.0));
+  ASSERT_TRUE(rise);
+  EXPECT_EQ(model.template_input(*rise).cols(), 13);
+  const auto bands_only = plain.temporal_patterns(word("rise", 1.0));
+  EXPECT_EQ(model.som_trajectory(*rise), model.som_trajectory(*bands_only));
+  EXPECT_THROW(model.template_input(*bands_only), std::invalid_argument);
+  for (const auto& label : kLabels)
+    EXPECT_EQ(model.recognise(extractor.temporal_patterns(word(label, 1.0))).label, label);
+
+  const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_cepstra.speech-model";
+  cubsim::nn::save_model(path, model);
+  const auto loaded = cubsim::speech::load_speech_model(path);
+  EXPECT_EQ(loaded.templates().metric().features, TemplateFeatures::Cepstra);
+  EXPECT_EQ(loaded.features().template_cepstra, 13);
+  EXPECT_EQ(loaded.features().template_energy_weight, 2);
+  const auto again = loaded.recognise(rise), before = model.recognise(rise);
+  EXPECT_EQ(again.label, before.label);
+  EXPECT_DOUBLE_EQ(again.template_distance, before.template_distance);
+  EXPECT_EQ(cubsim::speech::parse_template_features("cepstra"), TemplateFeatures::Cepstra);
+}
+
 // Beyond the thesis: an utterance whose best word is not clearly ahead of the runner-up is
 // rejected; the confidence threshold is kept in the model file and refused outside [0, 1).
 TEST(SpeechModel, RejectsWhenTheBestWordIsNotClearlyAheadAndKeepsTheThreshold) {

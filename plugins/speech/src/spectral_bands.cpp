@@ -68,13 +68,20 @@ SpectralBands::SpectralBands(int bands, int block_size, int sample_rate, double 
   }
 }
 
-Eigen::VectorXd SpectralBands::features(const Eigen::VectorXd& magnitudes) const {
+Eigen::VectorXd SpectralBands::band_energies(const Eigen::VectorXd& magnitudes) const {
   if (magnitudes.size() != filters_.cols())
     throw std::invalid_argument("spectrum has " + std::to_string(magnitudes.size()) +
                                 " bins; the bands expect " + std::to_string(filters_.cols()));
-  const Eigen::VectorXd energy = filters_ * magnitudes.cwiseAbs2();
+  return filters_ * magnitudes.cwiseAbs2();
+}
+
+Eigen::VectorXd SpectralBands::log_energies(const Eigen::VectorXd& magnitudes) const {
+  return (band_energies(magnitudes).array() + 1e-8).log().matrix();
+}
+
+Eigen::VectorXd SpectralBands::features(const Eigen::VectorXd& magnitudes) const {
   const Eigen::VectorXd level =
-      log_compressed_ ? Eigen::VectorXd((energy.array() + 1e-8).log().matrix()) : energy;
+      log_compressed_ ? log_energies(magnitudes) : band_energies(magnitudes);
   const double mean = level.mean();
   const double spread = std::sqrt((level.array() - mean).square().mean());
   return ((level.array() - mean) / (spread + 1e-9)).matrix();

@@ -47,6 +47,9 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.features.log_compressed = param("log_compressed", s.features.log_compressed);
     s.features.warps = param("warps", s.features.warps);
     s.features.warp_by_templates = param("warp_by_templates", s.features.warp_by_templates);
+    s.features.template_cepstra = param("template_cepstra", s.features.template_cepstra);
+    s.features.template_energy_weight =
+        param("template_energy_weight", s.features.template_energy_weight);
     s.prototype_groups = param("prototypes", s.prototype_groups);
     s.training.template_margin = param("template_margin", s.training.template_margin);
     s.training.template_quantile = param("template_quantile", s.training.template_quantile);

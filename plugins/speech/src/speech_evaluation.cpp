@@ -282,19 +282,28 @@ TrajectoryBounds trajectory_bounds(const SpeechModel& model, FeatureExtractor& e
       ++count;
     }
   }
+  // The band patterns, or with template cepstra those cepstra.
+  const int bands = model.features().bands;
+  const bool cepstra = model.features().template_cepstra > 0;
+  const auto compared = [&](const Eigen::MatrixXd& patterns) -> Eigen::MatrixXd {
+    return cepstra ? Eigen::MatrixXd(cepstra_part(patterns, bands))
+                   : Eigen::MatrixXd(som_part(patterns, bands));
+  };
   std::vector<Eigen::MatrixXd> known_patterns;
   for (const Utterance& u : training) {
     const auto patterns = extractor.temporal_patterns(u.samples);
-    known_patterns.push_back(patterns ? *patterns : Eigen::MatrixXd());
+    known_patterns.push_back(patterns ? compared(*patterns) : Eigen::MatrixXd());
   }
   // The word of the training utterance whose patterns lie nearest any of these.
   const auto nearest_patterns_word = [&](const std::vector<Eigen::MatrixXd>& heard_patterns) {
     std::pair<double, size_t> best{std::numeric_limits<double>::infinity(), model.labels().size()};
-    for (const Eigen::MatrixXd& patterns : heard_patterns)
+    for (const Eigen::MatrixXd& heard_all : heard_patterns) {
+      const Eigen::MatrixXd patterns = compared(heard_all);
       for (size_t k = 0; k < known_patterns.size(); ++k)
         if (known_patterns[k].size())
           best =
               std::min(best, {trajectory_distance(patterns, known_patterns[k], band), word_of[k]});
+    }
     return best.second;
   };
   long patterns_correct = 0, patterns_any_warp_correct = 0;
@@ -364,9 +373,7 @@ TrajectoryTemplates fit_templates(const SpeechModel& model, FeatureExtractor& ex
     const auto word = std::find(labels.begin(), labels.end(), u.entry.label) - labels.begin();
     if (const auto patterns = extractor.temporal_patterns(u.samples))
       by_word[static_cast<size_t>(word)][prototype_group(u.entry.voice, settings.template_groups)]
-          .push_back(settings.template_metric.features == TemplateFeatures::BandPatterns
-                         ? *patterns
-                         : model.som_trajectory(*patterns));
+          .push_back(model.template_input(*patterns, settings.template_metric.features));
   }
   std::vector<std::vector<std::vector<nn::Sequence>>> groups(labels.size());
   for (size_t w = 0; w < labels.size(); ++w)
@@ -694,7 +701,21 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     }
   }
   if (warps_added) given->set_warps(settings.features.warps, settings.features.warp_by_templates);
-  FeatureExtractor extractor(given ? given->features() : settings.features);
+  // Template cepstra given for a model heard without them: its SOM and RNNPB hear as before.
+  if (given && settings.features.template_cepstra > 0) {
+    given->set_template_cepstra(settings.features.template_cepstra,
+                                settings.features.template_energy_weight);
+    for (SpeechModel& member : given->members())
+      member.set_template_cepstra(settings.features.template_cepstra,
+                                  settings.features.template_energy_weight);
+  }
+  const FeatureConfig& front_end = given ? given->features() : settings.features;
+  if (settings.template_metric.features == TemplateFeatures::Cepstra &&
+      front_end.template_cepstra == 0)
+    throw std::invalid_argument(
+        "cepstral templates (template_features cepstra, --template-features cepstra) need "
+        "template cepstra: set template_cepstra (--template-cepstra), e.g. 13 for c0 to c12");
+  FeatureExtractor extractor(front_end);
   auto trained =
       given ? TrainedSpeech{*given, {}} : train_on(split, extractor, vocabulary, settings, rng);
   // How training utterances are heard (templates, bounds), and how new ones are.

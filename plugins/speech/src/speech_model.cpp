@@ -46,7 +46,8 @@ nn::Sequence SpeechModel::som_trajectory(const Eigen::MatrixXd& patterns) const 
   const int units = std::clamp(recognition_.trajectory_units, 1, som_.neurons());
   std::vector<int> order(static_cast<size_t>(som_.neurons()));
   for (Eigen::Index t = 0; t < patterns.rows(); ++t) {
-    const Eigen::VectorXd distances = som_.distances(patterns.row(t).transpose());
+    const Eigen::VectorXd distances =
+        som_.distances(som_part(patterns, features_.bands).row(t).transpose());
     std::iota(order.begin(), order.end(), 0);
     std::partial_sort(order.begin(), order.begin() + units, order.end(),
                       [&](int a, int b) { return distances(a) < distances(b); });
@@ -63,8 +64,32 @@ nn::Sequence SpeechModel::som_trajectory(const Eigen::MatrixXd& patterns) const 
 }
 
 nn::Sequence SpeechModel::template_input(const Eigen::MatrixXd& patterns) const {
-  return templates_.metric().features == TemplateFeatures::BandPatterns ? patterns
-                                                                        : som_trajectory(patterns);
+  return template_input(patterns, templates_.metric().features);
+}
+
+nn::Sequence SpeechModel::template_input(const Eigen::MatrixXd& patterns,
+                                         TemplateFeatures features) const {
+  switch (features) {
+    case TemplateFeatures::BandPatterns:
+      return som_part(patterns, features_.bands);
+    case TemplateFeatures::Cepstra:
+      if (patterns.cols() == features_.bands)
+        throw std::invalid_argument(
+            "cepstral templates need patterns with template cepstra (FeatureConfig::"
+            "template_cepstra)");
+      return cepstra_part(patterns, features_.bands);
+    case TemplateFeatures::SomTrajectory:
+      break;
+  }
+  return som_trajectory(patterns);
+}
+
+void SpeechModel::set_template_cepstra(int cepstra, double energy_weight) {
+  FeatureConfig changed = features_;
+  changed.template_cepstra = cepstra;
+  changed.template_energy_weight = energy_weight;
+  FeatureExtractor{changed};  // throws for a bad count or weight
+  features_ = changed;
 }
 
 void SpeechModel::set_warps(std::vector<double> warps, bool by_templates) {
@@ -112,10 +137,10 @@ FeatureExtractor::WarpCriterion SpeechModel::template_fit_criterion() const {
 }
 
 FeatureExtractor::WarpCriterion SpeechModel::som_fit_criterion() const {
-  return [som = som_](const Eigen::MatrixXd& patterns) {
+  return [som = som_, bands = features_.bands](const Eigen::MatrixXd& patterns) {
     double sum = 0;
     for (Eigen::Index t = 0; t < patterns.rows(); ++t)
-      sum += som.distances(patterns.row(t).transpose()).minCoeff();
+      sum += som.distances(som_part(patterns, bands).row(t).transpose()).minCoeff();
     return sum / static_cast<double>(patterns.rows());
   };
 }
@@ -158,7 +183,9 @@ void SpeechModel::add_member(SpeechModel member) {
       a.sample_rate == b.sample_rate && a.block_size == b.block_size && a.patterns == b.patterns &&
       a.bands == b.bands && a.utterance_normalised == b.utterance_normalised &&
       a.pre_emphasis == b.pre_emphasis && a.analysis_window == b.analysis_window &&
-      a.band_scale == b.band_scale && a.log_compressed == b.log_compressed && a.warps == b.warps;
+      a.band_scale == b.band_scale && a.log_compressed == b.log_compressed && a.warps == b.warps &&
+      a.template_cepstra == b.template_cepstra &&
+      a.template_energy_weight == b.template_energy_weight;
   if (member.labels() != labels_)
     throw std::invalid_argument("an ensemble member must know the same words in the same order");
   if (!same_front_end)
@@ -266,6 +293,8 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(static_cast<int32_t>(recognition_.confidence_cohort));
   out.put(static_cast<uint64_t>(members_.size()));
   for (const SpeechModel& member : members_) member.save(out);
+  out.put(static_cast<int32_t>(features_.template_cepstra));
+  out.put(features_.template_energy_weight);
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -345,16 +374,29 @@ SpeechModel SpeechModel::load(StateReader& in) {
   SpeechModel model(features, std::move(som), std::move(rnnpb), std::move(labels), std::move(pbs),
                     recognition, std::move(prototypes));
   model.templates() = std::move(templates);
+  std::vector<SpeechModel> members;
   if (in.version() >= 8) {
-    const auto members = in.get<uint64_t>();
-    if (members > 64) throw std::runtime_error("implausible number of ensemble members");
-    for (uint64_t m = 0; m < members; ++m) {
-      SpeechModel member = SpeechModel::load(in);
-      try {
-        model.add_member(std::move(member));
-      } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(e.what());
-      }
+    const auto count = in.get<uint64_t>();
+    if (count > 64) throw std::runtime_error("implausible number of ensemble members");
+    for (uint64_t m = 0; m < count; ++m) members.push_back(SpeechModel::load(in));
+  }
+  if (in.version() >= 10) {
+    const auto cepstra = in.get<int32_t>();
+    const auto weight = in.get<double>();
+    try {
+      model.set_template_cepstra(cepstra, weight);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("implausible template cepstra: ") + e.what());
+    }
+  }
+  if (model.templates().metric().features == TemplateFeatures::Cepstra &&
+      model.features().template_cepstra == 0)
+    throw std::runtime_error("cepstral templates without template cepstra");
+  for (SpeechModel& member : members) {
+    try {
+      model.add_member(std::move(member));
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(e.what());
     }
   }
   return model;

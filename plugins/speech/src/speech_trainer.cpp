@@ -160,8 +160,11 @@ TrainedSpeech train_speech_model(const std::vector<LabelledPatterns>& utterances
     throw std::invalid_argument("speech training needs utterances of at least two words");
   TrainingRecord record;
   auto start = Clock::now();
-  nn::SelfOrganisingMap som = train_som(utterances, s, rng);
-  record.som_feature_performance = som_feature_performance(som, utterances);
+  // The SOM hears the standardised bands alone, not the template cepstra after them.
+  std::vector<LabelledPatterns> heard_by_som = utterances;
+  for (LabelledPatterns& u : heard_by_som) u.patterns = som_part(u.patterns, features.bands);
+  nn::SelfOrganisingMap som = train_som(heard_by_som, s, rng);
+  record.som_feature_performance = som_feature_performance(som, heard_by_som);
   record.som_seconds = seconds_since(start);
 
   start = Clock::now();

@@ -103,13 +103,22 @@ double distance_of_cost(double cost, const nn::Sequence& a) {
 TemplateFeatures parse_template_features(const std::string& name) {
   if (name == "trajectory") return TemplateFeatures::SomTrajectory;
   if (name == "patterns") return TemplateFeatures::BandPatterns;
+  if (name == "cepstra") return TemplateFeatures::Cepstra;
   throw std::invalid_argument("template features '" + name +
-                              "': use trajectory (the SOM trajectory) or patterns (the band "
-                              "patterns the SOM is fed)");
+                              "': use trajectory (the SOM trajectory), patterns (the band "
+                              "patterns the SOM is fed) or cepstra (their cepstra and loudness)");
 }
 
 const char* template_features_name(TemplateFeatures features) {
-  return features == TemplateFeatures::BandPatterns ? "patterns" : "trajectory";
+  switch (features) {
+    case TemplateFeatures::BandPatterns:
+      return "patterns";
+    case TemplateFeatures::Cepstra:
+      return "cepstra";
+    case TemplateFeatures::SomTrajectory:
+      break;
+  }
+  return "trajectory";
 }
 
 double trajectory_distance(const nn::Sequence& a, const nn::Sequence& b, int band) {
@@ -308,7 +317,7 @@ TrajectoryTemplates TrajectoryTemplates::load(StateReader& in) {
   }
   if (in.version() >= 9) {
     const auto features = in.get<int32_t>();
-    if (features != 0 && features != 1)
+    if (features < 0 || features > 2)
       throw std::runtime_error("unknown template features in a speech model");
     templates.metric_.features = static_cast<TemplateFeatures>(features);
   }

@@ -26,7 +26,7 @@ double quantile(std::vector<double> values, double q) {
 }
 
 // Every pattern minus the utterance's mean, then again zero mean and unit variance over bands.
-void normalise_over_utterance(Eigen::MatrixXd& patterns) {
+void normalise_over_utterance(Eigen::Ref<Eigen::MatrixXd> patterns) {
   patterns.rowwise() -= patterns.colwise().mean();
   for (Eigen::Index p = 0; p < patterns.rows(); ++p) {
     auto row = patterns.row(p);
@@ -46,6 +46,16 @@ void apply_analysis_window(std::vector<float>& block, int window) {
         k < 0 || k >= window ? 0.0 : 0.5 - 0.5 * std::cos(2 * std::numbers::pi * k / (window - 1));
     block[static_cast<size_t>(i)] *= static_cast<float>(taper);
   }
+}
+
+// The first `count` rows of the orthonormal DCT-II over `bands` values.
+Eigen::MatrixXd cepstral_basis(int count, int bands) {
+  Eigen::MatrixXd basis(count, bands);
+  for (int k = 0; k < count; ++k)
+    for (int n = 0; n < bands; ++n)
+      basis(k, n) = std::sqrt((k == 0 ? 1.0 : 2.0) / bands) *
+                    std::cos(std::numbers::pi * k * (2 * n + 1) / (2.0 * bands));
+  return basis;
 }
 
 }  // namespace
@@ -79,6 +89,15 @@ FeatureExtractor::FeatureExtractor(const FeatureConfig& config)
   if (!(config.pre_emphasis >= 0 && config.pre_emphasis < 1))
     throw std::invalid_argument("pre-emphasis must be in [0, 1), not " +
                                 std::to_string(config.pre_emphasis));
+  if (config.template_cepstra < 0 || config.template_cepstra > config.bands)
+    throw std::invalid_argument("template cepstra must be 0 to the " +
+                                std::to_string(config.bands) + " bands, not " +
+                                std::to_string(config.template_cepstra));
+  if (!(config.template_energy_weight > 0 && config.template_energy_weight < 1000))
+    throw std::invalid_argument(
+        "the template energy weight must be above 0 (and below 1000), not " +
+        std::to_string(config.template_energy_weight));
+  cepstral_basis_ = cepstral_basis(config.template_cepstra, config.bands);
   warps_ = config.warps.empty() ? std::vector<double>{1.0} : config.warps;
   for (const double warp : warps_) {
     bands_.emplace_back(config.bands, config.block_size, config.sample_rate, 100, 3800,
@@ -94,7 +113,9 @@ std::vector<Eigen::MatrixXd> FeatureExtractor::patterns_per_warp(const std::vect
   const int block = config_.block_size;
   std::vector<float> padded(static_cast<size_t>(block), 0.0f);
   std::vector<Eigen::MatrixXd> per_warp(every_warp ? warps_.size() : 1,
-                                        Eigen::MatrixXd(config_.patterns, config_.bands));
+                                        Eigen::MatrixXd(config_.patterns, config_.columns()));
+  const int bands = config_.bands;
+  const bool cepstra = config_.template_cepstra > 0;
   const double length = static_cast<double>(span->end - span->begin);
   for (int p = 0; p < config_.patterns; ++p) {
     const double centre = static_cast<double>(span->begin) + length * (p + 0.5) / config_.patterns;
@@ -110,11 +131,21 @@ std::vector<Eigen::MatrixXd> FeatureExtractor::patterns_per_warp(const std::vect
         padded[static_cast<size_t>(i)] -=
             static_cast<float>(config_.pre_emphasis) * padded[static_cast<size_t>(i - 1)];
     const Eigen::VectorXd magnitudes = analyser_.magnitudes(padded.data());
-    for (size_t w = 0; w < per_warp.size(); ++w)
-      per_warp[w].row(p) = bands_[every_warp ? w : neutral_].features(magnitudes).transpose();
+    for (size_t w = 0; w < per_warp.size(); ++w) {
+      const SpectralBands& heard_by = bands_[every_warp ? w : neutral_];
+      per_warp[w].row(p).head(bands) = heard_by.features(magnitudes).transpose();
+      if (cepstra)
+        per_warp[w].row(p).tail(config_.template_cepstra) =
+            (cepstral_basis_ * heard_by.log_energies(magnitudes)).transpose();
+    }
   }
-  for (Eigen::MatrixXd& patterns : per_warp)
-    if (config_.utterance_normalised) normalise_over_utterance(patterns);
+  for (Eigen::MatrixXd& patterns : per_warp) {
+    if (config_.utterance_normalised) normalise_over_utterance(patterns.leftCols(bands));
+    if (!cepstra) continue;
+    auto c = patterns.rightCols(config_.template_cepstra);
+    c.rowwise() -= c.colwise().mean();
+    c.col(0) *= config_.template_energy_weight;
+  }
   return per_warp;
 }
 

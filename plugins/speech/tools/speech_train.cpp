@@ -66,9 +66,14 @@ int main(int argc, char** argv) {
                  "template distance: mean over the word's this many nearest means");
   std::string template_features = "trajectory";
   app.add_option("--template-features", template_features,
-                 "what the templates compare: trajectory (the SOM trajectory) or patterns (the "
-                 "band patterns the SOM is fed)")
-      ->check(CLI::IsMember({"trajectory", "patterns"}));
+                 "what the templates compare: trajectory (the SOM trajectory), patterns (the "
+                 "band patterns the SOM is fed) or cepstra (--template-cepstra of them)")
+      ->check(CLI::IsMember({"trajectory", "patterns", "cepstra"}));
+  app.add_option("--template-cepstra", settings.features.template_cepstra,
+                 "cepstra c0.. of the band log energies the templates can compare (0 = none); "
+                 "with --evaluate, added to the model's front end");
+  app.add_option("--template-energy-weight", settings.features.template_energy_weight,
+                 "factor on c0, the loudness, among the template cepstra");
   app.add_option("--template-shared-reach", settings.template_metric.shared_reach,
                  "1: every word's template reach is the mean of the words' reaches");
   app.add_option("--validation-accents", settings.validation.accents,

@@ -38,9 +38,13 @@ class SpectralBands {
                 double high_hz = 3800, BandLayout layout = {});
 
   Eigen::VectorXd features(const Eigen::VectorXd& magnitudes) const;
+  // The bands' log power itself, before standardising: what cepstra are taken of, and what
+  // keeps the loudness a standardised pattern drops.
+  Eigen::VectorXd log_energies(const Eigen::VectorXd& magnitudes) const;
   int bands() const { return static_cast<int>(filters_.rows()); }
 
  private:
+  Eigen::VectorXd band_energies(const Eigen::VectorXd& magnitudes) const;
   Eigen::MatrixXd filters_;  // bands x bins
   bool log_compressed_ = true;
 };

@@ -98,8 +98,9 @@ class SpeechModel {
   // window, version 5 the template weight, version 6 the templates' time-warped distance and
   // the confidence rejection, version 7 the band scale, the log compression and the frequency
   // warps, version 8 the ensemble members, version 9 the templates' features (SOM trajectory
-  // or band patterns); older files (from version 2) still load.
-  static constexpr uint32_t kVersion = 9;
+  // or band patterns), version 10 the template cepstra; older files (from version 2) still
+  // load.
+  static constexpr uint32_t kVersion = 10;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.
@@ -110,8 +111,10 @@ class SpeechModel {
   // The trajectory of the most active SOM units, coordinates scaled into [0.1, 0.9].
   nn::Sequence som_trajectory(const Eigen::MatrixXd& patterns) const;
   // What the templates compare for these patterns (TemplateMetric::features): the SOM
-  // trajectory, or the patterns themselves.
+  // trajectory, the band patterns themselves, or their cepstra.
   nn::Sequence template_input(const Eigen::MatrixXd& patterns) const;
+  // The same under other template features (when templates are fitted anew).
+  nn::Sequence template_input(const Eigen::MatrixXd& patterns, TemplateFeatures features) const;
   Recognition recognise_patterns(const Eigen::MatrixXd& patterns) const;
   Recognition recognise(const std::optional<Eigen::MatrixXd>& patterns) const;
   // One score per word, in the order of labels(), of this model alone.
@@ -141,6 +144,9 @@ class SpeechModel {
   const FeatureConfig& features() const { return features_; }
   // Frequency warps for new utterances (FeatureConfig::warps); throws outside (0.8, 1.25).
   void set_warps(std::vector<double> warps, bool by_templates);
+  // Template cepstra for new utterances and templates (FeatureConfig::template_cepstra); the
+  // SOM and RNNPB hear as before. Throws for more cepstra than bands or a weight not above 0.
+  void set_template_cepstra(int cepstra, double energy_weight);
   const nn::SelfOrganisingMap& som() const { return som_; }
   const nn::Rnnpb& rnnpb() const { return rnnpb_; }
   const std::vector<std::string>& labels() const { return labels_; }

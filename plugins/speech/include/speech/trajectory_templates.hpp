@@ -28,10 +28,11 @@ double trajectory_distance(const nn::Sequence& a, const nn::Sequence& b, int ban
 // (20 steps of the 2-D position of the most active units), or the band patterns the SOM is fed
 // (20 steps of 24 log band energies). The 2-D trajectory keeps only where on the map each sound
 // falls; the patterns keep the whole spectral envelope, so words that the map folds onto one
-// path stay apart.
-enum class TemplateFeatures : int32_t { SomTrajectory = 0, BandPatterns = 1 };
+// path stay apart. Or (version 10) the patterns' cepstra with the loudness
+// (FeatureConfig::template_cepstra), which the standardised patterns drop.
+enum class TemplateFeatures : int32_t { SomTrajectory = 0, BandPatterns = 1, Cepstra = 2 };
 
-// "trajectory" or "patterns"; throws naming the choices otherwise.
+// "trajectory", "patterns" or "cepstra"; throws naming the choices otherwise.
 TemplateFeatures parse_template_features(const std::string& name);
 const char* template_features_name(TemplateFeatures features);
 

@@ -44,7 +44,26 @@ struct FeatureConfig {
   // som_fit_criterion), true by the nearest training trajectory of any word, that is jointly
   // with the word (SpeechModel::warp_criterion), when the model has templates.
   bool warp_by_templates = false;
+  // Beyond the thesis (model file version 10): cepstra for the templates alone. With N > 0,
+  // each pattern's row gains N columns after its `bands`: the first N cepstral coefficients
+  // (DCT of the band log energies; c0 is the loudness, which the standardised bands drop),
+  // minus their mean over the utterance, c0 times `template_energy_weight`. The SOM hears the
+  // first `bands` columns alone (som_part); the templates compare the cepstra
+  // (TemplateFeatures::Cepstra). Why: the loudness contour marks the stops and vowels of a
+  // short word, and low cepstra keep the envelope without the detail voices differ in.
+  int template_cepstra = 0;
+  double template_energy_weight = 1.0;
+  int columns() const { return bands + template_cepstra; }
 };
+
+// The columns of a pattern matrix the SOM hears: the standardised bands.
+inline auto som_part(const Eigen::MatrixXd& patterns, int bands) {
+  return patterns.leftCols(bands);
+}
+// The template cepstra that follow them (none without template_cepstra).
+inline auto cepstra_part(const Eigen::MatrixXd& patterns, int bands) {
+  return patterns.rightCols(patterns.cols() - bands);
+}
 
 struct SpeechSpan {
   size_t begin = 0, end = 0;  // samples [begin, end)
@@ -58,7 +77,8 @@ class FeatureExtractor {
  public:
   explicit FeatureExtractor(const FeatureConfig& config);
 
-  // One row per temporal pattern, one column per band; nothing when there is no speech.
+  // One row per temporal pattern, one column per band (and per template cepstrum); nothing when
+  // there is no speech.
   // With several warps and a criterion: the patterns of the warp with the smallest criterion;
   // without a criterion: those of the warp nearest 1.
   std::optional<Eigen::MatrixXd> temporal_patterns(const std::vector<float>& samples);
@@ -82,6 +102,7 @@ class FeatureExtractor {
   std::vector<double> warps_;
   std::vector<SpectralBands> bands_;  // one per warp
   size_t neutral_ = 0;                // the warp nearest 1
+  Eigen::MatrixXd cepstral_basis_;    // template_cepstra x bands: the orthonormal DCT-II rows
   WarpCriterion criterion_;
   double last_warp_ = 1.0;
 };
