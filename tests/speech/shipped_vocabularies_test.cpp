@@ -3,7 +3,7 @@
 // voices of the held-out accents and variants, at speeds and pitches the corpus does not use.
 // The floors are the accuracy and rejection measured on these samples (since the tenth round,
 // the words' and phrases' templates of cepstra with the loudness, the commands' of band
-// patterns, all from 174 training voices, the rules chosen on the validation voices: words 0.94
+// patterns, all from 174 training voices, the rules chosen on the validation voices: words 0.95
 // and 0.88, phrases 0.90 and 0.88, commands (seed 3 alone) 0.96 and 0.97; chance 0.05, 0.08,
 // 0.04) less about 0.1 for other espeak-ng versions; docs/speech.md has the full held-out
 // figures.
@@ -103,7 +103,7 @@ TEST(ShippedSpeechModels, AreOfTheCurrentFileVersion) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Vocabularies, ShippedSpeechModel,
-                         testing::Values(ShippedVocabulary{"words", 0.84, 0.78},
+                         testing::Values(ShippedVocabulary{"words", 0.85, 0.78},
                                          ShippedVocabulary{"phrases", 0.80, 0.78},
                                          ShippedVocabulary{"commands", 0.87, 0.84}),
                          [](const auto& info) { return info.param.name; });
