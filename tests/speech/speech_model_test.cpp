@@ -251,6 +251,17 @@ TEST(TrajectoryTemplates, ASharedReachLetsTheNearestTemplateWin) {
               1e-6);
 }
 
+// The model chooses by its templates alone (a huge template weight), fitted from `by_word`
+// under these features with DTW band 1 and the nearest neighbour.
+void hear_by_templates_alone(
+    cubsim::speech::SpeechModel& model,
+    const std::vector<std::vector<std::vector<cubsim::nn::Sequence>>>& by_word,
+    cubsim::speech::TemplateFeatures features) {
+  model.templates() =
+      cubsim::speech::TrajectoryTemplates::fit_groups(by_word, 0.95, 1.0, {1, 1, features});
+  model.recognition().template_weight = 1e6;
+}
+
 // Beyond the thesis (file version 9): templates of the band patterns the SOM is fed instead of
 // its 2-D trajectory. The templates then compare 24-band patterns, choose the word alone at a
 // huge weight, and keep what they hold through a reload; a sweep unlike every word stays out
@@ -267,9 +278,7 @@ TEST(SpeechModel, ComparesTheBandPatternsWhenItsTemplatesHoldThem) {
     by_word[w][u.group == "low" ? 0 : 1].push_back(u.patterns);
   }
   using cubsim::speech::TemplateFeatures;
-  model.templates() = cubsim::speech::TrajectoryTemplates::fit_groups(
-      by_word, 0.95, 1.0, {1, 1, TemplateFeatures::BandPatterns});
-  model.recognition().template_weight = 1e6;
+  hear_by_templates_alone(model, by_word, TemplateFeatures::BandPatterns);
   const auto rise = extractor.temporal_patterns(word("rise", 1.0));
   ASSERT_TRUE(rise);
   EXPECT_EQ(model.template_input(*rise).cols(), extractor.config().bands);
@@ -314,9 +323,7 @@ TEST(SpeechModel, ComparesTheCepstraWhenItsFrontEndAddsThem) {
           model.template_input(*extractor.temporal_patterns(word(kLabels[w], shift)),
                                cubsim::speech::TemplateFeatures::Cepstra));
   using cubsim::speech::TemplateFeatures;
-  model.templates() = cubsim::speech::TrajectoryTemplates::fit_groups(
-      by_word, 0.95, 1.0, {1, 1, TemplateFeatures::Cepstra});
-  model.recognition().template_weight = 1e6;
+  hear_by_templates_alone(model, by_word, TemplateFeatures::Cepstra);
   const auto rise = extractor.temporal_patterns(word("rise", 1.0));
   ASSERT_TRUE(rise);
   EXPECT_EQ(model.template_input(*rise).cols(), 13);
@@ -336,6 +343,11 @@ TEST(SpeechModel, ComparesTheCepstraWhenItsFrontEndAddsThem) {
   EXPECT_EQ(again.label, before.label);
   EXPECT_DOUBLE_EQ(again.template_distance, before.template_distance);
   EXPECT_EQ(cubsim::speech::parse_template_features("cepstra"), TemplateFeatures::Cepstra);
+  for (const auto features :
+       {TemplateFeatures::SomTrajectory, TemplateFeatures::BandPatterns, TemplateFeatures::Cepstra})
+    EXPECT_EQ(
+        cubsim::speech::parse_template_features(cubsim::speech::template_features_name(features)),
+        features);
 }
 
 // Beyond the thesis: an utterance whose best word is not clearly ahead of the runner-up is

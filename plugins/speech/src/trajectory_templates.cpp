@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 namespace cubsim::speech {
 
@@ -100,24 +101,25 @@ double distance_of_cost(double cost, const nn::Sequence& a) {
 
 }  // namespace
 
+namespace {
+// One table for reading and writing the names, so that the two cannot drift apart.
+constexpr std::pair<TemplateFeatures, const char*> kTemplateFeatureNames[] = {
+    {TemplateFeatures::SomTrajectory, "trajectory"},
+    {TemplateFeatures::BandPatterns, "patterns"},
+    {TemplateFeatures::Cepstra, "cepstra"}};
+}  // namespace
+
 TemplateFeatures parse_template_features(const std::string& name) {
-  if (name == "trajectory") return TemplateFeatures::SomTrajectory;
-  if (name == "patterns") return TemplateFeatures::BandPatterns;
-  if (name == "cepstra") return TemplateFeatures::Cepstra;
+  for (const auto& [features, known] : kTemplateFeatureNames)
+    if (name == known) return features;
   throw std::invalid_argument("template features '" + name +
                               "': use trajectory (the SOM trajectory), patterns (the band "
                               "patterns the SOM is fed) or cepstra (their cepstra and loudness)");
 }
 
 const char* template_features_name(TemplateFeatures features) {
-  switch (features) {
-    case TemplateFeatures::BandPatterns:
-      return "patterns";
-    case TemplateFeatures::Cepstra:
-      return "cepstra";
-    case TemplateFeatures::SomTrajectory:
-      break;
-  }
+  for (const auto& [known, name] : kTemplateFeatureNames)
+    if (features == known) return name;
   return "trajectory";
 }
 
