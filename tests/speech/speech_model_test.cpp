@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cubsim/nn/model_file.hpp>
 #include <numbers>
+#include <set>
 #include <speech/speech_evaluation.hpp>
 #include <speech/speech_trainer.hpp>
+#include <sstream>
 
 namespace {
 
@@ -348,6 +350,125 @@ TEST(SpeechModel, ComparesTheCepstraWhenItsFrontEndAddsThem) {
     EXPECT_EQ(
         cubsim::speech::parse_template_features(cubsim::speech::template_features_name(features)),
         features);
+}
+
+// Beyond the thesis (file version 11): fillers are templates of other words, each its own, at
+// the words' mean reach; replacing them drops the old ones, and a trajectory of another width
+// is refused.
+TEST(TrajectoryTemplates, MeasuresTheNearestFillerAtTheWordsMeanReach) {
+  const auto constant = [](double v) { return cubsim::nn::Sequence::Constant(20, 1, v); };
+  std::vector<std::vector<std::vector<cubsim::nn::Sequence>>> groups(2);
+  for (int g = 0; g < 3; ++g) {
+    groups[0].push_back({constant(0.1 * g)});
+    groups[1].push_back({constant(2.0 + 0.1 * g)});
+  }
+  cubsim::speech::TemplateMetric metric{1, 1};
+  metric.shared_reach = true;
+  auto templates = cubsim::speech::TrajectoryTemplates::fit_groups(groups, 1.0, 1.0, metric);
+  EXPECT_FALSE(templates.has_fillers());
+  EXPECT_TRUE(std::isinf(templates.filler_distance(constant(1.0))));
+  const size_t means = templates.means();
+  templates.set_fillers({constant(1.0), constant(1.4)});
+  ASSERT_TRUE(templates.has_fillers());
+  EXPECT_EQ(templates.fillers(), 2u);
+  EXPECT_EQ(templates.means(), means + 2);
+  // The nearest filler, 0.1 away, over the reach every word shares.
+  const double reach = 0.1 / templates.relative_distance(constant(0.3), 0);
+  EXPECT_NEAR(templates.filler_distance(constant(1.1)), 0.1 / reach, 1e-9);
+  EXPECT_NEAR(templates.filler_distance(constant(1.0)), 0.0, 1e-12);
+  // The words' own distances are unchanged by the fillers.
+  EXPECT_NEAR(templates.relative_distance(constant(1.1), 1), 0.9 / reach, 1e-9);
+  templates.set_fillers({constant(3.0)});
+  EXPECT_EQ(templates.fillers(), 1u);
+  EXPECT_EQ(templates.means(), means + 1);
+  EXPECT_NEAR(templates.filler_distance(constant(3.0)), 0.0, 1e-12);
+  EXPECT_THROW(templates.set_fillers({cubsim::nn::Sequence::Constant(20, 2, 1.0)}),
+               std::invalid_argument);
+  templates.set_fillers({});
+  EXPECT_FALSE(templates.has_fillers());
+  EXPECT_EQ(templates.means(), means);
+}
+
+// With fillers and a filler rejection, an utterance nearer a filler than to the word it sounds
+// most like is rejected; the fillers and the factor survive a reload, and a bad factor is
+// refused.
+TEST(SpeechModel, RejectsWhatLiesNearerAFillerAndKeepsTheFillersWhenReloaded) {
+  cubsim::speech::FeatureExtractor extractor({});
+  auto model = quick_model(extractor).model;
+  std::vector<std::vector<std::vector<cubsim::nn::Sequence>>> by_word(kLabels.size());
+  for (auto& groups : by_word) groups.resize(1);
+  for (double shift : {0.9, 1.0, 1.1})
+    for (size_t w = 0; w < kLabels.size(); ++w)
+      by_word[w][0].push_back(
+          model.template_input(*extractor.temporal_patterns(word(kLabels[w], shift)),
+                               cubsim::speech::TemplateFeatures::BandPatterns));
+  hear_by_templates_alone(model, by_word, cubsim::speech::TemplateFeatures::BandPatterns);
+  // The filler: the sweep up and down, in two voices.
+  std::vector<cubsim::nn::Sequence> fillers;
+  for (double stretch : {0.95, 1.05}) {
+    std::vector<float> sweep = up_and_down_sweep();
+    auto patterns = extractor.temporal_patterns(sweep);
+    ASSERT_TRUE(patterns);
+    fillers.push_back(model.template_input(*patterns) * stretch);
+  }
+  model.templates().set_fillers(fillers);
+  const auto sweep = extractor.temporal_patterns(up_and_down_sweep());
+  const auto rise = extractor.temporal_patterns(word("rise", 1.05));
+  model.recognition().combined_rejection = 1e9;  // no threshold: the fillers alone reject
+  EXPECT_FALSE(model.recognise(sweep).rejected);
+  model.recognition().filler_rejection = 1.0;
+  const auto heard_sweep = model.recognise(sweep);
+  EXPECT_TRUE(heard_sweep.rejected);
+  EXPECT_TRUE(heard_sweep.rejected_by_filler);
+  const auto heard_rise = model.recognise(rise);
+  EXPECT_FALSE(heard_rise.rejected) << heard_rise.label;
+  EXPECT_EQ(heard_rise.label, "rise");
+
+  const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_fillers.speech-model";
+  cubsim::nn::save_model(path, model);
+  const auto loaded = cubsim::speech::load_speech_model(path);
+  EXPECT_EQ(loaded.templates().fillers(), 2u);
+  EXPECT_DOUBLE_EQ(loaded.recognition().filler_rejection, 1.0);
+  EXPECT_TRUE(loaded.recognise(sweep).rejected_by_filler);
+  EXPECT_DOUBLE_EQ(loaded.templates().filler_distance(loaded.template_input(*rise)),
+                   model.templates().filler_distance(model.template_input(*rise)));
+  auto settings = model.recognition();
+  settings.filler_rejection = -1;
+  EXPECT_THROW(cubsim::speech::SpeechModel(model.features(), model.som(), model.rnnpb(),
+                                           model.labels(), model.word_pbs(), settings),
+               std::invalid_argument);
+}
+
+// The fillers are other words than the vocabulary's and share no word with the words the
+// evaluation tests rejection with, unless the vocabulary has that word too: otherwise the
+// unknown words would be learned as fillers.
+TEST(Vocabulary, FillersShareNoWordWithTheTestedUnknownWords) {
+  const auto words_of = [](const std::string& label) {
+    std::vector<std::string> words;
+    std::istringstream in(label);
+    for (std::string w; in >> w;) words.push_back(w);
+    return words;
+  };
+  for (const std::string& name : cubsim::speech::vocabulary_names()) {
+    const auto v = cubsim::speech::vocabulary(name);
+    std::set<std::string> vocabulary_words, unknown_words;
+    for (const auto& label : v.labels)
+      for (const auto& w : words_of(label)) vocabulary_words.insert(w);
+    for (const auto& label : v.out_of_vocabulary)
+      for (const auto& w : words_of(label))
+        if (!vocabulary_words.count(w)) unknown_words.insert(w);
+    std::set<std::string> seen;
+    for (const auto& filler : v.fillers) {
+      EXPECT_TRUE(seen.insert(filler).second) << name << ": " << filler << " twice";
+      EXPECT_EQ(std::count(v.labels.begin(), v.labels.end(), filler), 0) << filler;
+      for (const auto& w : words_of(filler))
+        EXPECT_EQ(unknown_words.count(w), 0u)
+            << name << ": filler '" << filler << "' says '" << w << "' of an unknown word";
+    }
+  }
+  EXPECT_GE(cubsim::speech::vocabulary("words").fillers.size(), 50u);
+  EXPECT_GE(cubsim::speech::vocabulary("phrases").fillers.size(), 30u);
+  EXPECT_TRUE(cubsim::speech::vocabulary("commands").fillers.empty());
 }
 
 // Beyond the thesis: an utterance whose best word is not clearly ahead of the runner-up is

@@ -87,6 +87,15 @@ class SpeechEvalPlugin : public cubsim::Plugin {
       throw std::runtime_error(
           "validation_template_weights must be template weights from 0 to 1e6 (the templates "
           "alone), e.g. \"0 1 4 64 1e6\"");
+    s.use_fillers = param("fillers", s.use_fillers);
+    s.validation.filler_rejections =
+        param("validation_filler_rejections", s.validation.filler_rejections);
+    if (s.validation.filler_rejections.empty() ||
+        std::any_of(s.validation.filler_rejections.begin(), s.validation.filler_rejections.end(),
+                    [](double f) { return !(f >= 0 && f < 100); }))
+      throw std::runtime_error(
+          "validation_filler_rejections must be factors from 0 (none) to under 100, e.g. "
+          "\"0 0.9 1\"");
     s.snr_db = param("snr_db", s.snr_db);
     s.scores_csv = param<std::string>("scores_csv", "");
     s.trained_model = param<std::string>("model", "");

@@ -29,6 +29,8 @@ struct CorpusSplit {
   std::vector<Utterance> training, test_known, test_unknown;
   // With validation voices: `training` is `fit` and `validation_known` together.
   std::vector<Utterance> fit, validation_known, validation_unknown;
+  // The vocabulary's fillers said by training voices, and by the fitting voices among them.
+  std::vector<Utterance> fillers, fit_fillers;
   std::set<std::string> training_voices, test_voices;
 };
 
@@ -41,6 +43,14 @@ CorpusSplit split_corpus(const std::filesystem::path& corpus, const Vocabulary& 
     const CorpusVoice voice = parse_voice(entry.voice);
     const bool validation = !held_out && (contains(settings.validation.accents, voice.accent) ||
                                           contains(settings.validation.variants, voice.variant));
+    // Fillers are training material; a held-out voice's are never heard.
+    if (contains(vocabulary.fillers, entry.label)) {
+      if (held_out || !settings.use_fillers) continue;
+      Utterance u{entry, audio::read_clip_at(entry.path, settings.features.sample_rate).samples};
+      if (!validation) split.fit_fillers.push_back(u);
+      split.fillers.push_back(std::move(u));
+      continue;
+    }
     // Unknown words are only ever heard in validation and testing.
     if (!known && !held_out && !validation) continue;
     Utterance u{entry, audio::read_clip_at(entry.path, settings.features.sample_rate).samples};
@@ -94,6 +104,7 @@ std::vector<float> with_white_noise(const std::vector<float>& samples, int sampl
 
 struct Scores {
   long correct = 0, nearest_correct = 0, nearest_pb_correct = 0, rejected = 0, count = 0;
+  long rejected_by_filler = 0;
   double recognition_seconds = 0, audio_seconds = 0;
   // Per utterance, to trade the template test's reach off afterwards.
   std::vector<double> template_distance;
@@ -150,6 +161,7 @@ Scores score(const SpeechModel& model, FeatureExtractor& extractor,
     s.audio_seconds += static_cast<double>(samples.size()) / sample_rate;
     ++s.count;
     s.rejected += r.rejected;
+    s.rejected_by_filler += r.rejected_by_filler;
     s.nearest_correct += r.label == u.entry.label;
     s.nearest_pb_correct += r.nearest_pb_label == u.entry.label;
     s.correct += !r.rejected && r.label == u.entry.label;
@@ -398,6 +410,17 @@ void fit_all_templates(SpeechModel& model, FeatureExtractor& extractor,
   model.templates() = fit_templates(model, extractor, training, labels, settings);
 }
 
+// The filler templates (TrajectoryTemplates::set_fillers) of the model alone, from these filler
+// utterances heard as the training ones are; members keep none.
+void fit_fillers(SpeechModel& model, FeatureExtractor& extractor,
+                 const std::vector<Utterance>& fillers) {
+  std::vector<nn::Sequence> heard;
+  for (const Utterance& u : fillers)
+    if (const auto patterns = extractor.temporal_patterns(u.samples))
+      heard.push_back(model.template_input(*patterns));
+  model.templates().set_fillers(heard);
+}
+
 // The bounds under `prefix` ("" for the held-out voices, "validation_" for the validation voices
 // against the fitting ones), one key set per DTW band.
 void report_bounds(std::map<std::string, double>& m, const std::string& prefix,
@@ -416,7 +439,7 @@ void report_bounds(std::map<std::string, double>& m, const std::string& prefix,
 // The word an utterance's scores choose under a template weight, its score and confidence.
 struct Choice {
   size_t word = 0;
-  double score = 0, confidence = 0;
+  double score = 0, confidence = 0, template_distance = 0;
 };
 
 Choice choose(const std::vector<WordScore>& scores, double weight, int cohort) {
@@ -426,11 +449,13 @@ Choice choose(const std::vector<WordScore>& scores, double weight, int cohort) {
     if (const double score = scores[w].combined(weight); score < c.score)
       c.score = score, c.word = w;
   c.confidence = confidence_of(scores, weight, c.word, cohort);
+  c.template_distance = scores[c.word].template_distance;
   return c;
 }
 
 struct RuleChoice {
   double template_weight = 0, combined_rejection = 0, confidence_rejection = 0;
+  double filler_rejection = 0;
   int confidence_cohort = 1;
   double accuracy = 0, rejected_unknown = 0, accuracy_without_rejection = 0;
   double worst_accent_rejected_unknown = 0;  // in the validation accent that rejects the fewest
@@ -441,6 +466,8 @@ struct ValidationScores {
   std::vector<std::pair<size_t, std::vector<WordScore>>> known;  // right word, scores
   std::vector<std::vector<WordScore>> unknown;
   std::vector<std::string> known_voice, unknown_voice;
+  // Each scored utterance's distance to the nearest filler (infinity without fillers).
+  std::vector<double> known_filler, unknown_filler;
   long known_count = 0, unknown_count = 0;
   // The accent of each scored unknown utterance (an index into unknown_accent_count) and the
   // number of unknown utterances of each accent, those without speech included.
@@ -466,6 +493,7 @@ ValidationScores validation_scores(const SpeechModel& model, FeatureExtractor& e
     if (const auto patterns = extractor.temporal_patterns(u.samples)) {
       v.known.push_back({word_index(model, u.entry.label), model.ensemble_word_scores(*patterns)});
       v.known_voice.push_back(u.entry.voice);
+      v.known_filler.push_back(model.templates().filler_distance(model.template_input(*patterns)));
     }
   std::vector<std::string> accents;
   for (const Utterance& u : split.validation_unknown) {
@@ -475,6 +503,8 @@ ValidationScores validation_scores(const SpeechModel& model, FeatureExtractor& e
     if (const auto patterns = extractor.temporal_patterns(u.samples)) {
       v.unknown.push_back(model.ensemble_word_scores(*patterns));
       v.unknown_voice.push_back(u.entry.voice);
+      v.unknown_filler.push_back(
+          model.templates().filler_distance(model.template_input(*patterns)));
       v.unknown_accent.push_back(accent);
     }
   }
@@ -516,69 +546,82 @@ double worst_accent_rejection(const ValidationScores& v, const std::vector<char>
 // The template weight, combined threshold and confidence threshold that recognise the most
 // validation utterances of known words while rejecting at least the wanted share of unknown
 // ones (ValidationSettings::unknown_rejection; with rejection_in_every_accent, in each accent).
-RuleChoice choose_rule_on_validation(const ValidationScores& v,
-                                     const ValidationSettings& settings) {
+RuleChoice choose_rule_on_validation(const ValidationScores& v, const ValidationSettings& settings,
+                                     bool with_fillers) {
   RuleChoice best;
   bool best_reaches = false;
   double best_targeted = -1;
   best.accuracy = best.rejected_unknown = -1;
-  for (const int cohort : settings.confidence_cohorts)
-    for (const double weight : settings.template_weights) {
-      std::vector<std::pair<bool, Choice>> known;
-      std::vector<Choice> unknown;
-      long right_without_rejection = 0;
-      std::vector<double> known_scores;
-      for (const auto& [right, scores] : v.known) {
-        const Choice c = choose(scores, weight, cohort);
-        known.push_back({c.word == right, c});
-        right_without_rejection += c.word == right;
-        known_scores.push_back(c.score);
-      }
-      for (const auto& scores : v.unknown) unknown.push_back(choose(scores, weight, cohort));
-      std::vector<char> unknown_rejected(unknown.size());
-      std::sort(known_scores.begin(), known_scores.end());
-      std::vector<double> thresholds = {std::numeric_limits<double>::max()};
-      for (int q = 40; q <= 100 && !known_scores.empty(); ++q)
-        thresholds.push_back(
-            known_scores[static_cast<size_t>(q / 100.0 * double(known_scores.size() - 1))]);
-      for (const double threshold : thresholds)
-        for (int step = 0; step <= 80; ++step) {
-          const double confidence = 0.005 * step;
-          const auto accepted = [&](const Choice& c) {
-            return c.score <= threshold && (confidence == 0 || c.confidence >= confidence);
-          };
-          long right = 0, rejected = 0;
-          for (const auto& [correct, c] : known) right += correct && accepted(c);
-          for (size_t u = 0; u < unknown.size(); ++u)
-            rejected += unknown_rejected[u] = !accepted(unknown[u]);
-          // Unknown utterances without speech are rejected too.
-          rejected += v.unknown_count - static_cast<long>(unknown.size());
-          const double accuracy = fraction(right, v.known_count);
-          const double rejected_unknown = fraction(rejected, v.unknown_count);
-          const double worst_accent = worst_accent_rejection(v, unknown_rejected);
-          // The share the target is asked of, which a rule short of it raises first.
-          const double targeted =
-              settings.rejection_in_every_accent ? worst_accent : rejected_unknown;
-          const bool reaches = targeted >= settings.unknown_rejection;
-          const bool better =
-              reaches != best_reaches ? reaches
-              : reaches               ? accuracy > best.accuracy || (accuracy == best.accuracy &&
-                                                       rejected_unknown > best.rejected_unknown)
-                                      : targeted > best_targeted ||
-                              (targeted == best_targeted && accuracy > best.accuracy);
-          if (!better) continue;
-          best_reaches = reaches;
-          best_targeted = targeted;
-          best = {weight,
-                  threshold,
-                  confidence,
-                  cohort,
-                  accuracy,
-                  rejected_unknown,
-                  fraction(right_without_rejection, v.known_count),
-                  worst_accent};
+  const std::vector<double> no_fillers = {0.0};
+  const auto& filler_rejections = with_fillers ? settings.filler_rejections : no_fillers;
+  for (const double filler : filler_rejections)
+    for (const int cohort : settings.confidence_cohorts)
+      for (const double weight : settings.template_weights) {
+        std::vector<std::pair<bool, Choice>> known;
+        std::vector<Choice> unknown;
+        long right_without_rejection = 0;
+        std::vector<double> known_scores;
+        // A filler nearer than the chosen word rejects whatever the thresholds say, so those
+        // utterances are marked rejected by giving them an infinite score.
+        const auto filler_rejects = [&](const Choice& c, double filler_distance) {
+          return filler > 0 && filler * filler_distance < c.template_distance;
+        };
+        for (size_t u = 0; u < v.known.size(); ++u) {
+          const auto& [right, scores] = v.known[u];
+          Choice c = choose(scores, weight, cohort);
+          right_without_rejection += c.word == right;
+          known_scores.push_back(c.score);
+          if (filler_rejects(c, v.known_filler[u]))
+            c.score = std::numeric_limits<double>::infinity();
+          known.push_back({c.word == right, c});
         }
-    }
+        for (size_t u = 0; u < v.unknown.size(); ++u) {
+          Choice c = choose(v.unknown[u], weight, cohort);
+          if (filler_rejects(c, v.unknown_filler[u]))
+            c.score = std::numeric_limits<double>::infinity();
+          unknown.push_back(c);
+        }
+        std::vector<char> unknown_rejected(unknown.size());
+        std::sort(known_scores.begin(), known_scores.end());
+        std::vector<double> thresholds = {std::numeric_limits<double>::max()};
+        for (int q = 40; q <= 100 && !known_scores.empty(); ++q)
+          thresholds.push_back(
+              known_scores[static_cast<size_t>(q / 100.0 * double(known_scores.size() - 1))]);
+        for (const double threshold : thresholds)
+          for (int step = 0; step <= 80; ++step) {
+            const double confidence = 0.005 * step;
+            const auto accepted = [&](const Choice& c) {
+              return c.score <= threshold && (confidence == 0 || c.confidence >= confidence);
+            };
+            long right = 0, rejected = 0;
+            for (const auto& [correct, c] : known) right += correct && accepted(c);
+            for (size_t u = 0; u < unknown.size(); ++u)
+              rejected += unknown_rejected[u] = !accepted(unknown[u]);
+            // Unknown utterances without speech are rejected too.
+            rejected += v.unknown_count - static_cast<long>(unknown.size());
+            const double accuracy = fraction(right, v.known_count);
+            const double rejected_unknown = fraction(rejected, v.unknown_count);
+            const double worst_accent = worst_accent_rejection(v, unknown_rejected);
+            // The share the target is asked of, which a rule short of it raises first.
+            const double targeted =
+                settings.rejection_in_every_accent ? worst_accent : rejected_unknown;
+            const bool reaches = targeted >= settings.unknown_rejection;
+            const bool better =
+                reaches != best_reaches ? reaches
+                : reaches               ? accuracy > best.accuracy || (accuracy == best.accuracy &&
+                                                         rejected_unknown > best.rejected_unknown)
+                                        : targeted > best_targeted ||
+                                (targeted == best_targeted && accuracy > best.accuracy);
+            if (!better) continue;
+            best_reaches = reaches;
+            best_targeted = targeted;
+            best = {weight,           threshold,
+                    confidence,       filler,
+                    cohort,           accuracy,
+                    rejected_unknown, fraction(right_without_rejection, v.known_count),
+                    worst_accent};
+          }
+      }
   return best;
 }
 
@@ -663,6 +706,12 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     throw std::invalid_argument(
         "validation_rejection_per_accent (--validation-rejection-per-accent) needs validation "
         "voices: set validation_accents or validation_variants");
+  for (const double filler : settings.validation.filler_rejections)
+    if (!(filler >= 0 && filler < 100))
+      throw std::invalid_argument(
+          "filler rejections (--validation-filler-rejections) are factors from 0 (none) to under "
+          "100, not " +
+          std::to_string(filler));
   for (const int cohort : settings.validation.confidence_cohorts)
     if (cohort < 1 || cohort > 1000)
       throw std::invalid_argument("confidence cohorts must be 1 to 1000 words, not " +
@@ -674,6 +723,14 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
         "ensemble members are added to an evaluated model (--evaluate) and need validation "
         "voices and a template margin to choose the rule with");
   const CorpusSplit split = split_corpus(corpus, vocabulary, settings);
+  if (settings.use_fillers &&
+      (split.fillers.empty() || (settings.validation.enabled() && split.fit_fillers.empty())))
+    throw std::runtime_error(
+        corpus.string() +
+        ": fillers (use_fillers, --fillers) need the vocabulary's fillers in "
+        "the training voices' recordings: make the corpus with speech_corpus --fillers 1");
+  if (settings.use_fillers && settings.training.template_margin <= 0)
+    throw std::invalid_argument("fillers need the template test: set a template margin above 0");
   std::optional<SpeechModel> given;
   if (!settings.trained_model.empty()) given = load_speech_model(settings.trained_model);
   if (given && settings.without_members) given->members().clear();
@@ -742,24 +799,30 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
       settings.training.template_margin > 0)
     fit_all_templates(trained.model, extractor, validating ? split.fit : split.training,
                       vocabulary.labels, settings, hear_training);
+  if (settings.use_fillers)
+    fit_fillers(trained.model, extractor, validating ? split.fit_fillers : split.fillers);
   RuleChoice chosen;
   std::optional<ValidationScores> validation_scored;
   // Validation without the template test measures the front end's bounds alone.
   if (validating && !trained.model.templates().empty()) {
     hear_new();
     validation_scored = validation_scores(trained.model, extractor, split);
-    chosen = choose_rule_on_validation(*validation_scored, settings.validation);
+    chosen = choose_rule_on_validation(*validation_scored, settings.validation,
+                                       trained.model.templates().has_fillers());
     hear_training();
     auto& r = trained.model.recognition();
     r.template_weight = chosen.template_weight;
     r.combined_rejection = chosen.combined_rejection;
     r.confidence_rejection = chosen.confidence_rejection;
     r.confidence_cohort = chosen.confidence_cohort;
+    r.filler_rejection = chosen.filler_rejection;
     // The rule's figures are relative to each word's reach, which is refitted with the
     // templates, so they carry over to templates of all the training voices.
-    if (settings.validation.refit_on_all_training_voices)
+    if (settings.validation.refit_on_all_training_voices) {
       fit_all_templates(trained.model, extractor, split.training, vocabulary.labels, settings,
                         hear_training);
+      if (settings.use_fillers) fit_fillers(trained.model, extractor, split.fillers);
+    }
   } else if (settings.template_weight >= 0) {
     set_combined_rejection(trained.model, extractor, split.training, settings);
   }
@@ -845,6 +908,10 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     m["fit_utterances"] = static_cast<double>(split.fit.size());
   }
   m["template_means"] = static_cast<double>(trained.model.templates().means());
+  m["filler_templates"] = static_cast<double>(trained.model.templates().fillers());
+  m["filler_rejection"] = trained.model.recognition().filler_rejection;
+  m["rejected_by_filler_known_fraction"] = fraction(known.rejected_by_filler, known.count);
+  m["rejected_by_filler_unknown_fraction"] = fraction(unknown.rejected_by_filler, unknown.count);
   m["combined_rejection"] = trained.model.recognition().combined_rejection;
   if (const double weight = trained.model.recognition().template_weight; weight > 0)
     for (const double quantile : {0.8, 0.9, 0.95, 0.99}) {

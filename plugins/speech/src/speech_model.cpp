@@ -38,6 +38,9 @@ SpeechModel::SpeechModel(FeatureConfig features, nn::SelfOrganisingMap som, nn::
         "a speech model's template weight and combined rejection must be 0 or more");
   if (!(recognition_.confidence_rejection >= 0 && recognition_.confidence_rejection < 1))
     throw std::invalid_argument("a speech model's confidence rejection must be in [0, 1)");
+  if (!(recognition_.filler_rejection >= 0 && recognition_.filler_rejection < 100))
+    throw std::invalid_argument(
+        "a speech model's filler rejection must be 0 (none) or a factor under 100");
 }
 
 nn::Sequence SpeechModel::som_trajectory(const Eigen::MatrixXd& patterns) const {
@@ -244,6 +247,10 @@ Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) con
     result.rejected_by_error = scores[word].error > 1.0;
     result.rejected = result.rejected_by_error || result.template_distance > 1.0;
   }
+  if (recognition_.filler_rejection > 0 && templates_.has_fillers() &&
+      recognition_.filler_rejection * templates_.filler_distance(template_input(patterns)) <
+          result.template_distance)
+    result.rejected = result.rejected_by_filler = true;
   const double confidence = confidence_of(scores, weight, word, recognition_.confidence_cohort);
   if (recognition_.confidence_rejection > 0 && confidence < recognition_.confidence_rejection)
     result.rejected = true;
@@ -295,6 +302,7 @@ void SpeechModel::save(StateWriter& out) const {
   for (const SpeechModel& member : members_) member.save(out);
   out.put(static_cast<int32_t>(features_.template_cepstra));
   out.put(features_.template_energy_weight);
+  out.put(recognition_.filler_rejection);
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -388,6 +396,12 @@ SpeechModel SpeechModel::load(StateReader& in) {
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(std::string("implausible template cepstra: ") + e.what());
     }
+  }
+  if (in.version() >= 11) {
+    const auto filler_rejection = in.get<double>();
+    if (!(filler_rejection >= 0 && filler_rejection < 100))
+      throw std::runtime_error("implausible filler rejection in a speech model");
+    model.recognition().filler_rejection = filler_rejection;
   }
   if (model.templates().metric().features == TemplateFeatures::Cepstra &&
       model.features().template_cepstra == 0)

@@ -248,6 +248,38 @@ double TrajectoryTemplates::relative_distance(const nn::Sequence& trajectory, si
   return nearest_mean(std::move(distances), metric_.neighbours) / reach_.at(word);
 }
 
+void TrajectoryTemplates::set_fillers(const std::vector<nn::Sequence>& fillers) {
+  if (empty()) throw std::invalid_argument("fillers need the words' templates first");
+  if (has_fillers_) {  // drop the old ones, which are last
+    const size_t filler_word = reach_.size() - 1;
+    while (!word_of_.empty() && word_of_.back() == filler_word)
+      word_of_.pop_back(), means_.pop_back();
+    reach_.pop_back();
+    has_fillers_ = false;
+  }
+  if (fillers.empty()) {
+    index_means_by_word();
+    return;
+  }
+  const double mean_reach =
+      std::accumulate(reach_.begin(), reach_.end(), 0.0) / static_cast<double>(reach_.size());
+  const size_t filler_word = reach_.size();
+  for (const nn::Sequence& filler : fillers) {
+    if (filler.cols() != means_.front().cols())
+      throw std::invalid_argument("a filler template of another width than the words'");
+    means_.push_back(filler);
+    word_of_.push_back(filler_word);
+  }
+  reach_.push_back(mean_reach);
+  has_fillers_ = true;
+  index_means_by_word();
+}
+
+double TrajectoryTemplates::filler_distance(const nn::Sequence& trajectory) const {
+  if (!has_fillers_) return std::numeric_limits<double>::infinity();
+  return relative_distance(trajectory, reach_.size() - 1);
+}
+
 void TrajectoryTemplates::index_means_by_word() {
   means_of_word_.assign(reach_.size(), {});
   flat_means_.clear();
@@ -274,6 +306,7 @@ void TrajectoryTemplates::save(StateWriter& out) const {
   out.put(static_cast<int32_t>(metric_.band));
   out.put(static_cast<int32_t>(metric_.neighbours));
   out.put(static_cast<int32_t>(metric_.features));
+  out.put(static_cast<int32_t>(has_fillers_));
 }
 
 namespace {
@@ -322,6 +355,12 @@ TrajectoryTemplates TrajectoryTemplates::load(StateReader& in) {
     if (features < 0 || features > 2)
       throw std::runtime_error("unknown template features in a speech model");
     templates.metric_.features = static_cast<TemplateFeatures>(features);
+  }
+  if (in.version() >= 11) {
+    const auto fillers = in.get<int32_t>();
+    if (fillers != 0 && fillers != 1)
+      throw std::runtime_error("an implausible filler flag in a speech model");
+    templates.has_fillers_ = fillers == 1 && templates.reach_.size() >= 2;
   }
   for (const double reach : templates.reach_)
     if (!(reach > 0)) throw std::runtime_error("a trajectory template of the wrong reach");

@@ -11,7 +11,14 @@ Vocabulary words() {
       "words",
       {"apple", "ball", "banana", "blue",  "book",  "bottle", "bowl", "brown", "box",   "call",
        "chair", "cube", "cup",    "glass", "grass", "green",  "pen",  "red",   "table", "yellow"},
-      {"dog", "house", "window", "orange", "seven", "river", "monkey", "lamp", "shoe", "tree"}};
+      {"dog", "house", "window", "orange", "seven", "river", "monkey", "lamp", "shoe", "tree"},
+      {"cat",    "fish",   "milk",   "bread", "spoon",  "fork",  "hat",   "sock",  "bird",
+       "car",    "train",  "sun",    "moon",  "star",   "key",   "bag",   "bed",   "clock",
+       "cake",   "duck",   "egg",    "frog",  "hand",   "kite",  "leaf",  "nose",  "pig",
+       "rain",   "ring",   "rock",   "sand",  "ship",   "snow",  "toy",   "wall",  "water",
+       "purple", "pink",   "black",  "grey",  "doll",   "drum",  "hill",  "juice", "lion",
+       "map",    "paper",  "plate",  "rope",  "salt",   "soap",  "tooth", "wheel", "garden",
+       "pencil", "carrot", "button", "sugar", "flower", "kitten"}};
 }
 
 Vocabulary phrases() {
@@ -20,14 +27,23 @@ Vocabulary phrases() {
            "red cube", "green cube", "big cube", "small cube", "big ball", "small ball", "ball",
            "cube"},
           {"yellow box", "green apple", "tall glass", "open the door", "white pen", "chair",
-           "good morning", "teddy bear"}};
+           "good morning", "teddy bear"},
+          {"black cat",   "hot water",    "little bird",   "old car",     "pink flower",
+           "soft bread",  "wooden spoon", "paper plate",   "red hat",     "blue cup",
+           "big fish",    "small fish",   "green leaf",    "red car",     "blue sky",
+           "small key",   "big ship",     "thank you",     "come here",   "one two three",
+           "brown bag",   "cold milk",    "fast train",    "sunny day",   "my hand",
+           "funny clown", "a new toy",    "purple grapes", "silver ring", "round table",
+           "baby duck",   "red ribbon",   "blue pencil",   "big button",  "small cake",
+           "green frog"}};
 }
 
 Vocabulary commands() {
   Vocabulary v{"commands",
                {},
                {"pick up the pen", "open the window", "orange box", "sit down", "push yellow chair",
-                "hello robot", "throw the apple", "close the door"}};
+                "hello robot", "throw the apple", "close the door"},
+               {}};
   for (const char* object : {"blue ball", "red ball", "green ball", "blue cube", "red cube",
                              "green cube", "teddy bear"}) {
     const std::string o = object;

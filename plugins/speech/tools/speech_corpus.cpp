@@ -4,12 +4,16 @@
 //   speech_corpus --out DIR --vocabulary words|phrases|commands
 //                 [--accents en-gb,en-us,...] [--variants m1,f2,adam,klatt,...]
 //                 [--renditions N --held-out-accents A,.. --held-out-variants V,..]
+//                 [--fillers 1]
 //
 // Each accent and variant pair is one voice; its speed and pitch vary with the pair so that
 // the corpus also spans speaking rates and pitches. `--renditions N` says the vocabulary's
 // words in N speeds and pitches of every voice that is not held out (more training material
 // per training voice); the first rendition is the one above, so held-out voices and a corpus
-// of one rendition are unchanged. Files already there are kept, so a corpus can be extended.
+// of one rendition are unchanged. `--fillers 1` adds the vocabulary's fillers (words a
+// recogniser compares an utterance with to reject it) in the first rendition of every voice
+// that is not held out (by default the evaluation's held-out accents and variants). Files
+// already there are kept, so a corpus can be extended.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
@@ -20,6 +24,7 @@
 
 #include "speech/corpus.hpp"
 #include "speech/espeak_synthesiser.hpp"
+#include "speech/speech_evaluation.hpp"
 #include "speech/vocabulary.hpp"
 
 namespace {
@@ -69,6 +74,7 @@ int main(int argc, char** argv) {
                                        "m7", "f1", "f2", "f3", "f4"};
   int sample_rate = 8000;
   Renditions renditions;
+  bool fillers = false;
   app.add_option("--out", out, "folder for the WAV files")->required();
   app.add_option("--vocabulary", vocabulary_name, "words, phrases or commands");
   app.add_option("--accents", accents, "espeak-ng voices")->delimiter(',');
@@ -84,6 +90,8 @@ int main(int argc, char** argv) {
   app.add_option("--held-out-variants", renditions.held_out_variants,
                  "variants said in one rendition only")
       ->delimiter(',');
+  app.add_option("--fillers", fillers,
+                 "1: also the vocabulary's fillers, in the voices that are not held out");
   CLI11_PARSE(app, argc, argv);
   try {
     if (renditions.count < 1 || renditions.count > 5)
@@ -95,6 +103,14 @@ int main(int argc, char** argv) {
     std::vector<std::string> labels = vocabulary.labels;
     labels.insert(labels.end(), vocabulary.out_of_vocabulary.begin(),
                   vocabulary.out_of_vocabulary.end());
+    if (fillers) {
+      // Fillers are training material: never said by a held-out voice.
+      const cubsim::speech::VoiceSplit split;
+      if (renditions.held_out_accents.empty() && renditions.held_out_variants.empty())
+        renditions.held_out_accents = split.test_accents,
+        renditions.held_out_variants = split.test_variants;
+      labels.insert(labels.end(), vocabulary.fillers.begin(), vocabulary.fillers.end());
+    }
     const auto first_rendition = voices(accents, variants, Renditions{});
     long written = 0;
     for (const CorpusVoice& voice : voices(accents, variants, renditions))
@@ -104,6 +120,9 @@ int main(int argc, char** argv) {
         const bool extra = std::find(first_rendition.begin(), first_rendition.end(), voice) ==
                            first_rendition.end();
         if (extra && !listed(vocabulary.labels, label)) continue;
+        const bool held_out = listed(renditions.held_out_accents, voice.accent) ||
+                              listed(renditions.held_out_variants, voice.variant);
+        if (held_out && listed(vocabulary.fillers, label)) continue;
         const auto file = out / cubsim::speech::corpus_file_name(label, voice);
         if (std::filesystem::exists(file)) continue;
         auto clip = cubsim::audio::resample(synthesiser.say(label, voice), sample_rate);

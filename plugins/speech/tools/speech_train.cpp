@@ -96,6 +96,12 @@ int main(int argc, char** argv) {
   app.add_option("--validation-confidence-cohorts", settings.validation.confidence_cohorts,
                  "confidence cohorts tried on the validation voices (1 = the runner-up alone)")
       ->delimiter(',');
+  app.add_option("--fillers", settings.use_fillers,
+                 "1: fit filler templates from the corpus's fillers (speech_corpus --fillers 1) "
+                 "and choose the filler rejection on the validation voices");
+  app.add_option("--validation-filler-rejections", settings.validation.filler_rejections,
+                 "filler rejections tried on the validation voices (0 = none)")
+      ->delimiter(',');
   app.add_option("--bound-bands", settings.bound_bands,
                  "bands of the time-warped distance the trajectories' bounds are measured with")
       ->delimiter(',');

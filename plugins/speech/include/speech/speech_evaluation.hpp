@@ -53,6 +53,8 @@ struct ValidationSettings {
   std::vector<double> template_weights = {0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 64.0, 1e6};
   // Confidence cohorts tried (RecognitionSettings::confidence_cohort).
   std::vector<int> confidence_cohorts = {1};
+  // Filler rejections tried when the templates hold fillers (0: none).
+  std::vector<double> filler_rejections = {0.0, 0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2};
 };
 
 struct EvaluationSettings {
@@ -72,6 +74,9 @@ struct EvaluationSettings {
   // enactive evaluation's; "ACCENT+VARIANT" stands for all its speeds and pitches.
   std::vector<std::string> listed_voices;
   ValidationSettings validation;
+  // Beyond the thesis: fit filler templates from the corpus's fillers (Vocabulary::fillers) and
+  // choose the filler rejection (RecognitionSettings::filler_rejection) with the rule.
+  bool use_fillers = false;
   double snr_db = 10;
   int noise_clips = 20;
   // Evaluate this model instead of training one (its own features are used).

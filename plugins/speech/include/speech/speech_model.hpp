@@ -34,6 +34,8 @@ struct Recognition {
   // The trajectory's distance to the chosen word's mean over that word's reach
   // (TrajectoryTemplates); 0 when the model has no templates.
   double template_distance = 0;
+  // Rejected because a filler lies nearer (RecognitionSettings::filler_rejection).
+  bool rejected_by_filler = false;
 };
 
 struct RecognitionSettings {
@@ -68,6 +70,13 @@ struct RecognitionSettings {
   // voice lies far from every word, yet clearly nearer its own than the cohort's; an unknown
   // word lies about as far from several.
   int confidence_cohort = 1;
+  // Beyond the thesis (file version 11): with filler templates (TrajectoryTemplates::
+  // set_fillers), an utterance is also rejected when this times its distance to the nearest
+  // filler is below its distance to the chosen word; 1 rejects whatever lies nearer a filler, a
+  // smaller factor rejects more; 0 leaves the test out. A threshold on the distance alone cannot
+  // tell an unknown word from a known word in an unfamiliar voice, both far from every word; the
+  // fillers say where other words lie.
+  double filler_rejection = 0.0;
 };
 
 // How well one word explains a trajectory: its best prototype's prediction error over the
@@ -98,9 +107,9 @@ class SpeechModel {
   // window, version 5 the template weight, version 6 the templates' time-warped distance and
   // the confidence rejection, version 7 the band scale, the log compression and the frequency
   // warps, version 8 the ensemble members, version 9 the templates' features (SOM trajectory
-  // or band patterns), version 10 the template cepstra; older files (from version 2) still
-  // load.
-  static constexpr uint32_t kVersion = 10;
+  // or band patterns), version 10 the template cepstra, version 11 the filler templates and
+  // the filler rejection; older files (from version 2) still load.
+  static constexpr uint32_t kVersion = 11;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.

@@ -67,6 +67,15 @@ class TrajectoryTemplates {
 
   bool empty() const { return means_.empty(); }
   size_t means() const { return means_.size(); }
+  // Beyond the thesis (speech model file version 11): trajectories of other words (fillers,
+  // Vocabulary::fillers), each its own template, measured against the mean of the words'
+  // reaches, so that an utterance nearer a filler than to the word it sounds most like can be
+  // rejected. Replaces any fillers held before; throws on a trajectory of another width.
+  void set_fillers(const std::vector<nn::Sequence>& fillers);
+  bool has_fillers() const { return has_fillers_; }
+  size_t fillers() const { return has_fillers_ ? means_of_word_.back().size() : 0; }
+  // relative_distance to the nearest filler; infinity without fillers.
+  double filler_distance(const nn::Sequence& trajectory) const;
   // Root mean square distance to the word's mean trajectory over its reach: above 1 is
   // further than the word's own utterances lie.
   double relative_distance(const nn::Sequence& trajectory, size_t word) const;
@@ -85,6 +94,8 @@ class TrajectoryTemplates {
   std::vector<std::vector<double>> flat_means_;  // each mean step by step, as aligned
   void index_means_by_word();
   TemplateMetric metric_;  // file version 6; before, position by position, one mean
+  // File version 11: the last entry of reach_ (and word index) belongs to the fillers.
+  bool has_fillers_ = false;
 };
 
 }  // namespace cubsim::speech

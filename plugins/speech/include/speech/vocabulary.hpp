@@ -12,6 +12,12 @@ struct Vocabulary {
   std::string name;  // "words", "phrases" or "commands"
   std::vector<std::string> labels;
   std::vector<std::string> out_of_vocabulary;
+  // Beyond the thesis: other words and phrases, said only by training voices, that an utterance
+  // is also compared with (a filler, or garbage, model): one nearer a filler than to any word of
+  // the vocabulary is rejected. They share no word with the out-of-vocabulary lists, which the
+  // evaluation tests rejection with, other than words of the vocabulary itself; none for the
+  // commands.
+  std::vector<std::string> fillers;
 };
 
 // Throws std::invalid_argument listing the names when `name` is none of them.
