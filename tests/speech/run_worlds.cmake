@@ -160,6 +160,66 @@ if(status EQUAL 0 OR NOT "${out}${err}" MATCHES "validation")
   message(FATAL_ERROR "a validation split without fitting voices was taken:\n${out}\n${err}")
 endif()
 
+# Fillers (Vocabulary::fillers): asked of a corpus without them, the evaluation says how to make
+# them; the corpus tool says them in the training voices only (the default held-out accents and
+# variants, en-029 among them, get none).
+execute_process(COMMAND ${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
+                --set speech_eval.fillers=true --output ${OUT}/no_fillers
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(status EQUAL 0 OR NOT "${out}${err}" MATCHES "speech_corpus --fillers 1")
+  message(FATAL_ERROR "fillers asked of a corpus without them were taken:\n${out}\n${err}")
+endif()
+run(${CORPUS_TOOL} --out ${OUT}/corpus --vocabulary words --accents en-gb,en-us,en-gb-x-rp,en-029
+    --variants m1,f2,m3 --fillers 1)
+file(GLOB cat_files ${OUT}/corpus/cat__*.wav)
+file(GLOB held_out_cats ${OUT}/corpus/cat__en-029*.wav)
+list(LENGTH cat_files cat_count)
+list(LENGTH held_out_cats held_out_cat_count)
+if(NOT cat_count EQUAL 9 OR NOT held_out_cat_count EQUAL 0)
+  message(FATAL_ERROR "fillers: 'cat' in ${cat_count} voices (9), ${held_out_cat_count} of en-029")
+endif()
+# The rule chosen with the fillers of the 4 fitting voices, refitted with those of all 6
+# training voices (m3 is held out in this split): 6 x 60 filler templates.
+run(${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args} --set speech_eval.fillers=true
+    --report ${OUT}/fillers.json --output ${OUT}/fillers)
+file(READ ${OUT}/fillers.json report)
+foreach(key filler_templates filler_rejection validation_rejected_unknown_fraction
+            rejected_by_filler_unknown_fraction)
+  string(JSON ${key} GET ${report} metrics speech_eval ${key})
+endforeach()
+if(NOT filler_templates EQUAL 360 OR filler_rejection LESS 0 OR filler_rejection GREATER 1.2
+   OR validation_rejected_unknown_fraction LESS 0.9)
+  message(FATAL_ERROR "fillers: ${filler_templates} templates (360), rejection ${filler_rejection}, "
+                      "validation rejects ${validation_rejected_unknown_fraction}")
+endif()
+# Leaving one accent out: each of the 3 training accents in turn is scored against the other
+# two, so every training utterance (6 voices x 30 words) is a validation utterance.
+run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+    --set speech_eval.model=${OUT}/eval/speech_words.speech-model
+    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+    --set speech_eval.template_margin=1.0 --set speech_eval.template_groups=voice
+    --set speech_eval.template_band=1 --set "speech_eval.validation_template_weights=0 64"
+    --set speech_eval.validation_leave_one_accent_out=true --set speech_eval.fillers=true
+    --report ${OUT}/leave_out.json --output ${OUT}/leave_out)
+file(READ ${OUT}/leave_out.json report)
+foreach(key validation_utterances validation_leave_one_accent_out filler_templates template_means
+            validation_rejected_unknown_fraction)
+  string(JSON ${key} GET ${report} metrics speech_eval ${key})
+endforeach()
+if(NOT validation_utterances EQUAL 180 OR NOT validation_leave_one_accent_out EQUAL 1
+   OR NOT filler_templates EQUAL 360 OR NOT template_means EQUAL 480
+   OR validation_rejected_unknown_fraction LESS 0.9)
+  message(FATAL_ERROR "leaving one accent out: ${validation_utterances} validation utterances "
+                      "(180), ${filler_templates} filler templates (360), ${template_means} "
+                      "means (120 + 360), rejects ${validation_rejected_unknown_fraction}")
+endif()
+execute_process(COMMAND ${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
+                --set speech_eval.validation_leave_one_accent_out=true --output ${OUT}/bad_fold
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(status EQUAL 0 OR NOT "${out}${err}" MATCHES "leave-one-accent-out")
+  message(FATAL_ERROR "leaving one accent out beside validation variants was taken:\n${out}\n${err}")
+endif()
+
 # More training material: the 20 words in 3 speeds and pitches of the training voice (the
 # first with the 10 unknown words as before), the held-out voice (variant m7) once: 3 x 20 + 10
 # + 30 files.

@@ -66,6 +66,8 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.template_metric.shared_reach = param("template_shared_reach", s.template_metric.shared_reach);
     s.validation.accents = param("validation_accents", s.validation.accents);
     s.validation.variants = param("validation_variants", s.validation.variants);
+    s.validation.leave_one_accent_out =
+        param("validation_leave_one_accent_out", s.validation.leave_one_accent_out);
     s.validation.unknown_rejection =
         param("validation_unknown_rejection", s.validation.unknown_rejection);
     s.validation.rejection_in_every_accent =

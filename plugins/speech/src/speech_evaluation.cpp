@@ -51,8 +51,9 @@ CorpusSplit split_corpus(const std::filesystem::path& corpus, const Vocabulary& 
       split.fillers.push_back(std::move(u));
       continue;
     }
-    // Unknown words are only ever heard in validation and testing.
-    if (!known && !held_out && !validation) continue;
+    // Unknown words are only ever heard in validation and testing (with every accent left out
+    // in turn, every training voice's are validation material).
+    if (!known && !held_out && !validation && !settings.validation.leave_one_accent_out) continue;
     Utterance u{entry, audio::read_clip_at(entry.path, settings.features.sample_rate).samples};
     if (held_out) {
       split.test_voices.insert(entry.voice);
@@ -65,7 +66,14 @@ CorpusSplit split_corpus(const std::filesystem::path& corpus, const Vocabulary& 
       split.training.push_back(std::move(u));
     }
   }
-  if (settings.validation.enabled() && (split.fit.empty() || split.validation_known.empty()))
+  if (settings.validation.leave_one_accent_out) {
+    std::set<std::string> accents;
+    for (const Utterance& u : split.training) accents.insert(parse_voice(u.entry.voice).accent);
+    if (accents.size() < 2)
+      throw std::runtime_error(corpus.string() +
+                               ": leaving one accent out needs training voices of two accents "
+                               "or more");
+  } else if (settings.validation.enabled() && (split.fit.empty() || split.validation_known.empty()))
     throw std::runtime_error(corpus.string() +
                              ": the validation accents and variants leave no fitting or "
                              "no validation voice among the training voices; name others");
@@ -484,29 +492,78 @@ size_t accent_index(std::vector<std::string>& accents, const std::string& voice)
   return accents.size() - 1;
 }
 
-ValidationScores validation_scores(const SpeechModel& model, FeatureExtractor& extractor,
-                                   const CorpusSplit& split) {
-  ValidationScores v;
-  v.known_count = static_cast<long>(split.validation_known.size());
-  v.unknown_count = static_cast<long>(split.validation_unknown.size());
-  for (const Utterance& u : split.validation_known)
-    if (const auto patterns = extractor.temporal_patterns(u.samples)) {
-      v.known.push_back({word_index(model, u.entry.label), model.ensemble_word_scores(*patterns)});
-      v.known_voice.push_back(u.entry.voice);
+// Scores these validation utterances against the model's templates as they are, adding them
+// to `v`; `accents` names the accents of v.unknown_accent_count, kept over calls.
+void add_validation_scores(const SpeechModel& model, FeatureExtractor& extractor,
+                           const std::vector<const Utterance*>& known,
+                           const std::vector<const Utterance*>& unknown, ValidationScores& v,
+                           std::vector<std::string>& accents) {
+  v.known_count += static_cast<long>(known.size());
+  v.unknown_count += static_cast<long>(unknown.size());
+  for (const Utterance* u : known)
+    if (const auto patterns = extractor.temporal_patterns(u->samples)) {
+      v.known.push_back({word_index(model, u->entry.label), model.ensemble_word_scores(*patterns)});
+      v.known_voice.push_back(u->entry.voice);
       v.known_filler.push_back(model.templates().filler_distance(model.template_input(*patterns)));
     }
-  std::vector<std::string> accents;
-  for (const Utterance& u : split.validation_unknown) {
-    const size_t accent = accent_index(accents, u.entry.voice);
+  for (const Utterance* u : unknown) {
+    const size_t accent = accent_index(accents, u->entry.voice);
     v.unknown_accent_count.resize(accents.size());
     ++v.unknown_accent_count[accent];
-    if (const auto patterns = extractor.temporal_patterns(u.samples)) {
+    if (const auto patterns = extractor.temporal_patterns(u->samples)) {
       v.unknown.push_back(model.ensemble_word_scores(*patterns));
-      v.unknown_voice.push_back(u.entry.voice);
+      v.unknown_voice.push_back(u->entry.voice);
       v.unknown_filler.push_back(
           model.templates().filler_distance(model.template_input(*patterns)));
       v.unknown_accent.push_back(accent);
     }
+  }
+}
+
+std::vector<const Utterance*> pointers(const std::vector<Utterance>& utterances) {
+  std::vector<const Utterance*> out;
+  for (const Utterance& u : utterances) out.push_back(&u);
+  return out;
+}
+
+ValidationScores validation_scores(const SpeechModel& model, FeatureExtractor& extractor,
+                                   const CorpusSplit& split) {
+  ValidationScores v;
+  std::vector<std::string> accents;
+  add_validation_scores(model, extractor, pointers(split.validation_known),
+                        pointers(split.validation_unknown), v, accents);
+  return v;
+}
+
+// Leave one accent out (ValidationSettings::leave_one_accent_out): each training accent in turn
+// is scored against templates (and fillers) fitted on the other accents' voices, so that every
+// validation voice is of an accent the templates have not heard, as a held-out voice is. The
+// model's templates are left fitted on the last fold; the caller refits them.
+ValidationScores leave_one_accent_out_scores(SpeechModel& model, FeatureExtractor& extractor,
+                                             const CorpusSplit& split,
+                                             const std::vector<std::string>& labels,
+                                             const EvaluationSettings& settings,
+                                             const std::function<void()>& hear_training,
+                                             const std::function<void()>& hear_new) {
+  std::vector<std::string> folds;
+  for (const Utterance& u : split.training) accent_index(folds, u.entry.voice);
+  const auto accent_of = [](const Utterance& u) { return parse_voice(u.entry.voice).accent; };
+  ValidationScores v;
+  std::vector<std::string> accents;
+  for (const std::string& accent : folds) {
+    std::vector<Utterance> fit, fillers;
+    std::vector<const Utterance*> known, unknown;
+    for (const Utterance& u : split.training)
+      accent_of(u) == accent ? known.push_back(&u) : fit.push_back(u);
+    for (const Utterance& u : split.validation_unknown)
+      if (accent_of(u) == accent) unknown.push_back(&u);
+    for (const Utterance& u : split.fillers)
+      if (accent_of(u) != accent) fillers.push_back(u);
+    fit_all_templates(model, extractor, fit, labels, settings, hear_training);
+    if (settings.use_fillers) fit_fillers(model, extractor, fillers);
+    hear_new();
+    add_validation_scores(model, extractor, known, unknown, v, accents);
+    hear_training();
   }
   return v;
 }
@@ -702,6 +759,13 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
         "validation_unknown_rejection (--validation-unknown-rejection) is a share of unknown "
         "words from 0 to 1, not " +
         std::to_string(settings.validation.unknown_rejection));
+  if (settings.validation.leave_one_accent_out &&
+      (!settings.validation.accents.empty() || !settings.validation.variants.empty() ||
+       settings.validation.train_on_fitting_voices_only))
+    throw std::invalid_argument(
+        "leaving one accent out (validation_leave_one_accent_out, "
+        "--validation-leave-one-accent-out) takes every training accent in turn: give no "
+        "validation accents or variants, nor train on fitting voices only");
   if (settings.validation.rejection_in_every_accent && !settings.validation.enabled())
     throw std::invalid_argument(
         "validation_rejection_per_accent (--validation-rejection-per-accent) needs validation "
@@ -727,7 +791,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
       (split.fillers.empty() || (settings.validation.enabled() && split.fit_fillers.empty())))
     throw std::runtime_error(
         corpus.string() +
-        ": fillers (use_fillers, --fillers) need the vocabulary's fillers in "
+        ": fillers (fillers, --fillers) need the vocabulary's fillers in "
         "the training voices' recordings: make the corpus with speech_corpus --fillers 1");
   if (settings.use_fillers && settings.training.template_margin <= 0)
     throw std::invalid_argument("fillers need the template test: set a template margin above 0");
@@ -795,18 +859,25 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   const bool validating = settings.validation.enabled();
   const bool default_metric =
       settings.template_metric.band == 0 && settings.template_metric.neighbours == 1;
+  const bool leaving_accents_out = settings.validation.leave_one_accent_out;
   if ((given || validating || settings.template_groups != "word" || !default_metric) &&
-      settings.training.template_margin > 0)
+      settings.training.template_margin > 0 && !leaving_accents_out)
     fit_all_templates(trained.model, extractor, validating ? split.fit : split.training,
                       vocabulary.labels, settings, hear_training);
-  if (settings.use_fillers)
+  if (settings.use_fillers && !leaving_accents_out)
     fit_fillers(trained.model, extractor, validating ? split.fit_fillers : split.fillers);
   RuleChoice chosen;
   std::optional<ValidationScores> validation_scored;
   // Validation without the template test measures the front end's bounds alone.
-  if (validating && !trained.model.templates().empty()) {
+  if (leaving_accents_out && settings.training.template_margin > 0) {
+    validation_scored = leave_one_accent_out_scores(
+        trained.model, extractor, split, vocabulary.labels, settings, hear_training, hear_new);
+    hear_new();
+  } else if (validating && !trained.model.templates().empty()) {
     hear_new();
     validation_scored = validation_scores(trained.model, extractor, split);
+  }
+  if (validation_scored) {
     chosen = choose_rule_on_validation(*validation_scored, settings.validation,
                                        trained.model.templates().has_fillers());
     hear_training();
@@ -818,7 +889,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     r.filler_rejection = chosen.filler_rejection;
     // The rule's figures are relative to each word's reach, which is refitted with the
     // templates, so they carry over to templates of all the training voices.
-    if (settings.validation.refit_on_all_training_voices) {
+    if (settings.validation.refit_on_all_training_voices || leaving_accents_out) {
       fit_all_templates(trained.model, extractor, split.training, vocabulary.labels, settings,
                         hear_training);
       if (settings.use_fillers) fit_fillers(trained.model, extractor, split.fillers);
@@ -893,7 +964,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   if (validating) {
     // The same bound among the training voices: validation utterances against the fitting
     // voices' trajectories, to choose a front end without looking at the held-out voices.
-    for (const int band : settings.bound_bands)
+    for (const int band : leaving_accents_out ? std::vector<int>{} : settings.bound_bands)
       report_bounds(
           m, "validation_",
           trajectory_bounds(trained.model, extractor, split.fit, split.validation_known, band),
@@ -904,7 +975,10 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     m["validation_rejection_per_accent"] = settings.validation.rejection_in_every_accent;
     m["validation_accuracy_without_rejection"] = chosen.accuracy_without_rejection;
     m["validation_utterances"] =
-        static_cast<double>(split.validation_known.size() + split.validation_unknown.size());
+        validation_scored
+            ? static_cast<double>(validation_scored->known_count + validation_scored->unknown_count)
+            : static_cast<double>(split.validation_known.size() + split.validation_unknown.size());
+    m["validation_leave_one_accent_out"] = leaving_accents_out;
     m["fit_utterances"] = static_cast<double>(split.fit.size());
   }
   m["template_means"] = static_cast<double>(trained.model.templates().means());

@@ -83,6 +83,9 @@ int main(int argc, char** argv) {
                  "training voices of these variants choose the rule (weight, thresholds); "
                  "templates are fitted on the others")
       ->delimiter(',');
+  app.add_option("--validation-leave-one-accent-out", settings.validation.leave_one_accent_out,
+                 "1: every training accent in turn chooses the rule, scored against templates "
+                 "of the other accents (instead of --validation-accents and -variants)");
   app.add_option("--validation-unknown-rejection", settings.validation.unknown_rejection,
                  "share of the validation voices' unknown words the chosen rule must reject");
   app.add_option("--validation-rejection-per-accent", settings.validation.rejection_in_every_accent,

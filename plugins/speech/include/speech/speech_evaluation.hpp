@@ -32,7 +32,14 @@ struct ValidationSettings {
   // held-out voices are chosen); both empty: no validation, the rule is set from the training
   // voices' own scores (combined_rejection_quantile).
   std::vector<std::string> accents, variants;
-  bool enabled() const { return !accents.empty() || !variants.empty(); }
+  // Instead of listed accents and variants: every training accent in turn is the validation
+  // voices, its utterances scored against templates of the other accents, and the rule is
+  // chosen over all of them (about as many folds as accents, each as costly as one validation).
+  // Every validation voice is then of an accent the templates never heard, as the held-out
+  // voices are, where listed validation voices share their variants' voices with the fitting
+  // ones and are heard almost perfectly.
+  bool leave_one_accent_out = false;
+  bool enabled() const { return !accents.empty() || !variants.empty() || leave_one_accent_out; }
   // The rule chosen is the most accurate on the validation voices' known words among those
   // rejecting at least this share of their unknown words (or, when none does, the one that
   // rejects the most).
