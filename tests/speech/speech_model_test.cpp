@@ -374,14 +374,14 @@ TEST(TrajectoryTemplates, MeasuresTheNearestFillerAtTheWordsMeanReach) {
   EXPECT_EQ(templates.means(), means + 2);
   // The nearest filler, 0.1 away, over the reach every word shares.
   const double reach = 0.1 / templates.relative_distance(constant(0.3), 0);
-  EXPECT_NEAR(templates.filler_distance(constant(1.1)), 0.1 / reach, 1e-9);
-  EXPECT_NEAR(templates.filler_distance(constant(1.0)), 0.0, 1e-12);
+  EXPECT_NEAR(templates.filler_distance(constant(1.1)), 0.1 / reach, 1e-6);
+  EXPECT_NEAR(templates.filler_distance(constant(1.0)), 0.0, 1e-6);
   // The words' own distances are unchanged by the fillers.
-  EXPECT_NEAR(templates.relative_distance(constant(1.1), 1), 0.9 / reach, 1e-9);
+  EXPECT_NEAR(templates.relative_distance(constant(1.1), 1), 0.9 / reach, 1e-6);
   templates.set_fillers({constant(3.0)});
   EXPECT_EQ(templates.fillers(), 1u);
   EXPECT_EQ(templates.means(), means + 1);
-  EXPECT_NEAR(templates.filler_distance(constant(3.0)), 0.0, 1e-12);
+  EXPECT_NEAR(templates.filler_distance(constant(3.0)), 0.0, 1e-6);
   EXPECT_THROW(templates.set_fillers({cubsim::nn::Sequence::Constant(20, 2, 1.0)}),
                std::invalid_argument);
   templates.set_fillers({});

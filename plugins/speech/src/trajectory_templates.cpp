@@ -197,6 +197,7 @@ TrajectoryTemplates TrajectoryTemplates::fit_groups(
                         static_cast<double>(templates.reach_.size());
     std::fill(templates.reach_.begin(), templates.reach_.end(), mean);
   }
+  templates.round_to_stored_precision();
   templates.index_means_by_word();
   return templates;
 }
@@ -272,12 +273,17 @@ void TrajectoryTemplates::set_fillers(const std::vector<nn::Sequence>& fillers) 
   }
   reach_.push_back(mean_reach);
   has_fillers_ = true;
+  round_to_stored_precision();
   index_means_by_word();
 }
 
 double TrajectoryTemplates::filler_distance(const nn::Sequence& trajectory) const {
   if (!has_fillers_) return std::numeric_limits<double>::infinity();
   return relative_distance(trajectory, reach_.size() - 1);
+}
+
+void TrajectoryTemplates::round_to_stored_precision() {
+  for (nn::Sequence& mean : means_) mean = mean.cast<float>().cast<double>();
 }
 
 void TrajectoryTemplates::index_means_by_word() {
@@ -301,7 +307,8 @@ void TrajectoryTemplates::save(StateWriter& out) const {
     out.put(static_cast<uint64_t>(word_of_[m]));
     out.put(static_cast<int32_t>(means_[m].rows()));
     out.put(static_cast<int32_t>(means_[m].cols()));
-    out.put(std::vector<double>(means_[m].data(), means_[m].data() + means_[m].size()));
+    // 32-bit floats since file version 11: the fillers multiply the templates.
+    out.put(std::vector<float>(means_[m].data(), means_[m].data() + means_[m].size()));
   }
   out.put(static_cast<int32_t>(metric_.band));
   out.put(static_cast<int32_t>(metric_.neighbours));
@@ -313,7 +320,13 @@ namespace {
 
 nn::Sequence read_mean(StateReader& in) {
   const auto rows = in.get<int32_t>(), cols = in.get<int32_t>();
-  const std::vector<double> values = in.get_vector<double>();
+  std::vector<double> values;
+  if (in.version() >= 11) {
+    const std::vector<float> stored = in.get_vector<float>();
+    values.assign(stored.begin(), stored.end());
+  } else {
+    values = in.get_vector<double>();
+  }
   if (rows < 1 || cols < 1 || values.size() != static_cast<size_t>(rows) * cols)
     throw std::runtime_error("a trajectory template of the wrong shape");
   return Eigen::Map<const nn::Sequence>(values.data(), rows, cols);

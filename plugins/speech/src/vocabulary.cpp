@@ -6,36 +6,46 @@
 namespace cubsim::speech {
 namespace {
 
+// Everyday words that none of the vocabularies or their unknown words say: the words' fillers,
+// and the phrases' single-word ones (two phrases are single words, "ball" and "cube", and an
+// unknown single word is heard as one of them unless a single-word filler lies nearer).
+std::vector<std::string> single_word_fillers() {
+  return {"cat",    "fish",   "milk",   "bread", "spoon",  "fork",  "hat",   "sock",  "bird",
+          "car",    "train",  "sun",    "moon",  "star",   "key",   "bag",   "bed",   "clock",
+          "cake",   "duck",   "egg",    "frog",  "hand",   "kite",  "leaf",  "nose",  "pig",
+          "rain",   "ring",   "rock",   "sand",  "ship",   "snow",  "toy",   "wall",  "water",
+          "purple", "pink",   "black",  "grey",  "doll",   "drum",  "hill",  "juice", "lion",
+          "map",    "paper",  "plate",  "rope",  "salt",   "soap",  "tooth", "wheel", "garden",
+          "pencil", "carrot", "button", "sugar", "flower", "kitten"};
+}
+
 Vocabulary words() {
   return {
       "words",
       {"apple", "ball", "banana", "blue",  "book",  "bottle", "bowl", "brown", "box",   "call",
        "chair", "cube", "cup",    "glass", "grass", "green",  "pen",  "red",   "table", "yellow"},
       {"dog", "house", "window", "orange", "seven", "river", "monkey", "lamp", "shoe", "tree"},
-      {"cat",    "fish",   "milk",   "bread", "spoon",  "fork",  "hat",   "sock",  "bird",
-       "car",    "train",  "sun",    "moon",  "star",   "key",   "bag",   "bed",   "clock",
-       "cake",   "duck",   "egg",    "frog",  "hand",   "kite",  "leaf",  "nose",  "pig",
-       "rain",   "ring",   "rock",   "sand",  "ship",   "snow",  "toy",   "wall",  "water",
-       "purple", "pink",   "black",  "grey",  "doll",   "drum",  "hill",  "juice", "lion",
-       "map",    "paper",  "plate",  "rope",  "salt",   "soap",  "tooth", "wheel", "garden",
-       "pencil", "carrot", "button", "sugar", "flower", "kitten"}};
+      single_word_fillers()};
 }
 
 Vocabulary phrases() {
-  return {"phrases",
-          {"small blue ball", "big blue ball", "small red ball", "big red ball", "blue cube",
-           "red cube", "green cube", "big cube", "small cube", "big ball", "small ball", "ball",
-           "cube"},
-          {"yellow box", "green apple", "tall glass", "open the door", "white pen", "chair",
-           "good morning", "teddy bear"},
-          {"black cat",   "hot water",    "little bird",   "old car",     "pink flower",
-           "soft bread",  "wooden spoon", "paper plate",   "red hat",     "blue cup",
-           "big fish",    "small fish",   "green leaf",    "red car",     "blue sky",
-           "small key",   "big ship",     "thank you",     "come here",   "one two three",
-           "brown bag",   "cold milk",    "fast train",    "sunny day",   "my hand",
-           "funny clown", "a new toy",    "purple grapes", "silver ring", "round table",
-           "baby duck",   "red ribbon",   "blue pencil",   "big button",  "small cake",
-           "green frog"}};
+  Vocabulary v{"phrases",
+               {"small blue ball", "big blue ball", "small red ball", "big red ball", "blue cube",
+                "red cube", "green cube", "big cube", "small cube", "big ball", "small ball",
+                "ball", "cube"},
+               {"yellow box", "green apple", "tall glass", "open the door", "white pen", "chair",
+                "good morning", "teddy bear"},
+               {"black cat",   "hot water",    "little bird",   "old car",     "pink flower",
+                "soft bread",  "wooden spoon", "paper plate",   "red hat",     "blue cup",
+                "big fish",    "small fish",   "green leaf",    "red car",     "blue sky",
+                "small key",   "big ship",     "thank you",     "come here",   "one two three",
+                "brown bag",   "cold milk",    "fast train",    "sunny day",   "my hand",
+                "funny clown", "a new toy",    "purple grapes", "silver ring", "round table",
+                "baby duck",   "red ribbon",   "blue pencil",   "big button",  "small cake",
+                "green frog"}};
+  const auto single = single_word_fillers();
+  v.fillers.insert(v.fillers.end(), single.begin(), single.end());
+  return v;
 }
 
 Vocabulary commands() {

@@ -93,6 +93,9 @@ class TrajectoryTemplates {
   std::vector<std::vector<size_t>> means_of_word_;
   std::vector<std::vector<double>> flat_means_;  // each mean step by step, as aligned
   void index_means_by_word();
+  // Fitted templates are held as the file stores them (32-bit floats, version 11), so that a
+  // saved model hears exactly as the one fitted.
+  void round_to_stored_precision();
   TemplateMetric metric_;  // file version 6; before, position by position, one mean
   // File version 11: the last entry of reach_ (and word index) belongs to the fillers.
   bool has_fillers_ = false;
