@@ -163,12 +163,16 @@ endif()
 # Fillers (Vocabulary::fillers): asked of a corpus without them, the evaluation says how to make
 # them; the corpus tool says them in the training voices only (the default held-out accents and
 # variants, en-029 among them, get none).
-execute_process(COMMAND ${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
-                --set speech_eval.fillers=true --output ${OUT}/no_fillers
-                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(status EQUAL 0 OR NOT "${out}${err}" MATCHES "speech_corpus --fillers 1")
-  message(FATAL_ERROR "fillers asked of a corpus without them were taken:\n${out}\n${err}")
-endif()
+# A run that must fail with a message matching `pattern`.
+function(expect_refused what pattern)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(status EQUAL 0 OR NOT "${out}${err}" MATCHES "${pattern}")
+    message(FATAL_ERROR "${what} was taken or not explained:\n${out}\n${err}")
+  endif()
+endfunction()
+expect_refused("fillers asked of a corpus without them" "speech_corpus --fillers 1"
+               ${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
+               --set speech_eval.fillers=true --output ${OUT}/no_fillers)
 run(${CORPUS_TOOL} --out ${OUT}/corpus --vocabulary words --accents en-gb,en-us,en-gb-x-rp,en-029
     --variants m1,f2,m3 --fillers 1)
 file(GLOB cat_files ${OUT}/corpus/cat__*.wav)
@@ -213,12 +217,9 @@ if(NOT validation_utterances EQUAL 180 OR NOT validation_leave_one_accent_out EQ
                       "(180), ${filler_templates} filler templates (360), ${template_means} "
                       "means (120 + 360), rejects ${validation_rejected_unknown_fraction}")
 endif()
-execute_process(COMMAND ${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
-                --set speech_eval.validation_leave_one_accent_out=true --output ${OUT}/bad_fold
-                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(status EQUAL 0 OR NOT "${out}${err}" MATCHES "leave-one-accent-out")
-  message(FATAL_ERROR "leaving one accent out beside validation variants was taken:\n${out}\n${err}")
-endif()
+expect_refused("leaving one accent out beside validation variants" "leave-one-accent-out"
+               ${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
+               --set speech_eval.validation_leave_one_accent_out=true --output ${OUT}/bad_fold)
 
 # More training material: the 20 words in 3 speeds and pitches of the training voice (the
 # first with the 10 unknown words as before), the held-out voice (variant m7) once: 3 x 20 + 10

@@ -264,6 +264,19 @@ void hear_by_templates_alone(
   model.recognition().template_weight = 1e6;
 }
 
+// The same, the templates of each word said by three voices (shifts 0.9, 1 and 1.1), one group.
+void hear_three_voices_by_templates_alone(cubsim::speech::SpeechModel& model,
+                                          cubsim::speech::FeatureExtractor& extractor,
+                                          cubsim::speech::TemplateFeatures features) {
+  std::vector<std::vector<std::vector<cubsim::nn::Sequence>>> by_word(kLabels.size());
+  for (auto& groups : by_word) groups.resize(1);
+  for (double shift : {0.9, 1.0, 1.1})
+    for (size_t w = 0; w < kLabels.size(); ++w)
+      by_word[w][0].push_back(
+          model.template_input(*extractor.temporal_patterns(word(kLabels[w], shift)), features));
+  hear_by_templates_alone(model, by_word, features);
+}
+
 // Beyond the thesis (file version 9): templates of the band patterns the SOM is fed instead of
 // its 2-D trajectory. The templates then compare 24-band patterns, choose the word alone at a
 // huge weight, and keep what they hold through a reload; a sweep unlike every word stays out
@@ -317,15 +330,8 @@ TEST(SpeechModel, ComparesTheCepstraWhenItsFrontEndAddsThem) {
   cubsim::speech::FeatureExtractor extractor(config);
   EXPECT_THROW(model.set_template_cepstra(30, 1), std::invalid_argument);
   model.set_template_cepstra(13, 2);
-  std::vector<std::vector<std::vector<cubsim::nn::Sequence>>> by_word(kLabels.size());
-  for (auto& groups : by_word) groups.resize(1);
-  for (double shift : {0.9, 1.0, 1.1})
-    for (size_t w = 0; w < kLabels.size(); ++w)
-      by_word[w][0].push_back(
-          model.template_input(*extractor.temporal_patterns(word(kLabels[w], shift)),
-                               cubsim::speech::TemplateFeatures::Cepstra));
   using cubsim::speech::TemplateFeatures;
-  hear_by_templates_alone(model, by_word, TemplateFeatures::Cepstra);
+  hear_three_voices_by_templates_alone(model, extractor, TemplateFeatures::Cepstra);
   const auto rise = extractor.temporal_patterns(word("rise", 1.0));
   ASSERT_TRUE(rise);
   EXPECT_EQ(model.template_input(*rise).cols(), 13);
@@ -395,14 +401,8 @@ TEST(TrajectoryTemplates, MeasuresTheNearestFillerAtTheWordsMeanReach) {
 TEST(SpeechModel, RejectsWhatLiesNearerAFillerAndKeepsTheFillersWhenReloaded) {
   cubsim::speech::FeatureExtractor extractor({});
   auto model = quick_model(extractor).model;
-  std::vector<std::vector<std::vector<cubsim::nn::Sequence>>> by_word(kLabels.size());
-  for (auto& groups : by_word) groups.resize(1);
-  for (double shift : {0.9, 1.0, 1.1})
-    for (size_t w = 0; w < kLabels.size(); ++w)
-      by_word[w][0].push_back(
-          model.template_input(*extractor.temporal_patterns(word(kLabels[w], shift)),
-                               cubsim::speech::TemplateFeatures::BandPatterns));
-  hear_by_templates_alone(model, by_word, cubsim::speech::TemplateFeatures::BandPatterns);
+  hear_three_voices_by_templates_alone(model, extractor,
+                                       cubsim::speech::TemplateFeatures::BandPatterns);
   // The filler: the sweep up and down, in two voices.
   std::vector<cubsim::nn::Sequence> fillers;
   for (double stretch : {0.95, 1.05}) {
