@@ -439,6 +439,49 @@ TEST(SpeechModel, RejectsWhatLiesNearerAFillerAndKeepsTheFillersWhenReloaded) {
                std::invalid_argument);
 }
 
+// Beyond the thesis (file version 12): a template projection fitted on the training voices'
+// cepstra. The templates then compare its directions, the words are still heard, and a reload
+// keeps the map, so the reloaded model measures the same distances; a stored projection that
+// does not fit the templates' features is refused.
+TEST(SpeechModel, ComparesProjectedCepstraAndKeepsTheProjectionWhenReloaded) {
+  cubsim::speech::FeatureConfig config;
+  config.template_cepstra = 13;
+  cubsim::speech::FeatureExtractor extractor(config);
+  auto model = quick_model(extractor).model;
+  model.set_template_cepstra(13, 1.0);
+  using cubsim::speech::TemplateFeatures;
+  std::vector<std::vector<cubsim::nn::Sequence>> inputs(kLabels.size());
+  for (double shift : {0.9, 0.95, 1.0, 1.05, 1.1})
+    for (size_t w = 0; w < kLabels.size(); ++w)
+      inputs[w].push_back(model.template_input(
+          *extractor.temporal_patterns(word(kLabels[w], shift)), TemplateFeatures::Cepstra));
+  model.set_template_projection(cubsim::speech::TemplateProjection::fit(inputs, 4, 0.01));
+  hear_three_voices_by_templates_alone(model, extractor, TemplateFeatures::Cepstra);
+  const auto rise = extractor.temporal_patterns(word("rise", 1.02));
+  ASSERT_TRUE(rise);
+  EXPECT_EQ(model.template_input(*rise).cols(), 4);
+  for (const auto& label : kLabels)
+    EXPECT_EQ(model.recognise(extractor.temporal_patterns(word(label, 1.02))).label, label);
+
+  const auto path =
+      std::filesystem::temp_directory_path() / "cubsim_speech_projection.speech-model";
+  cubsim::nn::save_model(path, model);
+  const auto loaded = cubsim::speech::load_speech_model(path);
+  EXPECT_EQ(loaded.template_projection().output_columns(), 4);
+  EXPECT_EQ(loaded.template_input(*rise), model.template_input(*rise));
+  EXPECT_DOUBLE_EQ(loaded.recognise(rise).template_distance,
+                   model.recognise(rise).template_distance);
+
+  // The same projection under templates of the 24 bands does not fit them.
+  auto mismatched = model;
+  mismatched.templates() = cubsim::speech::TrajectoryTemplates::fit_groups(
+      {{{cubsim::nn::Sequence::Zero(20, 24)}}, {{cubsim::nn::Sequence::Ones(20, 24)}}}, 0.95, 1.0,
+      {1, 1, TemplateFeatures::BandPatterns});
+  cubsim::nn::save_model(path, mismatched);
+  EXPECT_THROW(cubsim::speech::load_speech_model(path), cubsim::nn::ModelFileError);
+  std::filesystem::remove(path);
+}
+
 // The fillers are other words than the vocabulary's and share no word with the words the
 // evaluation tests rejection with, unless the vocabulary has that word too: otherwise the
 // unknown words would be learned as fillers.

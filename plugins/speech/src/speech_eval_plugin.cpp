@@ -50,6 +50,11 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.features.template_cepstra = param("template_cepstra", s.features.template_cepstra);
     s.features.template_energy_weight =
         param("template_energy_weight", s.features.template_energy_weight);
+    s.template_projection = param("template_projection", s.template_projection);
+    s.template_projection_regularisation =
+        param("template_projection_regularisation", s.template_projection_regularisation);
+    s.template_projection_fillers =
+        param("template_projection_fillers", s.template_projection_fillers);
     s.prototype_groups = param("prototypes", s.prototype_groups);
     s.training.template_margin = param("template_margin", s.training.template_margin);
     s.training.template_quantile = param("template_quantile", s.training.template_quantile);

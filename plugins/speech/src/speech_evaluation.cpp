@@ -403,11 +403,63 @@ TrajectoryTemplates fit_templates(const SpeechModel& model, FeatureExtractor& ex
                                          settings.template_metric);
 }
 
+// Refuses a projection that the templates' features cannot have, before anything is trained.
+void check_template_projection(const EvaluationSettings& settings, const FeatureConfig& front_end) {
+  const int n = settings.template_projection;
+  const TemplateFeatures compared = settings.template_metric.features;
+  const int columns =
+      compared == TemplateFeatures::Cepstra ? front_end.template_cepstra : front_end.bands;
+  if (n < -1 || (n > 0 && (compared == TemplateFeatures::SomTrajectory || n > columns)))
+    throw std::invalid_argument(
+        "template_projection (--template-projection) " + std::to_string(n) + ": give 1 to the " +
+        std::to_string(columns) +
+        " features of templates of band patterns or cepstra (template_features, "
+        "--template-features), 0 for none or -1 for the model's own");
+  if (settings.template_projection_fillers && (n <= 0 || !settings.use_fillers))
+    throw std::invalid_argument(
+        "template_projection_fillers (--template-projection-fillers) needs a template projection "
+        "(--template-projection N) and the fillers (fillers, --fillers 1)");
+  if (!(settings.template_projection_regularisation >= 0 &&
+        settings.template_projection_regularisation <= 1))
+    throw std::invalid_argument(
+        "template_projection_regularisation (--template-projection-regularisation) must be in "
+        "[0, 1], not " +
+        std::to_string(settings.template_projection_regularisation));
+}
+
+// The template projection of the model from the training utterances' template inputs, each
+// utterance's steps samples of its word's classes (TemplateProjection::fit); with
+// template_projection_fillers, every filler word's utterances are classes too.
+TemplateProjection fit_projection(SpeechModel& model, FeatureExtractor& extractor,
+                                  const std::vector<Utterance>& training,
+                                  const std::vector<Utterance>& fillers,
+                                  const std::vector<std::string>& labels,
+                                  const EvaluationSettings& settings) {
+  model.set_template_projection({});
+  std::map<std::string, std::vector<nn::Sequence>> by_label;
+  const auto add = [&](const Utterance& u) {
+    if (const auto patterns = extractor.temporal_patterns(u.samples))
+      by_label[u.entry.label].push_back(
+          model.template_input(*patterns, settings.template_metric.features));
+  };
+  for (const Utterance& u : training) add(u);
+  if (settings.template_projection_fillers)
+    for (const Utterance& u : fillers) add(u);
+  std::vector<std::vector<nn::Sequence>> classes;
+  for (const std::string& label : labels) classes.push_back(std::move(by_label[label]));
+  for (auto& [label, inputs] : by_label)
+    if (!inputs.empty()) classes.push_back(std::move(inputs));
+  return TemplateProjection::fit(classes, settings.template_projection,
+                                 settings.template_projection_regularisation);
+}
+
 // The templates of the model and of every ensemble member, each member hearing the training
 // utterances as it was trained (its own SOM's fit chooses their warps); the extractor is left
-// hearing as the model does.
+// hearing as the model does. The model's template projection is refitted first when asked
+// (members keep none).
 void fit_all_templates(SpeechModel& model, FeatureExtractor& extractor,
                        const std::vector<Utterance>& training,
+                       const std::vector<Utterance>& fillers,
                        const std::vector<std::string>& labels, const EvaluationSettings& settings,
                        const std::function<void()>& hear_training) {
   for (SpeechModel& member : model.members()) {
@@ -415,6 +467,11 @@ void fit_all_templates(SpeechModel& model, FeatureExtractor& extractor,
     member.templates() = fit_templates(member, extractor, training, labels, settings);
   }
   hear_training();
+  if (settings.template_projection > 0)
+    model.set_template_projection(
+        fit_projection(model, extractor, training, fillers, labels, settings));
+  else if (settings.template_projection == 0)
+    model.set_template_projection({});
   model.templates() = fit_templates(model, extractor, training, labels, settings);
 }
 
@@ -559,7 +616,7 @@ ValidationScores leave_one_accent_out_scores(SpeechModel& model, FeatureExtracto
       if (accent_of(u) == accent) unknown.push_back(&u);
     for (const Utterance& u : split.fillers)
       if (accent_of(u) != accent) fillers.push_back(u);
-    fit_all_templates(model, extractor, fit, labels, settings, hear_training);
+    fit_all_templates(model, extractor, fit, fillers, labels, settings, hear_training);
     if (settings.use_fillers) fit_fillers(model, extractor, fillers);
     hear_new();
     add_validation_scores(model, extractor, known, unknown, v, accents);
@@ -836,6 +893,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     throw std::invalid_argument(
         "cepstral templates (template_features cepstra, --template-features cepstra) need "
         "template cepstra: set template_cepstra (--template-cepstra), e.g. 13 for c0 to c12");
+  check_template_projection(settings, front_end);
   FeatureExtractor extractor(front_end);
   auto trained =
       given ? TrainedSpeech{*given, {}} : train_on(split, extractor, vocabulary, settings, rng);
@@ -863,7 +921,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   if ((given || validating || settings.template_groups != "word" || !default_metric) &&
       settings.training.template_margin > 0 && !leaving_accents_out)
     fit_all_templates(trained.model, extractor, validating ? split.fit : split.training,
-                      vocabulary.labels, settings, hear_training);
+                      validating ? split.fit_fillers : split.fillers, vocabulary.labels, settings,
+                      hear_training);
   if (settings.use_fillers && !leaving_accents_out)
     fit_fillers(trained.model, extractor, validating ? split.fit_fillers : split.fillers);
   RuleChoice chosen;
@@ -890,8 +949,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     // The rule's figures are relative to each word's reach, which is refitted with the
     // templates, so they carry over to templates of all the training voices.
     if (settings.validation.refit_on_all_training_voices || leaving_accents_out) {
-      fit_all_templates(trained.model, extractor, split.training, vocabulary.labels, settings,
-                        hear_training);
+      fit_all_templates(trained.model, extractor, split.training, split.fillers, vocabulary.labels,
+                        settings, hear_training);
       if (settings.use_fillers) fit_fillers(trained.model, extractor, split.fillers);
     }
   } else if (settings.template_weight >= 0) {
@@ -984,6 +1043,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["template_means"] = static_cast<double>(trained.model.templates().means());
   m["filler_templates"] = static_cast<double>(trained.model.templates().fillers());
   m["filler_rejection"] = trained.model.recognition().filler_rejection;
+  m["template_projection_dimensions"] =
+      static_cast<double>(trained.model.template_projection().output_columns());
   m["rejected_by_filler_known_fraction"] = fraction(known.rejected_by_filler, known.count);
   m["rejected_by_filler_unknown_fraction"] = fraction(unknown.rejected_by_filler, unknown.count);
   m["combined_rejection"] = trained.model.recognition().combined_rejection;

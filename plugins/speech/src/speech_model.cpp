@@ -74,13 +74,13 @@ nn::Sequence SpeechModel::template_input(const Eigen::MatrixXd& patterns,
                                          TemplateFeatures features) const {
   switch (features) {
     case TemplateFeatures::BandPatterns:
-      return som_part(patterns, features_.bands);
+      return template_projection_.apply(som_part(patterns, features_.bands));
     case TemplateFeatures::Cepstra:
       if (patterns.cols() == features_.bands)
         throw std::invalid_argument(
             "cepstral templates need patterns with template cepstra (FeatureConfig::"
             "template_cepstra)");
-      return cepstra_part(patterns, features_.bands);
+      return template_projection_.apply(cepstra_part(patterns, features_.bands));
     case TemplateFeatures::SomTrajectory:
       break;
   }
@@ -303,6 +303,7 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(static_cast<int32_t>(features_.template_cepstra));
   out.put(features_.template_energy_weight);
   out.put(recognition_.filler_rejection);
+  template_projection_.save(out);
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -402,6 +403,16 @@ SpeechModel SpeechModel::load(StateReader& in) {
     if (!(filler_rejection >= 0 && filler_rejection < 100))
       throw std::runtime_error("implausible filler rejection in a speech model");
     model.recognition().filler_rejection = filler_rejection;
+  }
+  if (in.version() >= 12) model.set_template_projection(TemplateProjection::load(in));
+  if (const TemplateProjection& p = model.template_projection(); !p.empty()) {
+    const TemplateFeatures compared = model.templates().metric().features;
+    const FeatureConfig& heard = model.features();
+    const int expected = compared == TemplateFeatures::Cepstra        ? heard.template_cepstra
+                         : compared == TemplateFeatures::BandPatterns ? heard.bands
+                                                                      : -1;
+    if (p.input_columns() != expected)
+      throw std::runtime_error("a template projection that does not fit the templates' features");
   }
   if (model.templates().metric().features == TemplateFeatures::Cepstra &&
       model.features().template_cepstra == 0)

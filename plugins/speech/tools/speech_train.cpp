@@ -74,6 +74,14 @@ int main(int argc, char** argv) {
                  "with --evaluate, added to the model's front end");
   app.add_option("--template-energy-weight", settings.features.template_energy_weight,
                  "factor on c0, the loudness, among the template cepstra");
+  app.add_option("--template-projection", settings.template_projection,
+                 "the templates compare N discriminant directions of their features, fitted on "
+                 "the training voices (0 = none; -1 = the evaluated model's own)");
+  app.add_option("--template-projection-regularisation",
+                 settings.template_projection_regularisation,
+                 "share of the mean within-class variance added in every direction (0 to 1)");
+  app.add_option("--template-projection-fillers", settings.template_projection_fillers,
+                 "1: the fillers' words are classes of the template projection too");
   app.add_option("--template-shared-reach", settings.template_metric.shared_reach,
                  "1: every word's template reach is the mean of the words' reaches");
   app.add_option("--validation-accents", settings.validation.accents,

@@ -75,6 +75,14 @@ struct EvaluationSettings {
   // fit_groups), the same groups as `prototype_groups`; "word" is one mean per word.
   std::string template_groups = "word";
   TemplateMetric template_metric;
+  // Beyond the thesis: the template projection (TemplateProjection), fitted with the
+  // templates, on the same voices: N > 0 keeps N discriminant directions, 0 drops any, -1
+  // keeps the model's own (none for a model trained here).
+  int template_projection = -1;
+  double template_projection_regularisation = 0.01;
+  // The fillers' words are classes of the projection too, so that it keeps what tells words
+  // apart in general, not only the vocabulary's (the unknown words among them).
+  bool template_projection_fillers = false;
   // The bands (trajectory_distance) under which the trajectories' bounds are measured.
   std::vector<int> bound_bands = {0};
   // Held-out voices whose accuracy is also reported apart (accuracy_listed_voices), e.g. the

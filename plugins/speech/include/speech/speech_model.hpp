@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "speech/template_projection.hpp"
 #include "speech/trajectory_templates.hpp"
 #include "speech/utterance_features.hpp"
 
@@ -108,8 +109,9 @@ class SpeechModel {
   // the confidence rejection, version 7 the band scale, the log compression and the frequency
   // warps, version 8 the ensemble members, version 9 the templates' features (SOM trajectory
   // or band patterns), version 10 the template cepstra, version 11 the filler templates and
-  // the filler rejection; older files (from version 2) still load.
-  static constexpr uint32_t kVersion = 11;
+  // the filler rejection, version 12 the template projection; older files (from version 2)
+  // still load.
+  static constexpr uint32_t kVersion = 12;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.
@@ -120,10 +122,18 @@ class SpeechModel {
   // The trajectory of the most active SOM units, coordinates scaled into [0.1, 0.9].
   nn::Sequence som_trajectory(const Eigen::MatrixXd& patterns) const;
   // What the templates compare for these patterns (TemplateMetric::features): the SOM
-  // trajectory, the band patterns themselves, or their cepstra.
+  // trajectory, the band patterns themselves, or their cepstra; band patterns and cepstra
+  // through the template projection, when there is one.
   nn::Sequence template_input(const Eigen::MatrixXd& patterns) const;
   // The same under other template features (when templates are fitted anew).
   nn::Sequence template_input(const Eigen::MatrixXd& patterns, TemplateFeatures features) const;
+  // Beyond the thesis (file version 12): the linear map of the band patterns or cepstra the
+  // templates compare (none by default). Templates fitted before a change of it no longer
+  // fit: refit them after setting it.
+  const TemplateProjection& template_projection() const { return template_projection_; }
+  void set_template_projection(TemplateProjection projection) {
+    template_projection_ = std::move(projection);
+  }
   Recognition recognise_patterns(const Eigen::MatrixXd& patterns) const;
   Recognition recognise(const std::optional<Eigen::MatrixXd>& patterns) const;
   // One score per word, in the order of labels(), of this model alone.
@@ -185,6 +195,7 @@ class SpeechModel {
   RecognitionSettings recognition_;
   std::vector<PbPrototype> prototypes_;
   TrajectoryTemplates templates_;
+  TemplateProjection template_projection_;
   std::vector<SpeechModel> members_;
 };
 
