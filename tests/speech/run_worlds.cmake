@@ -196,6 +196,39 @@ if(NOT filler_templates EQUAL 360 OR filler_rejection LESS 0 OR filler_rejection
   message(FATAL_ERROR "fillers: ${filler_templates} templates (360), rejection ${filler_rejection}, "
                       "validation rejects ${validation_rejected_unknown_fraction}")
 endif()
+# The template projection (TemplateProjection): 8 discriminant directions of c0-c12, the filler
+# words among its classes. The saved model, heard again as it is (no refit), keeps the
+# projection and hears the held-out voices alike; a projection of the SOM trajectory is refused.
+set(projected_args ${validated_rule_args} --set speech_eval.fillers=true
+    --set speech_eval.template_features=cepstra --set speech_eval.template_cepstra=13
+    --set speech_eval.template_projection=8 --set speech_eval.template_projection_fillers=true)
+run(${CUBSIM} run ${EVAL_WORLD} ${projected_args} --report ${OUT}/projected.json
+    --output ${OUT}/projected)
+file(READ ${OUT}/projected.json report)
+foreach(key template_projection_dimensions accuracy validation_rejected_unknown_fraction)
+  string(JSON ${key} GET ${report} metrics speech_eval ${key})
+endforeach()
+run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+    --set speech_eval.model=${OUT}/projected/speech_words.speech-model
+    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+    --report ${OUT}/projected_again.json --output ${OUT}/projected_again)
+file(READ ${OUT}/projected_again.json report)
+string(JSON again_dimensions GET ${report} metrics speech_eval template_projection_dimensions)
+string(JSON again_accuracy GET ${report} metrics speech_eval accuracy)
+if(NOT template_projection_dimensions EQUAL 8 OR NOT again_dimensions EQUAL 8
+   OR NOT again_accuracy EQUAL accuracy OR validation_rejected_unknown_fraction LESS 0.9)
+  message(FATAL_ERROR "projection: ${template_projection_dimensions} directions (8), reloaded "
+                      "${again_dimensions} hearing ${again_accuracy} against ${accuracy}, "
+                      "validation rejects ${validation_rejected_unknown_fraction}")
+endif()
+expect_refused("a projection of the SOM trajectory" "template_projection"
+               ${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
+               --set speech_eval.template_projection=2 --output ${OUT}/bad_projection)
+expect_refused("filler classes without fillers" "template_projection_fillers"
+               ${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
+               --set speech_eval.template_features=cepstra --set speech_eval.template_cepstra=13
+               --set speech_eval.template_projection=8
+               --set speech_eval.template_projection_fillers=true --output ${OUT}/bad_classes)
 # Leaving one accent out: each of the 3 training accents in turn is scored against the other
 # two, so every training utterance (6 voices x 30 words) is a validation utterance.
 run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
