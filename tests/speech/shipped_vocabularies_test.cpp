@@ -4,8 +4,8 @@
 // The floors are the accuracy and rejection measured on these samples (since the twelfth round,
 // the words' and phrases' templates of cepstra with the loudness, through a discriminant
 // projection, and their fillers, the rules chosen with each training accent left out; the
-// commands' of band patterns; all from 174 training voices: words 0.95 and 0.825, phrases 1.0
-// and 1.0, commands (seed 3 alone) 0.96 and 0.97; chance 0.05, 0.08, 0.04) less about 0.1 for
+// commands' of band patterns; all from 174 training voices: words 0.975 and 0.85, phrases 1.0
+// and 0.97, commands (seed 3 alone) 0.96 and 0.97; chance 0.05, 0.08, 0.04) less about 0.1 for
 // other espeak-ng versions; docs/speech.md has the full held-out figures.
 #include <gtest/gtest.h>
 
