@@ -21,12 +21,16 @@ def load(path):
     sets = {}
     for row in csv.reader(open(path)):
         s, voice, right = row[0], row[1], int(row[2])
-        v = np.array([float(x) for x in row[3:]]).reshape(-1, 2)
-        sets.setdefault(s, []).append((voice, right, v))
+        values = [float(x) for x in row[3:]]
+        # Since the thirteenth round a last column holds the nearest filler's distance.
+        filler = values.pop() if len(values) % 2 else float('inf')
+        v = np.array(values).reshape(-1, 2)
+        sets.setdefault(s, []).append((voice, right, v, filler))
     out = {}
     for s, rows in sets.items():
         out[s] = dict(voice=[r[0] for r in rows], right=np.array([r[1] for r in rows]),
-                      err=np.array([r[2][:, 0] for r in rows]), td=np.array([r[2][:, 1] for r in rows]))
+                      err=np.array([r[2][:, 0] for r in rows]), td=np.array([r[2][:, 1] for r in rows]),
+                      filler=np.array([r[3] for r in rows]))
     return out
 
 def ensemble(models, members=None):

@@ -15,6 +15,7 @@ add_library(cubsim_speech_core STATIC
   src/speech_evaluation.cpp
   src/speech_model.cpp
   src/speech_trainer.cpp
+  src/rejection_verifier.cpp
   src/template_projection.cpp
   src/terminal_progress.cpp
   src/training_plot.cpp

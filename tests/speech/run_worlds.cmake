@@ -91,7 +91,8 @@ if(NOT template_means EQUAL 120 OR NOT template_band EQUAL 1 OR validation_accur
                       "held out ${accuracy_without_rejection}, weight ${template_weight}")
 endif()
 # The scores CSV holds the validation utterances' scores too (the f2 voice: 20 known words and
-# 10 unknown ones, 20 words' error and template distance each), to choose rules afterwards.
+# 10 unknown ones, 20 words' error and template distance each, then the nearest filler's
+# distance: inf without fillers), to choose rules afterwards.
 file(STRINGS ${OUT}/validated_scores.csv validation_known REGEX "^validation_known,en-gb\\+f2")
 file(STRINGS ${OUT}/validated_scores.csv validation_unknown REGEX "^validation_unknown,en-gb\\+f2-[^,]*,20,")
 list(LENGTH validation_known known_rows)
@@ -99,9 +100,12 @@ list(LENGTH validation_unknown unknown_rows)
 list(GET validation_known 0 first_row)
 string(REPLACE "," ";" first_fields "${first_row}")
 list(LENGTH first_fields fields)
-if(NOT known_rows EQUAL 20 OR NOT unknown_rows EQUAL 10 OR NOT fields EQUAL 43)
+list(GET first_fields 43 filler_field)
+if(NOT known_rows EQUAL 20 OR NOT unknown_rows EQUAL 10 OR NOT fields EQUAL 44
+   OR NOT filler_field STREQUAL "inf")
   message(FATAL_ERROR "scores CSV: ${known_rows} validation known rows (20), ${unknown_rows} "
-                      "unknown (10), ${fields} fields a row (43)")
+                      "unknown (10), ${fields} fields a row (44), the filler's ${filler_field} "
+                      "(inf)")
 endif()
 # The same rule asked to reject 0.9 of the unknown words in every validation accent (the f2
 # voice of each of the 3 training accents): it does in the accent that rejects the fewest, and
@@ -253,6 +257,45 @@ endif()
 expect_refused("leaving one accent out beside validation variants" "leave-one-accent-out"
                ${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
                --set speech_eval.validation_leave_one_accent_out=true --output ${OUT}/bad_fold)
+# The rejection verifier (RejectionVerifier), fitted on the folds' scores with the fillers: it
+# rejects the wanted share of every validation accent's unknown words, and the saved model, heard
+# again as it is, decides by it alike. Without validation voices to fit it on it is refused.
+run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+    --set speech_eval.model=${OUT}/eval/speech_words.speech-model
+    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+    --set speech_eval.template_margin=1.0 --set speech_eval.template_groups=voice
+    --set speech_eval.template_band=1 --set "speech_eval.validation_template_weights=0 64"
+    --set speech_eval.validation_leave_one_accent_out=true --set speech_eval.fillers=true
+    --set speech_eval.validation_rejection_per_accent=true
+    --set speech_eval.rejection_verifier=true
+    --report ${OUT}/verified.json --output ${OUT}/verified)
+file(READ ${OUT}/verified.json report)
+foreach(key rejection_verifier accuracy rejected_unknown_fraction
+            validation_worst_accent_rejected_unknown_fraction)
+  string(JSON ${key} GET ${report} metrics speech_eval ${key})
+endforeach()
+run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+    --set speech_eval.model=${OUT}/verified/speech_words.speech-model
+    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+    --report ${OUT}/verified_again.json --output ${OUT}/verified_again)
+file(READ ${OUT}/verified_again.json report)
+string(JSON again_verifier GET ${report} metrics speech_eval rejection_verifier)
+string(JSON again_accuracy GET ${report} metrics speech_eval accuracy)
+string(JSON again_rejected GET ${report} metrics speech_eval rejected_unknown_fraction)
+if(NOT rejection_verifier EQUAL 1 OR NOT again_verifier EQUAL 1
+   OR NOT again_accuracy EQUAL accuracy OR NOT again_rejected EQUAL rejected_unknown_fraction
+   OR validation_worst_accent_rejected_unknown_fraction LESS 0.9)
+  message(FATAL_ERROR "verifier: ${rejection_verifier} (1), reloaded ${again_verifier} hearing "
+                      "${again_accuracy} / ${again_rejected} against ${accuracy} / "
+                      "${rejected_unknown_fraction}, the worst validation accent rejects "
+                      "${validation_worst_accent_rejected_unknown_fraction}")
+endif()
+expect_refused("a rejection verifier without validation voices" "rejection_verifier"
+               ${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+               --set speech_eval.model=${OUT}/eval/speech_words.speech-model
+               --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+               --set speech_eval.template_margin=1.0 --set speech_eval.rejection_verifier=true
+               --output ${OUT}/bad_verifier)
 
 # More training material: the 20 words in 3 speeds and pitches of the training voice (the
 # first with the 10 unknown words as before), the held-out voice (variant m7) once: 3 x 20 + 10

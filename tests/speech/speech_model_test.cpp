@@ -482,6 +482,54 @@ TEST(SpeechModel, ComparesProjectedCepstraAndKeepsTheProjectionWhenReloaded) {
   std::filesystem::remove(path);
 }
 
+// Beyond the thesis (file version 13): with a rejection verifier, it alone accepts or rejects,
+// from the evidence of the chosen word's scores; the thresholds it replaces are left out, and the
+// verifier is kept through a reload. Fitted here on the words themselves (accepted) against the
+// sweep and shifted words of another voice (rejected).
+TEST(SpeechModel, DecidesByItsRejectionVerifierAndKeepsItWhenReloaded) {
+  cubsim::speech::FeatureExtractor extractor({});
+  auto model = quick_model(extractor).model;
+  hear_three_voices_by_templates_alone(model, extractor,
+                                       cubsim::speech::TemplateFeatures::BandPatterns);
+  const auto evidence = [&](const std::vector<float>& samples) {
+    const auto patterns = extractor.temporal_patterns(samples);
+    const auto scores = model.word_scores(*patterns);
+    const auto best = static_cast<size_t>(
+        std::min_element(scores.begin(), scores.end(),
+                         [](auto& a, auto& b) { return a.combined(1e6) < b.combined(1e6); }) -
+        scores.begin());
+    return cubsim::speech::evidence_of(scores, 1e6, best, 1,
+                                       std::numeric_limits<double>::infinity());
+  };
+  std::vector<cubsim::speech::RecognitionEvidence> accept, reject;
+  for (double shift : {0.92, 0.97, 1.03, 1.08})
+    for (const auto& label : kLabels) accept.push_back(evidence(word(label, shift)));
+  reject.push_back(evidence(up_and_down_sweep()));
+  for (double shift : {0.6, 0.65, 1.5, 1.6})
+    for (const auto& label : kLabels) reject.push_back(evidence(word(label, shift)));
+  auto& recognition = model.recognition();
+  recognition.verifier = cubsim::speech::RejectionVerifier::fit(accept, reject);
+  recognition.combined_rejection = 1e-9;  // would reject everything, were it asked
+  recognition.confidence_rejection = 0.99;
+  const auto own = extractor.temporal_patterns(word(kLabels[1], 1.0));
+  const auto sweep = extractor.temporal_patterns(up_and_down_sweep());
+  const auto heard = model.recognise(own);
+  EXPECT_FALSE(heard.rejected);
+  EXPECT_EQ(heard.label, kLabels[1]);
+  EXPECT_GT(heard.confidence, 0.0);
+  EXPECT_TRUE(model.recognise(sweep).rejected);
+
+  const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_verifier.speech-model";
+  cubsim::nn::save_model(path, model);
+  auto loaded = cubsim::speech::load_speech_model(path);
+  std::filesystem::remove(path);
+  ASSERT_FALSE(loaded.recognition().verifier.empty());
+  EXPECT_FALSE(loaded.recognise(own).rejected);
+  EXPECT_TRUE(loaded.recognise(sweep).rejected);
+  loaded.recognition().verifier.set_threshold(std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(loaded.recognise(own).rejected);
+}
+
 // The fillers are other words than the vocabulary's and share no word with the words the
 // evaluation tests rejection with, unless the vocabulary has that word too: otherwise the
 // unknown words would be learned as fillers.

@@ -103,6 +103,7 @@ class SpeechEvalPlugin : public cubsim::Plugin {
       throw std::runtime_error(
           "validation_filler_rejections must be factors from 0 (none) to under 100, e.g. "
           "\"0 0.9 1\"");
+    s.validation.rejection_verifier = param("rejection_verifier", s.validation.rejection_verifier);
     s.snr_db = param("snr_db", s.snr_db);
     s.scores_csv = param<std::string>("scores_csv", "");
     s.trained_model = param<std::string>("model", "");

@@ -122,6 +122,8 @@ struct Scores {
   std::vector<std::vector<WordScore>> word_scores;
   std::vector<size_t> right_word;
   std::vector<std::string> voice;
+  // Per scored utterance: relative distance to the nearest filler (infinity without fillers).
+  std::vector<double> filler_distance;
   // Per utterance, to report a list of voices apart.
   std::vector<std::string> utterance_voice;
   std::vector<bool> utterance_right, utterance_nearest_right;
@@ -165,6 +167,8 @@ Scores score(const SpeechModel& model, FeatureExtractor& extractor,
       s.word_scores.push_back(model.ensemble_word_scores(*patterns));
       s.right_word.push_back(word_index(model, u.entry.label));
       s.voice.push_back(u.entry.voice);
+      s.filler_distance.push_back(
+          model.templates().filler_distance(model.template_input(*patterns)));
     }
     s.audio_seconds += static_cast<double>(samples.size()) / sample_rate;
     ++s.count;
@@ -244,7 +248,7 @@ void write_scores_csv(const std::filesystem::path& path,
       std::fprintf(file, "%s,%s,%zu", name, s->voice[u].c_str(), s->right_word[u]);
       for (const WordScore& w : s->word_scores[u])
         std::fprintf(file, ",%.6g,%.6g", w.error, w.template_distance);
-      std::fprintf(file, "\n");
+      std::fprintf(file, ",%.6g\n", s->filler_distance[u]);
     }
   std::fclose(file);
 }
@@ -522,6 +526,7 @@ struct RuleChoice {
   double template_weight = 0, combined_rejection = 0, confidence_rejection = 0;
   double filler_rejection = 0;
   int confidence_cohort = 1;
+  RejectionVerifier verifier;
   double accuracy = 0, rejected_unknown = 0, accuracy_without_rejection = 0;
   double worst_accent_rejected_unknown = 0;  // in the validation accent that rejects the fewest
 };
@@ -633,16 +638,17 @@ void append_validation_scores_csv(const std::filesystem::path& path, const Valid
   std::FILE* file = std::fopen(path.c_str(), "a");
   if (!file) throw std::runtime_error(path.string() + ": cannot write the scores CSV");
   const auto row = [&](const char* set, const std::string& voice, size_t right,
-                       const std::vector<WordScore>& scores) {
+                       const std::vector<WordScore>& scores, double filler) {
     std::fprintf(file, "%s,%s,%zu", set, voice.c_str(), right);
     for (const WordScore& w : scores)
       std::fprintf(file, ",%.6g,%.6g", w.error, w.template_distance);
-    std::fprintf(file, "\n");
+    std::fprintf(file, ",%.6g\n", filler);
   };
   for (size_t u = 0; u < v.known.size(); ++u)
-    row("validation_known", v.known_voice[u], v.known[u].first, v.known[u].second);
+    row("validation_known", v.known_voice[u], v.known[u].first, v.known[u].second,
+        v.known_filler[u]);
   for (size_t u = 0; u < v.unknown.size(); ++u)
-    row("validation_unknown", v.unknown_voice[u], words, v.unknown[u]);
+    row("validation_unknown", v.unknown_voice[u], words, v.unknown[u], v.unknown_filler[u]);
   std::fclose(file);
 }
 
@@ -655,6 +661,95 @@ double worst_accent_rejection(const ValidationScores& v, const std::vector<char>
   for (size_t a = 0; a < accepted.size(); ++a)
     worst = std::min(worst, 1 - fraction(accepted[a], v.unknown_accent_count[a]));
   return worst;
+}
+
+// The lowest threshold of the verifier's log-odds (accepting above it) at which the rejected
+// share of the validation voices' unknown words (in every accent, when asked) reaches the target;
+// the share rejected only grows with the threshold, so it is found by bisection over the
+// unknown words' own log-odds. Infinity (reject everything) when even the highest falls short.
+double verifier_threshold(const ValidationScores& v, const std::vector<double>& unknown_odds,
+                          const ValidationSettings& settings) {
+  std::vector<double> candidates = unknown_odds;
+  std::sort(candidates.begin(), candidates.end());
+  const auto targeted = [&](double threshold) {
+    std::vector<char> rejected(unknown_odds.size());
+    long count = v.unknown_count - static_cast<long>(unknown_odds.size());
+    for (size_t u = 0; u < unknown_odds.size(); ++u)
+      count += rejected[u] = unknown_odds[u] <= threshold;
+    return settings.rejection_in_every_accent ? worst_accent_rejection(v, rejected)
+                                              : fraction(count, v.unknown_count);
+  };
+  size_t low = 0, high = candidates.size();  // the answer's index lies in [low, high]
+  while (low < high) {
+    const size_t middle = (low + high) / 2;
+    if (targeted(candidates[middle]) >= settings.unknown_rejection)
+      high = middle;
+    else
+      low = middle + 1;
+  }
+  if (low == candidates.size()) return std::numeric_limits<double>::infinity();
+  // No lower threshold reaches the target: everything below the first candidate accepts all.
+  return low == 0 &&
+                 targeted(-std::numeric_limits<double>::infinity()) >= settings.unknown_rejection
+             ? -std::numeric_limits<double>::infinity()
+             : candidates[low];
+}
+
+// The template weight, cohort and rejection verifier that recognise the most validation
+// utterances of known words while rejecting the wanted share of unknown ones.
+RuleChoice choose_verifier_on_validation(const ValidationScores& v,
+                                         const ValidationSettings& settings) {
+  RuleChoice best;
+  best.accuracy = -1;
+  for (const int cohort : settings.confidence_cohorts)
+    for (const double weight : settings.template_weights) {
+      std::vector<RecognitionEvidence> heard_right, unknown;
+      std::vector<std::pair<bool, RecognitionEvidence>> known;
+      long right_without_rejection = 0;
+      for (size_t u = 0; u < v.known.size(); ++u) {
+        const auto& [right, scores] = v.known[u];
+        const size_t word = choose(scores, weight, cohort).word;
+        const RecognitionEvidence e = evidence_of(scores, weight, word, cohort, v.known_filler[u]);
+        right_without_rejection += word == right;
+        known.push_back({word == right, e});
+        if (word == right) heard_right.push_back(e);
+      }
+      for (size_t u = 0; u < v.unknown.size(); ++u)
+        unknown.push_back(evidence_of(v.unknown[u], weight,
+                                      choose(v.unknown[u], weight, cohort).word, cohort,
+                                      v.unknown_filler[u]));
+      RejectionVerifier verifier;
+      try {
+        verifier = RejectionVerifier::fit(heard_right, unknown);
+      } catch (const std::invalid_argument&) {
+        continue;  // nothing heard right, or nothing to reject, under this weight
+      }
+      std::vector<double> unknown_odds;
+      for (const RecognitionEvidence& e : unknown) unknown_odds.push_back(verifier.log_odds(e));
+      verifier.set_threshold(verifier_threshold(v, unknown_odds, settings));
+      long right = 0, rejected = v.unknown_count - static_cast<long>(unknown.size());
+      std::vector<char> unknown_rejected(unknown.size());
+      for (const auto& [correct, e] : known) right += correct && verifier.accepts(e);
+      for (size_t u = 0; u < unknown.size(); ++u)
+        rejected += unknown_rejected[u] = !verifier.accepts(unknown[u]);
+      const double accuracy = fraction(right, v.known_count);
+      if (accuracy <= best.accuracy) continue;
+      best = {weight,
+              0,
+              0,
+              0,
+              cohort,
+              verifier,
+              accuracy,
+              fraction(rejected, v.unknown_count),
+              fraction(right_without_rejection, v.known_count),
+              worst_accent_rejection(v, unknown_rejected)};
+    }
+  if (best.accuracy < 0)
+    throw std::runtime_error(
+        "no rejection verifier could be fitted on the validation voices: they need known words "
+        "heard right and unknown words");
+  return best;
 }
 
 // The template weight, combined threshold and confidence threshold that recognise the most
@@ -729,10 +824,9 @@ RuleChoice choose_rule_on_validation(const ValidationScores& v, const Validation
             if (!better) continue;
             best_reaches = reaches;
             best_targeted = targeted;
-            best = {weight,           threshold,
-                    confidence,       filler,
-                    cohort,           accuracy,
-                    rejected_unknown, fraction(right_without_rejection, v.known_count),
+            best = {weight,      threshold,        confidence,
+                    filler,      cohort,           {},
+                    accuracy,    rejected_unknown, fraction(right_without_rejection, v.known_count),
                     worst_accent};
           }
       }
@@ -827,6 +921,12 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     throw std::invalid_argument(
         "validation_rejection_per_accent (--validation-rejection-per-accent) needs validation "
         "voices: set validation_accents or validation_variants");
+  if (settings.validation.rejection_verifier &&
+      (!settings.validation.enabled() || settings.training.template_margin <= 0))
+    throw std::invalid_argument(
+        "a rejection verifier (rejection_verifier, --rejection-verifier) is fitted on validation "
+        "voices' scores: set validation accents or variants (or leave one accent out) and a "
+        "template margin above 0");
   for (const double filler : settings.validation.filler_rejections)
     if (!(filler >= 0 && filler < 100))
       throw std::invalid_argument(
@@ -937,8 +1037,10 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     validation_scored = validation_scores(trained.model, extractor, split);
   }
   if (validation_scored) {
-    chosen = choose_rule_on_validation(*validation_scored, settings.validation,
-                                       trained.model.templates().has_fillers());
+    chosen = settings.validation.rejection_verifier
+                 ? choose_verifier_on_validation(*validation_scored, settings.validation)
+                 : choose_rule_on_validation(*validation_scored, settings.validation,
+                                             trained.model.templates().has_fillers());
     hear_training();
     auto& r = trained.model.recognition();
     r.template_weight = chosen.template_weight;
@@ -946,6 +1048,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     r.confidence_rejection = chosen.confidence_rejection;
     r.confidence_cohort = chosen.confidence_cohort;
     r.filler_rejection = chosen.filler_rejection;
+    r.verifier = chosen.verifier;
     // The rule's figures are relative to each word's reach, which is refitted with the
     // templates, so they carry over to templates of all the training voices.
     if (settings.validation.refit_on_all_training_voices || leaving_accents_out) {
@@ -1043,6 +1146,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["template_means"] = static_cast<double>(trained.model.templates().means());
   m["filler_templates"] = static_cast<double>(trained.model.templates().fillers());
   m["filler_rejection"] = trained.model.recognition().filler_rejection;
+  m["rejection_verifier"] = trained.model.recognition().verifier.empty() ? 0 : 1;
   m["template_projection_dimensions"] =
       static_cast<double>(trained.model.template_projection().output_columns());
   m["rejected_by_filler_known_fraction"] = fraction(known.rejected_by_filler, known.count);

@@ -104,17 +104,40 @@ void SpeechModel::set_warps(std::vector<double> warps, bool by_templates) {
   features_.warp_by_templates = by_templates;
 }
 
-double confidence_of(const std::vector<WordScore>& scores, double template_weight, size_t best,
-                     int cohort) {
+namespace {
+
+// The mean combined score of the `cohort` best words after `best`.
+double cohort_mean(const std::vector<WordScore>& scores, double template_weight, size_t best,
+                   int cohort) {
   std::vector<double> others;
   for (size_t w = 0; w < scores.size(); ++w)
     if (w != best) others.push_back(scores[w].combined(template_weight));
   const auto n = static_cast<size_t>(std::clamp<int>(cohort, 1, static_cast<int>(others.size())));
   std::partial_sort(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(n), others.end());
-  const double mean =
-      std::accumulate(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(n), 0.0) /
-      static_cast<double>(n);
-  return 1.0 - scores[best].combined(template_weight) / (mean + 1e-12);
+  return std::accumulate(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(n), 0.0) /
+         static_cast<double>(n);
+}
+
+}  // namespace
+
+double confidence_of(const std::vector<WordScore>& scores, double template_weight, size_t best,
+                     int cohort) {
+  return 1.0 - scores[best].combined(template_weight) /
+                   (cohort_mean(scores, template_weight, best, cohort) + 1e-12);
+}
+
+RecognitionEvidence evidence_of(const std::vector<WordScore>& scores, double template_weight,
+                                size_t best, int cohort, double filler_distance) {
+  RecognitionEvidence e;
+  e.chosen = scores[best].combined(template_weight);
+  e.runner_up = std::numeric_limits<double>::infinity();
+  for (size_t w = 0; w < scores.size(); ++w)
+    if (w != best) e.runner_up = std::min(e.runner_up, scores[w].combined(template_weight));
+  e.cohort = cohort_mean(scores, template_weight, best, cohort);
+  e.template_distance = scores[best].template_distance;
+  e.filler_distance = filler_distance;
+  e.error = scores[best].error;
+  return e;
 }
 
 FeatureExtractor::WarpCriterion SpeechModel::warp_criterion() const {
@@ -247,11 +270,19 @@ Recognition SpeechModel::recognise_patterns(const Eigen::MatrixXd& patterns) con
     result.rejected_by_error = scores[word].error > 1.0;
     result.rejected = result.rejected_by_error || result.template_distance > 1.0;
   }
+  const double confidence = confidence_of(scores, weight, word, recognition_.confidence_cohort);
+  if (!recognition_.verifier.empty()) {
+    const double filler = templates_.filler_distance(template_input(patterns));
+    result.rejected_by_error = false;
+    result.rejected = !recognition_.verifier.accepts(
+        evidence_of(scores, weight, word, recognition_.confidence_cohort, filler));
+    result.confidence = result.rejected ? 0.0 : confidence;
+    return result;
+  }
   if (recognition_.filler_rejection > 0 && templates_.has_fillers() &&
       recognition_.filler_rejection * templates_.filler_distance(template_input(patterns)) <
           result.template_distance)
     result.rejected = result.rejected_by_filler = true;
-  const double confidence = confidence_of(scores, weight, word, recognition_.confidence_cohort);
   if (recognition_.confidence_rejection > 0 && confidence < recognition_.confidence_rejection)
     result.rejected = true;
   result.confidence = result.rejected ? 0.0 : confidence;
@@ -304,6 +335,7 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(features_.template_energy_weight);
   out.put(recognition_.filler_rejection);
   template_projection_.save(out);
+  recognition_.verifier.save(out);
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -405,6 +437,7 @@ SpeechModel SpeechModel::load(StateReader& in) {
     model.recognition().filler_rejection = filler_rejection;
   }
   if (in.version() >= 12) model.set_template_projection(TemplateProjection::load(in));
+  if (in.version() >= 13) model.recognition().verifier = RejectionVerifier::load(in);
   if (const TemplateProjection& p = model.template_projection(); !p.empty()) {
     const TemplateFeatures compared = model.templates().metric().features;
     const FeatureConfig& heard = model.features();

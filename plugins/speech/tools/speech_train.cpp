@@ -113,6 +113,9 @@ int main(int argc, char** argv) {
   app.add_option("--validation-filler-rejections", settings.validation.filler_rejections,
                  "filler rejections tried on the validation voices (0 = none)")
       ->delimiter(',');
+  app.add_option("--rejection-verifier", settings.validation.rejection_verifier,
+                 "1: accept or reject by a logistic regression over the scores, fitted on the "
+                 "validation voices, instead of the thresholds");
   app.add_option("--bound-bands", settings.bound_bands,
                  "bands of the time-warped distance the trajectories' bounds are measured with")
       ->delimiter(',');

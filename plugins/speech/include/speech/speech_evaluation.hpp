@@ -62,6 +62,10 @@ struct ValidationSettings {
   std::vector<int> confidence_cohorts = {1};
   // Filler rejections tried when the templates hold fillers (0: none).
   std::vector<double> filler_rejections = {0.0, 0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2};
+  // Beyond the thesis (the thirteenth round): instead of the thresholds, a rejection verifier
+  // (RejectionVerifier) is fitted on the validation scores for every template weight and cohort
+  // tried, its threshold the lowest that rejects the wanted share of the unknown words.
+  bool rejection_verifier = false;
 };
 
 struct EvaluationSettings {
@@ -108,7 +112,8 @@ struct EvaluationSettings {
   // utterances' combined scores (0: the two tests apart).
   double combined_rejection_quantile = 0.95;
   // When set, every utterance's word scores are written here (CSV: set, voice, right word (the
-  // vocabulary's size for an unknown word), then error and template distance per word) to study
+  // vocabulary's size for an unknown word), then error and template distance per word, then the
+  // distance to the nearest filler, infinity without fillers) to study
   // decision rules afterwards. Sets: known, unknown (held out), training, and with validation
   // validation_known, validation_unknown (scored against the fitting voices' templates, as the
   // rule was chosen).

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "speech/rejection_verifier.hpp"
 #include "speech/template_projection.hpp"
 #include "speech/trajectory_templates.hpp"
 #include "speech/utterance_features.hpp"
@@ -78,6 +79,10 @@ struct RecognitionSettings {
   // tell an unknown word from a known word in an unfamiliar voice, both far from every word; the
   // fillers say where other words lie.
   double filler_rejection = 0.0;
+  // Beyond the thesis (file version 13): when fitted, it alone accepts or rejects the chosen
+  // word (RejectionVerifier), from the chosen word's scores, its margins over the runner-up and
+  // the cohort, and the nearest filler; the thresholds above are then left out.
+  RejectionVerifier verifier;
 };
 
 // How well one word explains a trajectory: its best prototype's prediction error over the
@@ -95,6 +100,11 @@ struct WordScore {
 double confidence_of(const std::vector<WordScore>& scores, double template_weight, size_t best,
                      int cohort);
 
+// What these scores say about the chosen word `best` under a template weight and confidence
+// cohort, with the distance to the nearest filler (infinity without fillers).
+RecognitionEvidence evidence_of(const std::vector<WordScore>& scores, double template_weight,
+                                size_t best, int cohort, double filler_distance);
+
 // One learned PB vector and the word it stands for.
 struct PbPrototype {
   size_t word = 0;
@@ -109,9 +119,9 @@ class SpeechModel {
   // the confidence rejection, version 7 the band scale, the log compression and the frequency
   // warps, version 8 the ensemble members, version 9 the templates' features (SOM trajectory
   // or band patterns), version 10 the template cepstra, version 11 the filler templates and
-  // the filler rejection, version 12 the template projection; older files (from version 2)
-  // still load.
-  static constexpr uint32_t kVersion = 12;
+  // the filler rejection, version 12 the template projection, version 13 the rejection
+  // verifier; older files (from version 2) still load.
+  static constexpr uint32_t kVersion = 13;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.
