@@ -1,12 +1,12 @@
 // The three shipped speech models (models/<vocabulary>.speech-model) on a held-out sample made
 // at test time: every word of the vocabulary and every unknown word, spoken with espeak-ng in
 // voices of the held-out accents and variants, at speeds and pitches the corpus does not use.
-// The floors are the accuracy and rejection measured on these samples (since the twelfth round,
-// the words' and phrases' templates of cepstra with the loudness, through a discriminant
-// projection, and their fillers, the rules chosen with each training accent left out; the
-// commands' of band patterns; all from 174 training voices: words 0.975 and 0.85, phrases 1.0
-// and 0.97, commands (seed 3 alone) 0.96 and 0.97; chance 0.05, 0.08, 0.04) less about 0.1 for
-// other espeak-ng versions; docs/speech.md has the full held-out figures.
+// The floors are the accuracy and rejection measured on these samples (since the thirteenth
+// round, the words' and phrases' templates of cepstra with the loudness, through a discriminant
+// projection, and their fillers, accepted or rejected by a verifier fitted with each training
+// accent left out; the commands' of band patterns; all from 174 training voices: words 0.99 and
+// 0.93, phrases 1.0 and 0.97, commands (seed 3 alone) 0.96 and 0.97; chance 0.05, 0.08, 0.04)
+// less about 0.1 for other espeak-ng versions; docs/speech.md has the full held-out figures.
 #include <gtest/gtest.h>
 
 #include <cubsim/nn/model_file.hpp>
@@ -103,7 +103,7 @@ TEST(ShippedSpeechModels, AreOfTheCurrentFileVersion) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Vocabularies, ShippedSpeechModel,
-                         testing::Values(ShippedVocabulary{"words", 0.85, 0.78},
+                         testing::Values(ShippedVocabulary{"words", 0.88, 0.82},
                                          ShippedVocabulary{"phrases", 0.90, 0.90},
                                          ShippedVocabulary{"commands", 0.87, 0.84}),
                          [](const auto& info) { return info.param.name; });
