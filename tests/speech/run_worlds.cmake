@@ -212,11 +212,16 @@ file(READ ${OUT}/projected.json report)
 foreach(key template_projection_dimensions accuracy validation_rejected_unknown_fraction)
   string(JSON ${key} GET ${report} metrics speech_eval ${key})
 endforeach()
-run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
-    --set speech_eval.model=${OUT}/projected/speech_words.speech-model
-    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
-    --report ${OUT}/projected_again.json --output ${OUT}/projected_again)
-file(READ ${OUT}/projected_again.json report)
+# The model a run saved in OUT/NAME, heard again as it is: its report in `report`.
+function(hear_saved_model name)
+  run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+      --set speech_eval.model=${OUT}/${name}/speech_words.speech-model
+      --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+      --report ${OUT}/${name}_again.json --output ${OUT}/${name}_again)
+  file(READ ${OUT}/${name}_again.json saved_report)
+  set(report "${saved_report}" PARENT_SCOPE)
+endfunction()
+hear_saved_model(projected)
 string(JSON again_dimensions GET ${report} metrics speech_eval template_projection_dimensions)
 string(JSON again_accuracy GET ${report} metrics speech_eval accuracy)
 if(NOT template_projection_dimensions EQUAL 8 OR NOT again_dimensions EQUAL 8
@@ -235,13 +240,14 @@ expect_refused("filler classes without fillers" "template_projection_fillers"
                --set speech_eval.template_projection_fillers=true --output ${OUT}/bad_classes)
 # Leaving one accent out: each of the 3 training accents in turn is scored against the other
 # two, so every training utterance (6 voices x 30 words) is a validation utterance.
-run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
+set(leave_out_args --set speech_eval.corpus=${OUT}/corpus
     --set speech_eval.model=${OUT}/eval/speech_words.speech-model
     --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
     --set speech_eval.template_margin=1.0 --set speech_eval.template_groups=voice
     --set speech_eval.template_band=1 --set "speech_eval.validation_template_weights=0 64"
-    --set speech_eval.validation_leave_one_accent_out=true --set speech_eval.fillers=true
-    --report ${OUT}/leave_out.json --output ${OUT}/leave_out)
+    --set speech_eval.validation_leave_one_accent_out=true --set speech_eval.fillers=true)
+run(${CUBSIM} run ${EVAL_WORLD} ${leave_out_args} --report ${OUT}/leave_out.json
+    --output ${OUT}/leave_out)
 file(READ ${OUT}/leave_out.json report)
 foreach(key validation_utterances validation_leave_one_accent_out filler_templates template_means
             validation_rejected_unknown_fraction)
@@ -260,12 +266,7 @@ expect_refused("leaving one accent out beside validation variants" "leave-one-ac
 # The rejection verifier (RejectionVerifier), fitted on the folds' scores with the fillers: it
 # rejects the wanted share of every validation accent's unknown words, and the saved model, heard
 # again as it is, decides by it alike. Without validation voices to fit it on it is refused.
-run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
-    --set speech_eval.model=${OUT}/eval/speech_words.speech-model
-    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
-    --set speech_eval.template_margin=1.0 --set speech_eval.template_groups=voice
-    --set speech_eval.template_band=1 --set "speech_eval.validation_template_weights=0 64"
-    --set speech_eval.validation_leave_one_accent_out=true --set speech_eval.fillers=true
+run(${CUBSIM} run ${EVAL_WORLD} ${leave_out_args}
     --set speech_eval.validation_rejection_per_accent=true
     --set speech_eval.rejection_verifier=true
     --report ${OUT}/verified.json --output ${OUT}/verified)
@@ -274,11 +275,7 @@ foreach(key rejection_verifier accuracy rejected_unknown_fraction
             validation_worst_accent_rejected_unknown_fraction)
   string(JSON ${key} GET ${report} metrics speech_eval ${key})
 endforeach()
-run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
-    --set speech_eval.model=${OUT}/verified/speech_words.speech-model
-    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
-    --report ${OUT}/verified_again.json --output ${OUT}/verified_again)
-file(READ ${OUT}/verified_again.json report)
+hear_saved_model(verified)
 string(JSON again_verifier GET ${report} metrics speech_eval rejection_verifier)
 string(JSON again_accuracy GET ${report} metrics speech_eval accuracy)
 string(JSON again_rejected GET ${report} metrics speech_eval rejected_unknown_fraction)
