@@ -162,7 +162,9 @@ TrainedSpeech train_speech_model(const std::vector<LabelledPatterns>& utterances
   auto start = Clock::now();
   // The SOM hears the standardised bands alone, not the template cepstra after them.
   std::vector<LabelledPatterns> heard_by_som = utterances;
-  for (LabelledPatterns& u : heard_by_som) u.patterns = som_part(u.patterns, features.bands);
+  // Copied out first: assigning a matrix a block of itself frees what the block reads.
+  for (LabelledPatterns& u : heard_by_som)
+    u.patterns = Eigen::MatrixXd(som_part(u.patterns, features.bands));
   nn::SelfOrganisingMap som = train_som(heard_by_som, s, rng);
   record.som_feature_performance = som_feature_performance(som, heard_by_som);
   record.som_seconds = seconds_since(start);

@@ -105,6 +105,7 @@ class StateReader {
   }
   void raw(void* out, size_t size) {
     check(size);
+    if (size == 0) return;  // an empty vector's data() may be null, which memcpy must not get
     std::memcpy(out, bytes_.data() + at_, size);
     at_ += size;
   }
