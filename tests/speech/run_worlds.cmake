@@ -9,17 +9,28 @@ function(run)
   set(last_output "${out}${err}" PARENT_SCOPE)
 endfunction()
 
+# Runs the evaluation world with ARGS into OUT/NAME: `report` is its report, and each of KEYS
+# (as PREFIX then the key, when given) is set to the figure the report gives under
+# metrics.speech_eval.
+function(evaluate name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "PREFIX" "KEYS;ARGS")
+  run(${CUBSIM} run ${EVAL_WORLD} ${arg_ARGS} --report ${OUT}/${name}.json --output ${OUT}/${name})
+  file(READ ${OUT}/${name}.json json)
+  set(report "${json}" PARENT_SCOPE)
+  foreach(key ${arg_KEYS})
+    string(JSON value GET ${json} metrics speech_eval ${key})
+    set(${arg_PREFIX}${key} "${value}" PARENT_SCOPE)
+  endforeach()
+endfunction()
+
 run(${CORPUS_TOOL} --out ${OUT}/corpus --vocabulary words
     --accents en-gb,en-us,en-gb-x-rp,en-029 --variants m1,f2,m3)
-run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
-    --set speech_eval.epochs=600 --set speech_eval.som_cycles=20
-    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
-    --report ${OUT}/eval.json --output ${OUT}/eval)
-file(READ ${OUT}/eval.json report)
-foreach(key utterances accuracy rejected_unknown_fraction som_feature_performance
-            rnnpb_final_square_error ms_per_second_of_audio accuracy_in_noise)
-  string(JSON ${key} GET ${report} metrics speech_eval ${key})
-endforeach()
+evaluate(eval
+         KEYS utterances accuracy rejected_unknown_fraction som_feature_performance
+              rnnpb_final_square_error ms_per_second_of_audio accuracy_in_noise
+         ARGS --set speech_eval.corpus=${OUT}/corpus
+              --set speech_eval.epochs=600 --set speech_eval.som_cycles=20
+              --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3)
 # 6 held-out voices (en-029 with any variant, or variant m3) x 30 words.
 if(NOT utterances EQUAL 180)
   message(FATAL_ERROR "evaluated ${utterances} utterances, expected 180")
@@ -48,16 +59,14 @@ endif()
 # Beyond the thesis's rule: the trained model evaluated again with the word chosen by error plus
 # distance to one template mean per training accent (3 accents x 20 words), and rejected by the
 # combined threshold.
-run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
-    --set speech_eval.model=${OUT}/eval/speech_words.speech-model
-    --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
-    --set speech_eval.template_margin=1.0 --set speech_eval.template_weight=1
-    --set speech_eval.template_groups=accent --set speech_eval.combined_rejection_quantile=0.99
-    --report ${OUT}/combined.json --output ${OUT}/combined)
-file(READ ${OUT}/combined.json report)
-foreach(key accuracy_without_rejection template_means combined_rejection)
-  string(JSON ${key} GET ${report} metrics speech_eval ${key})
-endforeach()
+evaluate(combined
+         KEYS accuracy_without_rejection template_means combined_rejection
+         ARGS --set speech_eval.corpus=${OUT}/corpus
+              --set speech_eval.model=${OUT}/eval/speech_words.speech-model
+              --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
+              --set speech_eval.template_margin=1.0 --set speech_eval.template_weight=1
+              --set speech_eval.template_groups=accent
+              --set speech_eval.combined_rejection_quantile=0.99)
 if(NOT template_means EQUAL 60 OR accuracy_without_rejection LESS 0.15
    OR NOT combined_rejection GREATER 0)
   message(FATAL_ERROR "combined rule: ${template_means} means, accuracy "
@@ -75,14 +84,11 @@ set(validated_rule_args --set speech_eval.corpus=${OUT}/corpus
     --set speech_eval.template_neighbours=3 --set speech_eval.template_band=1
     --set speech_eval.validation_variants=f2
     --set "speech_eval.validation_template_weights=0 64")
-run(${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
-    --set speech_eval.scores_csv=${OUT}/validated_scores.csv
-    --report ${OUT}/validated.json --output ${OUT}/validated)
-file(READ ${OUT}/validated.json report)
-foreach(key validation_accuracy validation_rejected_unknown_fraction template_means template_band
-            accuracy_without_rejection template_weight)
-  string(JSON ${key} GET ${report} metrics speech_eval ${key})
-endforeach()
+evaluate(validated
+         KEYS validation_accuracy validation_rejected_unknown_fraction template_means template_band
+              accuracy_without_rejection template_weight
+         ARGS ${validated_rule_args}
+              --set speech_eval.scores_csv=${OUT}/validated_scores.csv)
 if(NOT template_means EQUAL 120 OR NOT template_band EQUAL 1 OR validation_accuracy LESS 0.1
    OR validation_rejected_unknown_fraction LESS 0.9 OR accuracy_without_rejection LESS 0.15
    OR NOT (template_weight EQUAL 0 OR template_weight EQUAL 64))
@@ -110,16 +116,12 @@ endif()
 # The same rule asked to reject 0.9 of the unknown words in every validation accent (the f2
 # voice of each of the 3 training accents): it does in the accent that rejects the fewest, and
 # the stricter target recognises no more validation words than the target over all of them.
-run(${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
-    --set speech_eval.validation_rejection_per_accent=true
-    --report ${OUT}/per_accent.json --output ${OUT}/per_accent)
 string(JSON overall_worst GET ${report} metrics speech_eval
        validation_worst_accent_rejected_unknown_fraction)
-file(READ ${OUT}/per_accent.json report)
-foreach(key validation_accuracy validation_worst_accent_rejected_unknown_fraction
-            validation_rejected_unknown_fraction validation_rejection_per_accent)
-  string(JSON per_accent_${key} GET ${report} metrics speech_eval ${key})
-endforeach()
+evaluate(per_accent PREFIX per_accent_
+         KEYS validation_accuracy validation_worst_accent_rejected_unknown_fraction
+              validation_rejected_unknown_fraction validation_rejection_per_accent
+         ARGS ${validated_rule_args} --set speech_eval.validation_rejection_per_accent=true)
 if(NOT per_accent_validation_rejection_per_accent EQUAL 1
    OR per_accent_validation_worst_accent_rejected_unknown_fraction LESS 0.9
    OR per_accent_validation_worst_accent_rejected_unknown_fraction GREATER
@@ -188,13 +190,10 @@ if(NOT cat_count EQUAL 9 OR NOT held_out_cat_count EQUAL 0)
 endif()
 # The rule chosen with the fillers of the 4 fitting voices, refitted with those of all 6
 # training voices (m3 is held out in this split): 6 x 60 filler templates.
-run(${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args} --set speech_eval.fillers=true
-    --report ${OUT}/fillers.json --output ${OUT}/fillers)
-file(READ ${OUT}/fillers.json report)
-foreach(key filler_templates filler_rejection validation_rejected_unknown_fraction
-            rejected_by_filler_unknown_fraction)
-  string(JSON ${key} GET ${report} metrics speech_eval ${key})
-endforeach()
+evaluate(fillers
+         KEYS filler_templates filler_rejection validation_rejected_unknown_fraction
+              rejected_by_filler_unknown_fraction
+         ARGS ${validated_rule_args} --set speech_eval.fillers=true)
 if(NOT filler_templates EQUAL 360 OR filler_rejection LESS 0 OR filler_rejection GREATER 1.2
    OR validation_rejected_unknown_fraction LESS 0.9)
   message(FATAL_ERROR "fillers: ${filler_templates} templates (360), rejection ${filler_rejection}, "
@@ -206,20 +205,15 @@ endif()
 set(projected_args ${validated_rule_args} --set speech_eval.fillers=true
     --set speech_eval.template_features=cepstra --set speech_eval.template_cepstra=13
     --set speech_eval.template_projection=8 --set speech_eval.template_projection_fillers=true)
-run(${CUBSIM} run ${EVAL_WORLD} ${projected_args} --report ${OUT}/projected.json
-    --output ${OUT}/projected)
-file(READ ${OUT}/projected.json report)
-foreach(key template_projection_dimensions accuracy validation_rejected_unknown_fraction)
-  string(JSON ${key} GET ${report} metrics speech_eval ${key})
-endforeach()
+evaluate(projected
+         KEYS template_projection_dimensions accuracy validation_rejected_unknown_fraction
+         ARGS ${projected_args})
 # The model a run saved in OUT/NAME, heard again as it is: its report in `report`.
 function(hear_saved_model name)
-  run(${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
-      --set speech_eval.model=${OUT}/${name}/speech_words.speech-model
-      --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3
-      --report ${OUT}/${name}_again.json --output ${OUT}/${name}_again)
-  file(READ ${OUT}/${name}_again.json saved_report)
-  set(report "${saved_report}" PARENT_SCOPE)
+  evaluate(${name}_again ARGS --set speech_eval.corpus=${OUT}/corpus
+           --set speech_eval.model=${OUT}/${name}/speech_words.speech-model
+           --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3)
+  set(report "${report}" PARENT_SCOPE)
 endfunction()
 hear_saved_model(projected)
 string(JSON again_dimensions GET ${report} metrics speech_eval template_projection_dimensions)
@@ -246,13 +240,10 @@ set(leave_out_args --set speech_eval.corpus=${OUT}/corpus
     --set speech_eval.template_margin=1.0 --set speech_eval.template_groups=voice
     --set speech_eval.template_band=1 --set "speech_eval.validation_template_weights=0 64"
     --set speech_eval.validation_leave_one_accent_out=true --set speech_eval.fillers=true)
-run(${CUBSIM} run ${EVAL_WORLD} ${leave_out_args} --report ${OUT}/leave_out.json
-    --output ${OUT}/leave_out)
-file(READ ${OUT}/leave_out.json report)
-foreach(key validation_utterances validation_leave_one_accent_out filler_templates template_means
-            validation_rejected_unknown_fraction)
-  string(JSON ${key} GET ${report} metrics speech_eval ${key})
-endforeach()
+evaluate(leave_out
+         KEYS validation_utterances validation_leave_one_accent_out filler_templates template_means
+              validation_rejected_unknown_fraction
+         ARGS ${leave_out_args})
 if(NOT validation_utterances EQUAL 180 OR NOT validation_leave_one_accent_out EQUAL 1
    OR NOT filler_templates EQUAL 360 OR NOT template_means EQUAL 480
    OR validation_rejected_unknown_fraction LESS 0.9)
@@ -266,15 +257,12 @@ expect_refused("leaving one accent out beside validation variants" "leave-one-ac
 # The rejection verifier (RejectionVerifier), fitted on the folds' scores with the fillers: it
 # rejects the wanted share of every validation accent's unknown words, and the saved model, heard
 # again as it is, decides by it alike. Without validation voices to fit it on it is refused.
-run(${CUBSIM} run ${EVAL_WORLD} ${leave_out_args}
-    --set speech_eval.validation_rejection_per_accent=true
-    --set speech_eval.rejection_verifier=true
-    --report ${OUT}/verified.json --output ${OUT}/verified)
-file(READ ${OUT}/verified.json report)
-foreach(key rejection_verifier accuracy rejected_unknown_fraction
-            validation_worst_accent_rejected_unknown_fraction)
-  string(JSON ${key} GET ${report} metrics speech_eval ${key})
-endforeach()
+evaluate(verified
+         KEYS rejection_verifier accuracy rejected_unknown_fraction
+              validation_worst_accent_rejected_unknown_fraction
+         ARGS ${leave_out_args}
+              --set speech_eval.validation_rejection_per_accent=true
+              --set speech_eval.rejection_verifier=true)
 hear_saved_model(verified)
 string(JSON again_verifier GET ${report} metrics speech_eval rejection_verifier)
 string(JSON again_accuracy GET ${report} metrics speech_eval accuracy)
