@@ -251,9 +251,23 @@ if(NOT validation_utterances EQUAL 180 OR NOT validation_leave_one_accent_out EQ
                       "(180), ${filler_templates} filler templates (360), ${template_means} "
                       "means (120 + 360), rejects ${validation_rejected_unknown_fraction}")
 endif()
-expect_refused("leaving one accent out beside validation variants" "leave-one-accent-out"
-               ${CUBSIM} run ${EVAL_WORLD} ${validated_rule_args}
-               --set speech_eval.validation_leave_one_accent_out=true --output ${OUT}/bad_fold)
+# Validation variants beside leaving one accent out add a fold: f2 held out of every accent, as
+# held-out variants are new voices of accents the templates heard. Its 3 voices x 30 words are
+# scored again, its unknown words a fourth group that must reject the wanted share too.
+evaluate(variant_fold
+         KEYS validation_utterances validation_rejection_groups
+              validation_worst_accent_rejected_unknown_fraction
+         ARGS ${leave_out_args} --set speech_eval.validation_variants=f2
+              --set speech_eval.validation_rejection_per_accent=true)
+if(NOT validation_utterances EQUAL 270 OR NOT validation_rejection_groups EQUAL 4
+   OR validation_worst_accent_rejected_unknown_fraction LESS 0.9)
+  message(FATAL_ERROR "variant fold: ${validation_utterances} validation utterances (270), "
+                      "${validation_rejection_groups} rejection groups (4), the worst rejects "
+                      "${validation_worst_accent_rejected_unknown_fraction}")
+endif()
+expect_refused("leaving one accent out beside validation accents" "leave-one-accent-out"
+               ${CUBSIM} run ${EVAL_WORLD} ${leave_out_args}
+               --set speech_eval.validation_accents=en-us --output ${OUT}/bad_fold)
 # The rejection verifier (RejectionVerifier), fitted on the folds' scores with the fillers: it
 # rejects the wanted share of every validation accent's unknown words, and the saved model, heard
 # again as it is, decides by it alike. Without validation voices to fit it on it is refused.

@@ -545,6 +545,15 @@ struct ValidationScores {
   std::vector<long> unknown_accent_count;
 };
 
+// The index of a rejection group (an accent, or a fold of held-out variants) in `groups`,
+// added when new.
+size_t group_index(std::vector<std::string>& groups, const std::string& group) {
+  const auto found = std::find(groups.begin(), groups.end(), group);
+  if (found != groups.end()) return static_cast<size_t>(found - groups.begin());
+  groups.push_back(group);
+  return groups.size() - 1;
+}
+
 // The index of the voice's accent in `accents`, added when new.
 size_t accent_index(std::vector<std::string>& accents, const std::string& voice) {
   const std::string accent = parse_voice(voice).accent;
@@ -555,11 +564,12 @@ size_t accent_index(std::vector<std::string>& accents, const std::string& voice)
 }
 
 // Scores these validation utterances against the model's templates as they are, adding them
-// to `v`; `accents` names the accents of v.unknown_accent_count, kept over calls.
+// to `v`; `accents` names the rejection groups of v.unknown_accent_count, kept over calls: each
+// unknown utterance's accent, or `fold_group` for all of them when it is given.
 void add_validation_scores(const SpeechModel& model, FeatureExtractor& extractor,
                            const std::vector<const Utterance*>& known,
                            const std::vector<const Utterance*>& unknown, ValidationScores& v,
-                           std::vector<std::string>& accents) {
+                           std::vector<std::string>& accents, const std::string& fold_group = {}) {
   v.known_count += static_cast<long>(known.size());
   v.unknown_count += static_cast<long>(unknown.size());
   for (const Utterance* u : known)
@@ -569,7 +579,8 @@ void add_validation_scores(const SpeechModel& model, FeatureExtractor& extractor
       v.known_filler.push_back(model.templates().filler_distance(model.template_input(*patterns)));
     }
   for (const Utterance* u : unknown) {
-    const size_t accent = accent_index(accents, u->entry.voice);
+    const size_t accent = fold_group.empty() ? accent_index(accents, u->entry.voice)
+                                             : group_index(accents, fold_group);
     v.unknown_accent_count.resize(accents.size());
     ++v.unknown_accent_count[accent];
     if (const auto patterns = extractor.temporal_patterns(u->samples)) {
@@ -597,10 +608,34 @@ ValidationScores validation_scores(const SpeechModel& model, FeatureExtractor& e
   return v;
 }
 
+// Scores one validation fold: the training utterances `in_fold` picks are scored against
+// templates (and fillers) fitted on the others, its unknown utterances counted as `group`.
+void add_fold_scores(SpeechModel& model, FeatureExtractor& extractor, const CorpusSplit& split,
+                     const std::vector<std::string>& labels, const EvaluationSettings& settings,
+                     const std::function<bool(const Utterance&)>& in_fold, const std::string& group,
+                     const std::function<void()>& hear_training,
+                     const std::function<void()>& hear_new, ValidationScores& v,
+                     std::vector<std::string>& groups) {
+  std::vector<Utterance> fit, fillers;
+  std::vector<const Utterance*> known, unknown;
+  for (const Utterance& u : split.training) in_fold(u) ? known.push_back(&u) : fit.push_back(u);
+  for (const Utterance& u : split.validation_unknown)
+    if (in_fold(u)) unknown.push_back(&u);
+  for (const Utterance& u : split.fillers)
+    if (!in_fold(u)) fillers.push_back(u);
+  fit_all_templates(model, extractor, fit, fillers, labels, settings, hear_training);
+  if (settings.use_fillers) fit_fillers(model, extractor, fillers);
+  hear_new();
+  add_validation_scores(model, extractor, known, unknown, v, groups, group);
+  hear_training();
+}
+
 // Leave one accent out (ValidationSettings::leave_one_accent_out): each training accent in turn
 // is scored against templates (and fillers) fitted on the other accents' voices, so that every
-// validation voice is of an accent the templates have not heard, as a held-out voice is. The
-// model's templates are left fitted on the last fold; the caller refits them.
+// validation voice is of an accent the templates have not heard, as a held-out voice is. With
+// validation variants, one fold more holds those variants out of every accent, as the held-out
+// variants are: new voices of accents the templates have heard. The model's templates are left
+// fitted on the last fold; the caller refits them.
 ValidationScores leave_one_accent_out_scores(SpeechModel& model, FeatureExtractor& extractor,
                                              const CorpusSplit& split,
                                              const std::vector<std::string>& labels,
@@ -609,23 +644,21 @@ ValidationScores leave_one_accent_out_scores(SpeechModel& model, FeatureExtracto
                                              const std::function<void()>& hear_new) {
   std::vector<std::string> folds;
   for (const Utterance& u : split.training) accent_index(folds, u.entry.voice);
-  const auto accent_of = [](const Utterance& u) { return parse_voice(u.entry.voice).accent; };
   ValidationScores v;
-  std::vector<std::string> accents;
-  for (const std::string& accent : folds) {
-    std::vector<Utterance> fit, fillers;
-    std::vector<const Utterance*> known, unknown;
-    for (const Utterance& u : split.training)
-      accent_of(u) == accent ? known.push_back(&u) : fit.push_back(u);
-    for (const Utterance& u : split.validation_unknown)
-      if (accent_of(u) == accent) unknown.push_back(&u);
-    for (const Utterance& u : split.fillers)
-      if (accent_of(u) != accent) fillers.push_back(u);
-    fit_all_templates(model, extractor, fit, fillers, labels, settings, hear_training);
-    if (settings.use_fillers) fit_fillers(model, extractor, fillers);
-    hear_new();
-    add_validation_scores(model, extractor, known, unknown, v, accents);
-    hear_training();
+  std::vector<std::string> groups;
+  for (const std::string& accent : folds)
+    add_fold_scores(
+        model, extractor, split, labels, settings,
+        [&](const Utterance& u) { return parse_voice(u.entry.voice).accent == accent; }, accent,
+        hear_training, hear_new, v, groups);
+  const auto& variants = settings.validation.variants;
+  if (!variants.empty()) {
+    std::string group = "variants";
+    for (const std::string& variant : variants) group += " " + variant;
+    add_fold_scores(
+        model, extractor, split, labels, settings,
+        [&](const Utterance& u) { return contains(variants, parse_voice(u.entry.voice).variant); },
+        group, hear_training, hear_new, v, groups);
   }
   return v;
 }
@@ -911,12 +944,11 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
         "words from 0 to 1, not " +
         std::to_string(settings.validation.unknown_rejection));
   if (settings.validation.leave_one_accent_out &&
-      (!settings.validation.accents.empty() || !settings.validation.variants.empty() ||
-       settings.validation.train_on_fitting_voices_only))
+      (!settings.validation.accents.empty() || settings.validation.train_on_fitting_voices_only))
     throw std::invalid_argument(
         "leaving one accent out (validation_leave_one_accent_out, "
         "--validation-leave-one-accent-out) takes every training accent in turn: give no "
-        "validation accents or variants, nor train on fitting voices only");
+        "validation accents (validation variants add a fold), nor train on fitting voices only");
   if (settings.validation.rejection_in_every_accent && !settings.validation.enabled())
     throw std::invalid_argument(
         "validation_rejection_per_accent (--validation-rejection-per-accent) needs validation "
@@ -1141,6 +1173,10 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
             ? static_cast<double>(validation_scored->known_count + validation_scored->unknown_count)
             : static_cast<double>(split.validation_known.size() + split.validation_unknown.size());
     m["validation_leave_one_accent_out"] = leaving_accents_out;
+    // Rejection groups: the accents, and the fold of validation variants when there is one.
+    m["validation_rejection_groups"] =
+        validation_scored ? static_cast<double>(validation_scored->unknown_accent_count.size())
+                          : 0.0;
     m["fit_utterances"] = static_cast<double>(split.fit.size());
   }
   m["template_means"] = static_cast<double>(trained.model.templates().means());
