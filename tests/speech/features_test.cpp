@@ -152,6 +152,43 @@ TEST(Features, TemplateCepstraFollowTheBandsAndKeepTheLoudness) {
   EXPECT_THROW(cubsim::speech::FeatureExtractor{config}, std::invalid_argument);
 }
 
+TEST(Features, DeltaCoefficientsAreTheSlopeOfALineAndRepeatTheEnds) {
+  Eigen::MatrixXd rows(6, 2);
+  for (int t = 0; t < 6; ++t) rows.row(t) << 3.0 * t, 5.0;  // a line and a constant
+  const Eigen::MatrixXd deltas = cubsim::speech::delta_coefficients(rows);
+  for (int t = 2; t < 4; ++t) EXPECT_NEAR(deltas(t, 0), 3.0, 1e-12) << t;
+  EXPECT_NEAR(deltas(0, 0), (3.0 + 2 * 6.0) / 10, 1e-12);  // x_-1 = x_-2 = x_0
+  EXPECT_NEAR(deltas(5, 0), (3.0 + 2 * 6.0) / 10, 1e-12);
+  EXPECT_EQ(deltas.col(1), Eigen::VectorXd::Zero(6));
+}
+
+TEST(Features, DeltaCepstraFollowTheCepstraTimesTheirWeight) {
+  std::vector<float> clip(8000, 0.0f);
+  const auto tone = sine(700, 4000);
+  for (size_t i = 0; i < tone.size(); ++i)  // rising loudness: c0 climbs, its delta is positive
+    clip[2000 + i] = tone[i] * static_cast<float>(0.1 + 0.9 * double(i) / double(tone.size()));
+  cubsim::speech::FeatureConfig config;
+  config.template_cepstra = 13;
+  cubsim::speech::FeatureExtractor statics(config);
+  config.template_delta_weight = 2;
+  cubsim::speech::FeatureExtractor with_deltas(config);
+  const Eigen::MatrixXd plain = *statics.temporal_patterns(clip);
+  const Eigen::MatrixXd all = *with_deltas.temporal_patterns(clip);
+  ASSERT_EQ(config.template_columns(), 26);
+  ASSERT_EQ(all.cols(), config.bands + 26);
+  EXPECT_EQ(all.leftCols(config.bands + 13), plain);
+  const Eigen::MatrixXd cepstra = cubsim::speech::cepstra_part(plain, config.bands);
+  EXPECT_TRUE(all.rightCols(13).isApprox(2 * cubsim::speech::delta_coefficients(cepstra)));
+  // Away from the onset and offset clicks, which fill every band for a pattern or two.
+  EXPECT_GT(all.rightCols(13).col(0).segment(4, 12).minCoeff(), 0);
+
+  config.template_delta_weight = -1;
+  EXPECT_THROW(cubsim::speech::FeatureExtractor{config}, std::invalid_argument);
+  config.template_delta_weight = 1;
+  config.template_cepstra = 0;  // deltas of no cepstra
+  EXPECT_THROW(cubsim::speech::FeatureExtractor{config}, std::invalid_argument);
+}
+
 TEST(Corpus, VoiceNamesAndFileNamesRoundTrip) {
   const auto voice = cubsim::speech::parse_voice("en-gb-x-gbclan+f2-s150-p60");
   EXPECT_EQ(voice.accent, "en-gb-x-gbclan");

@@ -439,6 +439,35 @@ TEST(SpeechModel, RejectsWhatLiesNearerAFillerAndKeepsTheFillersWhenReloaded) {
                std::invalid_argument);
 }
 
+// Beyond the thesis (file version 14): delta cepstra after the cepstra. The templates compare
+// both, the words are still heard by them alone, and a reload keeps the deltas' weight, so the
+// reloaded model hears the same distances; a stored weight below 0 is refused.
+TEST(SpeechModel, ComparesDeltaCepstraAndKeepsTheirWeightWhenReloaded) {
+  cubsim::speech::FeatureConfig config;
+  config.template_cepstra = 13;
+  config.template_delta_weight = 2;
+  cubsim::speech::FeatureExtractor extractor(config);
+  cubsim::speech::FeatureExtractor plain({});
+  auto model = quick_model(plain).model;
+  EXPECT_THROW(model.set_template_cepstra(0, 1, 2), std::invalid_argument);
+  model.set_template_cepstra(13, 1, 2);
+  using cubsim::speech::TemplateFeatures;
+  hear_three_voices_by_templates_alone(model, extractor, TemplateFeatures::Cepstra);
+  const auto rise = extractor.temporal_patterns(word("rise", 1.02));
+  ASSERT_TRUE(rise);
+  EXPECT_EQ(model.template_input(*rise).cols(), 26);
+  for (const auto& label : kLabels)
+    EXPECT_EQ(model.recognise(extractor.temporal_patterns(word(label, 1.02))).label, label);
+
+  const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_deltas.speech-model";
+  cubsim::nn::save_model(path, model);
+  const auto loaded = cubsim::speech::load_speech_model(path);
+  EXPECT_EQ(loaded.features().template_delta_weight, 2);
+  EXPECT_DOUBLE_EQ(loaded.recognise(rise).template_distance,
+                   model.recognise(rise).template_distance);
+  std::filesystem::remove(path);
+}
+
 // Beyond the thesis (file version 12): a template projection fitted on the training voices'
 // cepstra. The templates then compare its directions, the words are still heard, and a reload
 // keeps the map, so the reloaded model measures the same distances; a stored projection that

@@ -50,6 +50,8 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.features.template_cepstra = param("template_cepstra", s.features.template_cepstra);
     s.features.template_energy_weight =
         param("template_energy_weight", s.features.template_energy_weight);
+    s.features.template_delta_weight =
+        param("template_delta_weight", s.features.template_delta_weight);
     s.template_projection = param("template_projection", s.template_projection);
     s.template_projection_regularisation =
         param("template_projection_regularisation", s.template_projection_regularisation);

@@ -412,7 +412,7 @@ void check_template_projection(const EvaluationSettings& settings, const Feature
   const int n = settings.template_projection;
   const TemplateFeatures compared = settings.template_metric.features;
   const int columns =
-      compared == TemplateFeatures::Cepstra ? front_end.template_cepstra : front_end.bands;
+      compared == TemplateFeatures::Cepstra ? front_end.template_columns() : front_end.bands;
   if (n < -1 || (n > 0 && (compared == TemplateFeatures::SomTrajectory || n > columns)))
     throw std::invalid_argument(
         "template_projection (--template-projection) " + std::to_string(n) + ": give 1 to the " +
@@ -1013,11 +1013,12 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   if (warps_added) given->set_warps(settings.features.warps, settings.features.warp_by_templates);
   // Template cepstra given for a model heard without them: its SOM and RNNPB hear as before.
   if (given && settings.features.template_cepstra > 0) {
-    given->set_template_cepstra(settings.features.template_cepstra,
-                                settings.features.template_energy_weight);
+    const FeatureConfig& f = settings.features;
+    given->set_template_cepstra(f.template_cepstra, f.template_energy_weight,
+                                f.template_delta_weight);
     for (SpeechModel& member : given->members())
-      member.set_template_cepstra(settings.features.template_cepstra,
-                                  settings.features.template_energy_weight);
+      member.set_template_cepstra(f.template_cepstra, f.template_energy_weight,
+                                  f.template_delta_weight);
   }
   const FeatureConfig& front_end = given ? given->features() : settings.features;
   if (settings.template_metric.features == TemplateFeatures::Cepstra &&
@@ -1180,6 +1181,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     m["fit_utterances"] = static_cast<double>(split.fit.size());
   }
   m["template_means"] = static_cast<double>(trained.model.templates().means());
+  m["template_delta_weight"] = trained.model.features().template_delta_weight;
   m["filler_templates"] = static_cast<double>(trained.model.templates().fillers());
   m["filler_rejection"] = trained.model.recognition().filler_rejection;
   m["rejection_verifier"] = trained.model.recognition().verifier.empty() ? 0 : 1;

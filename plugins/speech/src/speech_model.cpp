@@ -87,10 +87,11 @@ nn::Sequence SpeechModel::template_input(const Eigen::MatrixXd& patterns,
   return som_trajectory(patterns);
 }
 
-void SpeechModel::set_template_cepstra(int cepstra, double energy_weight) {
+void SpeechModel::set_template_cepstra(int cepstra, double energy_weight, double delta_weight) {
   FeatureConfig changed = features_;
   changed.template_cepstra = cepstra;
   changed.template_energy_weight = energy_weight;
+  changed.template_delta_weight = delta_weight;
   FeatureExtractor{changed};  // throws for a bad count or weight
   features_ = changed;
 }
@@ -211,7 +212,8 @@ void SpeechModel::add_member(SpeechModel member) {
       a.pre_emphasis == b.pre_emphasis && a.analysis_window == b.analysis_window &&
       a.band_scale == b.band_scale && a.log_compressed == b.log_compressed && a.warps == b.warps &&
       a.template_cepstra == b.template_cepstra &&
-      a.template_energy_weight == b.template_energy_weight;
+      a.template_energy_weight == b.template_energy_weight &&
+      a.template_delta_weight == b.template_delta_weight;
   if (member.labels() != labels_)
     throw std::invalid_argument("an ensemble member must know the same words in the same order");
   if (!same_front_end)
@@ -336,6 +338,7 @@ void SpeechModel::save(StateWriter& out) const {
   out.put(recognition_.filler_rejection);
   template_projection_.save(out);
   recognition_.verifier.save(out);
+  out.put(features_.template_delta_weight);
 }
 
 SpeechModel SpeechModel::load(StateReader& in) {
@@ -438,10 +441,19 @@ SpeechModel SpeechModel::load(StateReader& in) {
   }
   if (in.version() >= 12) model.set_template_projection(TemplateProjection::load(in));
   if (in.version() >= 13) model.recognition().verifier = RejectionVerifier::load(in);
+  if (in.version() >= 14) {
+    const auto delta_weight = in.get<double>();
+    const FeatureConfig& f = model.features();
+    try {
+      model.set_template_cepstra(f.template_cepstra, f.template_energy_weight, delta_weight);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("implausible delta cepstra: ") + e.what());
+    }
+  }
   if (const TemplateProjection& p = model.template_projection(); !p.empty()) {
     const TemplateFeatures compared = model.templates().metric().features;
     const FeatureConfig& heard = model.features();
-    const int expected = compared == TemplateFeatures::Cepstra        ? heard.template_cepstra
+    const int expected = compared == TemplateFeatures::Cepstra        ? heard.template_columns()
                          : compared == TemplateFeatures::BandPatterns ? heard.bands
                                                                       : -1;
     if (p.input_columns() != expected)

@@ -97,6 +97,14 @@ FeatureExtractor::FeatureExtractor(const FeatureConfig& config)
     throw std::invalid_argument(
         "the template energy weight must be above 0 (and below 1000), not " +
         std::to_string(config.template_energy_weight));
+  if (!(config.template_delta_weight >= 0 && config.template_delta_weight < 1000))
+    throw std::invalid_argument(
+        "the template delta weight must be 0 (no deltas) to under 1000, "
+        "not " +
+        std::to_string(config.template_delta_weight));
+  if (config.template_delta_weight > 0 && config.template_cepstra == 0)
+    throw std::invalid_argument(
+        "delta cepstra (a template delta weight above 0) need template cepstra");
   cepstral_basis_ = cepstral_basis(config.template_cepstra, config.bands);
   warps_ = config.warps.empty() ? std::vector<double>{1.0} : config.warps;
   for (const double warp : warps_) {
@@ -104,6 +112,16 @@ FeatureExtractor::FeatureExtractor(const FeatureConfig& config)
                         BandLayout{config.band_scale, warp, config.log_compressed});
     if (std::abs(warp - 1) < std::abs(warps_[neutral_] - 1)) neutral_ = bands_.size() - 1;
   }
+}
+
+Eigen::MatrixXd delta_coefficients(const Eigen::MatrixXd& rows) {
+  const Eigen::Index n = rows.rows();
+  Eigen::MatrixXd deltas = Eigen::MatrixXd::Zero(n, rows.cols());
+  const auto at = [&](Eigen::Index t) { return rows.row(std::clamp<Eigen::Index>(t, 0, n - 1)); };
+  // d_t = sum_k k (x_{t+k} - x_{t-k}) / (2 sum_k k^2), k = 1, 2.
+  for (Eigen::Index t = 0; t < n; ++t)
+    deltas.row(t) = ((at(t + 1) - at(t - 1)) + 2 * (at(t + 2) - at(t - 2))) / 10.0;
+  return deltas;
 }
 
 std::vector<Eigen::MatrixXd> FeatureExtractor::patterns_per_warp(const std::vector<float>& samples,
@@ -135,16 +153,19 @@ std::vector<Eigen::MatrixXd> FeatureExtractor::patterns_per_warp(const std::vect
       const SpectralBands& heard_by = bands_[every_warp ? w : neutral_];
       per_warp[w].row(p).head(bands) = heard_by.features(magnitudes).transpose();
       if (cepstra)
-        per_warp[w].row(p).tail(config_.template_cepstra) =
+        per_warp[w].row(p).segment(bands, config_.template_cepstra) =
             (cepstral_basis_ * heard_by.log_energies(magnitudes)).transpose();
     }
   }
   for (Eigen::MatrixXd& patterns : per_warp) {
     if (config_.utterance_normalised) normalise_over_utterance(patterns.leftCols(bands));
     if (!cepstra) continue;
-    auto c = patterns.rightCols(config_.template_cepstra);
+    auto c = patterns.middleCols(bands, config_.template_cepstra);
     c.rowwise() -= c.colwise().mean();
     c.col(0) *= config_.template_energy_weight;
+    if (config_.template_delta_weight > 0)
+      patterns.rightCols(config_.template_cepstra) =
+          config_.template_delta_weight * delta_coefficients(c);
   }
   return per_warp;
 }

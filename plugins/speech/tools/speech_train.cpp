@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
                  "with --evaluate, added to the model's front end");
   app.add_option("--template-energy-weight", settings.features.template_energy_weight,
                  "factor on c0, the loudness, among the template cepstra");
+  app.add_option("--template-delta-weight", settings.features.template_delta_weight,
+                 "with a weight above 0, the template cepstra are followed by their deltas "
+                 "(slopes over two patterns either side) times this weight (0 = none)");
   app.add_option("--template-projection", settings.template_projection,
                  "the templates compare N discriminant directions of their features, fitted on "
                  "the training voices (0 = none; -1 = the evaluated model's own)");

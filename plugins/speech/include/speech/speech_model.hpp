@@ -121,7 +121,7 @@ class SpeechModel {
   // or band patterns), version 10 the template cepstra, version 11 the filler templates and
   // the filler rejection, version 12 the template projection, version 13 the rejection
   // verifier; older files (from version 2) still load.
-  static constexpr uint32_t kVersion = 13;
+  static constexpr uint32_t kVersion = 14;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.
@@ -174,8 +174,10 @@ class SpeechModel {
   // Frequency warps for new utterances (FeatureConfig::warps); throws outside (0.8, 1.25).
   void set_warps(std::vector<double> warps, bool by_templates);
   // Template cepstra for new utterances and templates (FeatureConfig::template_cepstra); the
-  // SOM and RNNPB hear as before. Throws for more cepstra than bands or a weight not above 0.
-  void set_template_cepstra(int cepstra, double energy_weight);
+  // SOM and RNNPB hear as before; a delta weight above 0 adds delta cepstra
+  // (FeatureConfig::template_delta_weight). Throws for more cepstra than bands, an energy weight
+  // not above 0 or deltas without cepstra.
+  void set_template_cepstra(int cepstra, double energy_weight, double delta_weight = 0);
   const nn::SelfOrganisingMap& som() const { return som_; }
   const nn::Rnnpb& rnnpb() const { return rnnpb_; }
   const std::vector<std::string>& labels() const { return labels_; }

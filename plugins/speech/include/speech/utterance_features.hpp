@@ -53,7 +53,14 @@ struct FeatureConfig {
   // short word, and low cepstra keep the envelope without the detail voices differ in.
   int template_cepstra = 0;
   double template_energy_weight = 1.0;
-  int columns() const { return bands + template_cepstra; }
+  // Beyond the thesis (model file version 14): with a weight above 0, the cepstra are followed
+  // by as many delta cepstra, each pattern's regression slope over its two neighbours on either
+  // side (the ends repeated), times this weight. Why: how the envelope moves from sound to
+  // sound is shared by voices and accents more than where it lies (Furui 1986).
+  double template_delta_weight = 0.0;
+  // The template features' columns: the cepstra and their deltas.
+  int template_columns() const { return template_cepstra * (template_delta_weight > 0 ? 2 : 1); }
+  int columns() const { return bands + template_columns(); }
 };
 
 // The columns of a pattern matrix the SOM hears: the standardised bands.
@@ -64,6 +71,10 @@ inline auto som_part(const Eigen::MatrixXd& patterns, int bands) {
 inline auto cepstra_part(const Eigen::MatrixXd& patterns, int bands) {
   return patterns.rightCols(patterns.cols() - bands);
 }
+
+// Each row's regression slope over its two neighbours on either side (the first and last rows
+// repeated beyond the ends): the delta coefficients of speech recognition.
+Eigen::MatrixXd delta_coefficients(const Eigen::MatrixXd& rows);
 
 struct SpeechSpan {
   size_t begin = 0, end = 0;  // samples [begin, end)
