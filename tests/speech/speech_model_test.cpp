@@ -277,6 +277,22 @@ void hear_three_voices_by_templates_alone(cubsim::speech::SpeechModel& model,
   hear_by_templates_alone(model, by_word, features);
 }
 
+// Fits the model's cepstral templates on three voices and checks that a fourth rendition of
+// every word is heard right by them alone, comparing `columns` features; returns that
+// rendition of "rise".
+Eigen::MatrixXd hears_every_word_by_cepstral_templates(cubsim::speech::SpeechModel& model,
+                                                       cubsim::speech::FeatureExtractor& extractor,
+                                                       Eigen::Index columns) {
+  hear_three_voices_by_templates_alone(model, extractor, cubsim::speech::TemplateFeatures::Cepstra);
+  const auto rise = extractor.temporal_patterns(word("rise", 1.02));
+  EXPECT_TRUE(rise);
+  if (!rise) return {};
+  EXPECT_EQ(model.template_input(*rise).cols(), columns);
+  for (const auto& label : kLabels)
+    EXPECT_EQ(model.recognise(extractor.temporal_patterns(word(label, 1.02))).label, label);
+  return *rise;
+}
+
 // Beyond the thesis (file version 9): templates of the band patterns the SOM is fed instead of
 // its 2-D trajectory. The templates then compare 24-band patterns, choose the word alone at a
 // huge weight, and keep what they hold through a reload; a sweep unlike every word stays out
@@ -451,13 +467,7 @@ TEST(SpeechModel, ComparesDeltaCepstraAndKeepsTheirWeightWhenReloaded) {
   auto model = quick_model(plain).model;
   EXPECT_THROW(model.set_template_cepstra(0, 1, 2), std::invalid_argument);
   model.set_template_cepstra(13, 1, 2);
-  using cubsim::speech::TemplateFeatures;
-  hear_three_voices_by_templates_alone(model, extractor, TemplateFeatures::Cepstra);
-  const auto rise = extractor.temporal_patterns(word("rise", 1.02));
-  ASSERT_TRUE(rise);
-  EXPECT_EQ(model.template_input(*rise).cols(), 26);
-  for (const auto& label : kLabels)
-    EXPECT_EQ(model.recognise(extractor.temporal_patterns(word(label, 1.02))).label, label);
+  const auto rise = hears_every_word_by_cepstral_templates(model, extractor, 26);
 
   const auto path = std::filesystem::temp_directory_path() / "cubsim_speech_deltas.speech-model";
   cubsim::nn::save_model(path, model);
@@ -485,19 +495,14 @@ TEST(SpeechModel, ComparesProjectedCepstraAndKeepsTheProjectionWhenReloaded) {
       inputs[w].push_back(model.template_input(
           *extractor.temporal_patterns(word(kLabels[w], shift)), TemplateFeatures::Cepstra));
   model.set_template_projection(cubsim::speech::TemplateProjection::fit(inputs, 4, 0.01));
-  hear_three_voices_by_templates_alone(model, extractor, TemplateFeatures::Cepstra);
-  const auto rise = extractor.temporal_patterns(word("rise", 1.02));
-  ASSERT_TRUE(rise);
-  EXPECT_EQ(model.template_input(*rise).cols(), 4);
-  for (const auto& label : kLabels)
-    EXPECT_EQ(model.recognise(extractor.temporal_patterns(word(label, 1.02))).label, label);
+  const auto rise = hears_every_word_by_cepstral_templates(model, extractor, 4);
 
   const auto path =
       std::filesystem::temp_directory_path() / "cubsim_speech_projection.speech-model";
   cubsim::nn::save_model(path, model);
   const auto loaded = cubsim::speech::load_speech_model(path);
   EXPECT_EQ(loaded.template_projection().output_columns(), 4);
-  EXPECT_EQ(loaded.template_input(*rise), model.template_input(*rise));
+  EXPECT_EQ(loaded.template_input(rise), model.template_input(rise));
   EXPECT_DOUBLE_EQ(loaded.recognise(rise).template_distance,
                    model.recognise(rise).template_distance);
 
