@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cubsim/nn/model_file.hpp>
 #include <numbers>
 #include <set>
@@ -476,6 +477,20 @@ TEST(SpeechModel, ComparesDeltaCepstraAndKeepsTheirWeightWhenReloaded) {
   EXPECT_DOUBLE_EQ(loaded.recognise(rise).template_distance,
                    model.recognise(rise).template_distance);
   std::filesystem::remove(path);
+
+  // The weight is the last value a model stores: stored as 3 it is read back, as -2 the model is
+  // refused.
+  using cubsim::speech::SpeechModel;
+  cubsim::StateWriter out(SpeechModel::kKind, SpeechModel::kVersion);
+  model.save(out);
+  const auto stored_with = [&](double weight) {
+    std::vector<uint8_t> bytes = out.bytes();
+    std::memcpy(bytes.data() + bytes.size() - sizeof weight, &weight, sizeof weight);
+    cubsim::StateReader in(bytes, SpeechModel::kKind, 1, SpeechModel::kVersion);
+    return SpeechModel::load(in);
+  };
+  EXPECT_EQ(stored_with(3).features().template_delta_weight, 3);
+  EXPECT_THROW(stored_with(-2), std::runtime_error);
 }
 
 // Beyond the thesis (file version 12): a template projection fitted on the training voices'
