@@ -32,6 +32,25 @@ TEST(EspeakSynthesiser, NamedVariantsEachSoundTheirOwn) {
       EXPECT_NE(clips[i], clips[j]) << variants[i] << " and " << variants[j] << " sound the same";
 }
 
+TEST(EspeakSynthesiser, AMixedAccentSoundsLikeNeitherOfItsAccents) {
+  // Scottish sounds with RP habits, RP sounds with Scottish habits, each plain accent, and
+  // American sounds with RP habits: a mix sounds of its first accent's phoneme table.
+  const std::vector<std::string> accents = {"en-gb-scotland~en-gb-x-rp",
+                                            "en-gb-x-rp~en-gb-scotland", "en-gb-scotland",
+                                            "en-gb-x-rp", "en-us~en-gb-x-rp"};
+  std::vector<std::vector<float>> clips;
+  for (const auto& accent : accents)
+    clips.push_back(shared_synthesiser().say("bottle", CorpusVoice{accent, "m1", 160, 50}).samples);
+  for (size_t i = 0; i < clips.size(); ++i) {
+    EXPECT_GT(clips[i].size(), 1000u) << accents[i];
+    for (size_t j = i + 1; j < clips.size(); ++j)
+      EXPECT_NE(clips[i], clips[j]) << accents[i] << " and " << accents[j] << " sound the same";
+  }
+  // The variant is heard in a mixed accent too.
+  EXPECT_NE(clips[0],
+            shared_synthesiser().say("bottle", CorpusVoice{accents[0], "f2", 160, 50}).samples);
+}
+
 TEST(EspeakSynthesiser, RefusesAVariantEspeakDoesNotShipNamingIt) {
   try {
     said("nosuchvariant");

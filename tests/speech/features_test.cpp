@@ -200,6 +200,23 @@ TEST(Corpus, VoiceNamesAndFileNamesRoundTrip) {
   EXPECT_THROW(cubsim::speech::parse_voice("en-gb"), std::invalid_argument);
 }
 
+TEST(Corpus, AMixedAccentIsMadeOfTwoDifferentAccents) {
+  using cubsim::speech::accent_components;
+  const auto voice = cubsim::speech::parse_voice("en-gb-scotland~en-gb-x-rp+m1-s140-p40");
+  EXPECT_EQ(voice.accent, "en-gb-scotland~en-gb-x-rp");
+  EXPECT_TRUE(cubsim::speech::is_mixed_accent(voice.accent));
+  EXPECT_FALSE(cubsim::speech::is_mixed_accent("en-gb-scotland"));
+  EXPECT_EQ(accent_components(voice.accent),
+            (std::vector<std::string>{"en-gb-scotland", "en-gb-x-rp"}));
+  EXPECT_EQ(accent_components("en-us"), std::vector<std::string>{"en-us"});
+  for (const char* bad : {"~en-us", "en-gb~", "en-gb~en-gb", "en-gb~en-us~en-gb-x-rp"}) {
+    EXPECT_THROW(accent_components(bad), std::invalid_argument) << bad;
+    EXPECT_THROW(cubsim::speech::parse_voice(std::string(bad) + "+m1-s140-p40"),
+                 std::invalid_argument)
+        << bad;
+  }
+}
+
 TEST(Vocabulary, TheThesisTablesHaveTheirSizes) {
   EXPECT_EQ(cubsim::speech::vocabulary("words").labels.size(), 20u);
   EXPECT_EQ(cubsim::speech::vocabulary("phrases").labels.size(), 13u);

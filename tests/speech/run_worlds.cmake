@@ -315,6 +315,38 @@ if(status EQUAL 0 OR named EQUAL -1)
   message(FATAL_ERROR "--renditions 9 was not refused by name: ${err}")
 endif()
 
+# Mixed accents: the sounds of one training accent, the habits of another. Both mixes of en-gb
+# and en-us (80 utterances each: 20 words, 60 fillers) join the final templates, are validated
+# by no fold, and are kept out of the en-gb and en-us folds, which would otherwise hear their
+# own accent in them: the folds fit on 320 + 320 + 480 utterances, not 3 x 480.
+file(COPY ${OUT}/corpus/ DESTINATION ${OUT}/mixed)
+run(${CORPUS_TOOL} --out ${OUT}/mixed --vocabulary words --mix-accents en-gb,en-us --variants m1
+    --variants-per-mix 1 --fillers 1)
+file(GLOB mixed_files ${OUT}/mixed/*~*.wav)
+list(LENGTH mixed_files mixed_count)
+if(NOT mixed_count EQUAL 160)
+  message(FATAL_ERROR "mixed accents: ${mixed_count} files (expected 2 x (20 + 60))")
+endif()
+evaluate(mixed
+         KEYS validation_utterances validation_fold_fit_utterances template_means filler_templates
+         ARGS ${leave_out_args} --set speech_eval.corpus=${OUT}/mixed)
+if(NOT validation_utterances EQUAL 180 OR NOT validation_fold_fit_utterances EQUAL 1120
+   OR NOT template_means EQUAL 640 OR NOT filler_templates EQUAL 480)
+  message(FATAL_ERROR "mixed accents: ${validation_utterances} validation utterances (180), folds "
+                      "fitted on ${validation_fold_fit_utterances} (1120), ${template_means} "
+                      "means (640), ${filler_templates} fillers (480)")
+endif()
+expect_refused("mixing a held-out accent" "a held-out accent; mix training accents only"
+               ${CORPUS_TOOL} --out ${OUT}/mixed_bad --vocabulary words --mix-accents en-gb,en-029)
+expect_refused("mixing one accent" "two accents or more"
+               ${CORPUS_TOOL} --out ${OUT}/mixed_bad --vocabulary words --mix-accents en-gb)
+file(COPY ${OUT}/corpus/ DESTINATION ${OUT}/mixed_held_out)
+file(GLOB any_ball ${OUT}/corpus/ball__en-gb+m1-*.wav)
+file(COPY_FILE ${any_ball} ${OUT}/mixed_held_out/ball__en-029~en-gb+m1-s140-p40.wav)
+expect_refused("a corpus mixing a held-out accent" "held-out accent or variant en-029"
+               ${CUBSIM} run ${EVAL_WORLD} ${leave_out_args}
+               --set speech_eval.corpus=${OUT}/mixed_held_out --output ${OUT}/mixed_held_out_run)
+
 # Named espeak-ng variants (the seventh round's training voices) are voices like m1; a variant
 # espeak-ng does not ship is refused by name rather than said in the plain voice.
 run(${CORPUS_TOOL} --out ${OUT}/named --vocabulary commands --accents en-gb --variants adam,klatt)

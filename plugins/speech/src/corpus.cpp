@@ -21,6 +21,7 @@ CorpusVoice parse_voice(const std::string& name) {
                                 "' is not of the form ACCENT+VARIANT-sSPEED-pPITCH");
   CorpusVoice voice;
   voice.accent = name.substr(0, plus);
+  accent_components(voice.accent);  // a malformed mix is refused here, naming the voice's accent
   voice.variant = name.substr(plus + 1, s - plus - 1);
   try {
     voice.speed = std::stoi(name.substr(s + 2, p - s - 2));
@@ -29,6 +30,22 @@ CorpusVoice parse_voice(const std::string& name) {
     throw std::invalid_argument("voice '" + name + "' has no whole-number speed and pitch");
   }
   return voice;
+}
+
+bool is_mixed_accent(const std::string& accent) {
+  return accent.find(kAccentMix) != std::string::npos;
+}
+
+std::vector<std::string> accent_components(const std::string& accent) {
+  const auto mix = accent.find(kAccentMix);
+  if (mix == std::string::npos) return {accent};
+  std::vector<std::string> parts = {accent.substr(0, mix), accent.substr(mix + 1)};
+  if (parts[0].empty() || parts[1].empty() || is_mixed_accent(parts[1]) || parts[0] == parts[1])
+    throw std::invalid_argument("accent '" + accent +
+                                "' is not a mix of two different accents, as "
+                                "en-gb-scotland~en-gb-x-rp (sounds of the first, habits of the "
+                                "second)");
+  return parts;
 }
 
 std::string corpus_file_name(const std::string& label, const CorpusVoice& voice) {

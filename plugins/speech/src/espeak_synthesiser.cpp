@@ -1,9 +1,14 @@
 #include "speech/espeak_synthesiser.hpp"
 
 #include <espeak-ng/speak_lib.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -40,6 +45,49 @@ std::vector<std::string> variant_names() {
   return names;
 }
 
+// espeak-ng copies voice names and files into buffers of this many characters.
+constexpr size_t kEspeakNameLength = 40;
+
+// The text of the voice file espeak-ng says `accent` with, from its data folder.
+std::string voice_file_text(const std::string& accent) {
+  const char* data = nullptr;
+  espeak_Info(&data);
+  const std::string identifier = voice_file(accent);
+  for (const char* folder : {"/lang/", "/voices/"}) {
+    std::ifstream in(std::string(data ? data : "") + folder + identifier);
+    if (!in) continue;
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  throw std::runtime_error("espeak-ng has no voice file for the accent '" + accent +
+                           "' (see espeak-ng --voices=en)");
+}
+
+bool starts_with_word(const std::string& line, const std::string& word) {
+  return line.rfind(word, 0) == 0 && (line.size() == word.size() ||
+                                      std::isspace(static_cast<unsigned char>(line[word.size()])));
+}
+
+// A voice file saying P~R: R's file (its spelling rules, replacements, rhythm and tunes) with
+// the phoneme table of P's, that is P's sounds. A file without a table uses espeak-ng's "en".
+std::string mixed_voice_text(const std::string& accent) {
+  const std::vector<std::string> parts = accent_components(accent);
+  std::string table = "en";
+  std::istringstream sounds(voice_file_text(parts[0]));
+  for (std::string line; std::getline(sounds, line);)
+    if (starts_with_word(line, "phonemes"))
+      table = line.substr(line.find_first_not_of(" \t", std::strlen("phonemes")));
+  std::ostringstream out;
+  out << "name " << accent.substr(0, kEspeakNameLength - 1) << "\n";
+  std::istringstream habits(voice_file_text(parts[1]));
+  for (std::string line; std::getline(habits, line);)
+    if (!starts_with_word(line, "name") && !starts_with_word(line, "phonemes")) out << line << "\n";
+  // Last: each `language` line sets the table anew.
+  out << "phonemes " << table << "\n";
+  return out.str();
+}
+
 }  // namespace
 
 EspeakSynthesiser::EspeakSynthesiser() {
@@ -52,17 +100,49 @@ EspeakSynthesiser::EspeakSynthesiser() {
 
 EspeakSynthesiser::~EspeakSynthesiser() {
   espeak_Terminate();
+  std::error_code ignored;
+  if (!mixed_folder_.empty()) std::filesystem::remove_all(mixed_folder_, ignored);
+}
+
+// espeak-ng loads a voice file by its path, which it lowercases and which with the variant must
+// fit its 40-character buffers: short lowercase names in a folder of /tmp, written once per
+// synthesiser.
+std::string EspeakSynthesiser::mixed_voice_file(const std::string& accent) {
+  for (int attempt = 0; mixed_folder_.empty() && attempt < 100; ++attempt) {
+    const std::filesystem::path folder =
+        "/tmp/cubsim-mix-" + std::to_string(getpid()) + "-" + std::to_string(attempt);
+    std::error_code failed;
+    if (std::filesystem::create_directory(folder, failed)) mixed_folder_ = folder;
+  }
+  if (mixed_folder_.empty())
+    throw std::runtime_error("cannot make a folder in /tmp for mixed accents' voice files");
+  auto known = std::find(mixed_accents_.begin(), mixed_accents_.end(), accent);
+  const auto file = mixed_folder_ / std::to_string(known - mixed_accents_.begin());
+  if (known == mixed_accents_.end()) {
+    std::ofstream(file) << mixed_voice_text(accent);
+    if (!std::filesystem::exists(file))
+      throw std::runtime_error("cannot write the voice file " + file.string());
+    mixed_accents_.push_back(accent);
+  }
+  return file.string();
 }
 
 audio::Clip EspeakSynthesiser::say(const std::string& text, const CorpusVoice& voice) {
   if (std::find(variants_.begin(), variants_.end(), voice.variant) == variants_.end())
     throw std::runtime_error("espeak-ng has no variant '" + voice.variant + "' (voice " +
                              voice.name() + "; see espeak-ng --voices=variant, file names)");
-  const std::string name = voice_file(voice.accent) + "+" + voice.variant;
-  if (espeak_SetVoiceByName(voice.espeak_name().c_str()) != EE_OK &&
-      espeak_SetVoiceByName(name.c_str()) != EE_OK)
-    throw std::runtime_error("espeak-ng has no voice '" + voice.espeak_name() +
-                             "' (see espeak-ng --voices)");
+  if (is_mixed_accent(voice.accent)) {
+    const std::string file = mixed_voice_file(voice.accent) + "+" + voice.variant;
+    if (file.size() >= kEspeakNameLength || espeak_SetVoiceByFile(file.c_str()) != EE_OK)
+      throw std::runtime_error("espeak-ng cannot say the mixed voice " + voice.name() + " from " +
+                               file);
+  } else {
+    const std::string name = voice_file(voice.accent) + "+" + voice.variant;
+    if (espeak_SetVoiceByName(voice.espeak_name().c_str()) != EE_OK &&
+        espeak_SetVoiceByName(name.c_str()) != EE_OK)
+      throw std::runtime_error("espeak-ng has no voice '" + voice.espeak_name() +
+                               "' (see espeak-ng --voices)");
+  }
   espeak_SetParameter(espeakRATE, voice.speed, 0);
   espeak_SetParameter(espeakPITCH, voice.pitch, 0);
   std::vector<float> samples;

@@ -34,6 +34,27 @@ struct CorpusSplit {
   std::set<std::string> training_voices, test_voices;
 };
 
+// Mixed accents are training material: one made of a held-out accent or variant would teach
+// the templates what testing is to find new.
+void refuse_held_out_mix(const CorpusEntry& entry, const VoiceSplit& split) {
+  const CorpusVoice voice = parse_voice(entry.voice);
+  for (const std::string& accent : accent_components(voice.accent))
+    if (contains(split.test_accents, accent) || contains(split.test_variants, voice.variant))
+      throw std::runtime_error(entry.path.string() + ": the mixed voice " + entry.voice +
+                               " is made of the held-out accent or variant " +
+                               (contains(split.test_accents, accent) ? accent : voice.variant) +
+                               "; mix training accents and variants only");
+}
+
+// Whether a mixed voice is made of any of these accents or is of one of these variants.
+bool mixes_in(const CorpusVoice& voice, const std::vector<std::string>& accents,
+              const std::vector<std::string>& variants) {
+  if (contains(variants, voice.variant)) return true;
+  for (const std::string& accent : accent_components(voice.accent))
+    if (contains(accents, accent)) return true;
+  return false;
+}
+
 CorpusSplit split_corpus(const std::filesystem::path& corpus, const Vocabulary& vocabulary,
                          const EvaluationSettings& settings) {
   CorpusSplit split;
@@ -41,19 +62,28 @@ CorpusSplit split_corpus(const std::filesystem::path& corpus, const Vocabulary& 
     const bool known = contains(vocabulary.labels, entry.label);
     const bool held_out = settings.split.held_out(entry.voice);
     const CorpusVoice voice = parse_voice(entry.voice);
-    const bool validation = !held_out && (contains(settings.validation.accents, voice.accent) ||
-                                          contains(settings.validation.variants, voice.variant));
+    const bool mixed = is_mixed_accent(voice.accent);
+    if (mixed) refuse_held_out_mix(entry, settings.split);
+    const bool validation = !held_out && !mixed &&
+                            (contains(settings.validation.accents, voice.accent) ||
+                             contains(settings.validation.variants, voice.variant));
+    // A mixed voice made of a validation accent or variant would let the fitting templates
+    // hear what validation is to find new; it joins the final templates alone.
+    const bool fits =
+        !mixed || !mixes_in(voice, settings.validation.accents, settings.validation.variants);
     // Fillers are training material; a held-out voice's are never heard.
     if (contains(vocabulary.fillers, entry.label)) {
       if (held_out || !settings.use_fillers) continue;
       Utterance u{entry, audio::read_clip_at(entry.path, settings.features.sample_rate).samples};
-      if (!validation) split.fit_fillers.push_back(u);
+      if (!validation && fits) split.fit_fillers.push_back(u);
       split.fillers.push_back(std::move(u));
       continue;
     }
     // Unknown words are only ever heard in validation and testing (with every accent left out
     // in turn, every training voice's are validation material).
     if (!known && !held_out && !validation && !settings.validation.leave_one_accent_out) continue;
+    // No fold validates a mixed voice, so its unknown words would never be heard.
+    if (!known && mixed) continue;
     Utterance u{entry, audio::read_clip_at(entry.path, settings.features.sample_rate).samples};
     if (held_out) {
       split.test_voices.insert(entry.voice);
@@ -62,13 +92,18 @@ CorpusSplit split_corpus(const std::filesystem::path& corpus, const Vocabulary& 
       split.validation_unknown.push_back(std::move(u));
     } else {
       split.training_voices.insert(entry.voice);
-      (validation ? split.validation_known : split.fit).push_back(u);
+      if (validation)
+        split.validation_known.push_back(u);
+      else if (fits)
+        split.fit.push_back(u);
       split.training.push_back(std::move(u));
     }
   }
   if (settings.validation.leave_one_accent_out) {
     std::set<std::string> accents;
-    for (const Utterance& u : split.training) accents.insert(parse_voice(u.entry.voice).accent);
+    for (const Utterance& u : split.training)
+      if (!is_mixed_accent(parse_voice(u.entry.voice).accent))
+        accents.insert(parse_voice(u.entry.voice).accent);
     if (accents.size() < 2)
       throw std::runtime_error(corpus.string() +
                                ": leaving one accent out needs training voices of two accents "
@@ -543,6 +578,8 @@ struct ValidationScores {
   // number of unknown utterances of each accent, those without speech included.
   std::vector<size_t> unknown_accent;
   std::vector<long> unknown_accent_count;
+  // Utterances the folds' templates were fitted on, fillers included, summed over the folds.
+  long fold_fit_utterances = 0;
 };
 
 // The index of a rejection group (an accent, or a fold of held-out variants) in `groups`,
@@ -608,21 +645,32 @@ ValidationScores validation_scores(const SpeechModel& model, FeatureExtractor& e
   return v;
 }
 
-// Scores one validation fold: the training utterances `in_fold` picks are scored against
+// A validation fold: the utterances it scores, and those its templates must not hear either
+// (mixed voices made of the fold's accent or of its variants).
+struct FoldMembership {
+  std::function<bool(const Utterance&)> validated, kept_out;
+};
+
+// Scores one validation fold: the training utterances `fold.validated` picks are scored against
 // templates (and fillers) fitted on the others, its unknown utterances counted as `group`.
 void add_fold_scores(SpeechModel& model, FeatureExtractor& extractor, const CorpusSplit& split,
                      const std::vector<std::string>& labels, const EvaluationSettings& settings,
-                     const std::function<bool(const Utterance&)>& in_fold, const std::string& group,
+                     const FoldMembership& fold, const std::string& group,
                      const std::function<void()>& hear_training,
                      const std::function<void()>& hear_new, ValidationScores& v,
                      std::vector<std::string>& groups) {
   std::vector<Utterance> fit, fillers;
   std::vector<const Utterance*> known, unknown;
-  for (const Utterance& u : split.training) in_fold(u) ? known.push_back(&u) : fit.push_back(u);
+  for (const Utterance& u : split.training)
+    if (fold.validated(u))
+      known.push_back(&u);
+    else if (!fold.kept_out(u))
+      fit.push_back(u);
   for (const Utterance& u : split.validation_unknown)
-    if (in_fold(u)) unknown.push_back(&u);
+    if (fold.validated(u)) unknown.push_back(&u);
   for (const Utterance& u : split.fillers)
-    if (!in_fold(u)) fillers.push_back(u);
+    if (!fold.validated(u) && !fold.kept_out(u)) fillers.push_back(u);
+  v.fold_fit_utterances += static_cast<long>(fit.size() + fillers.size());
   fit_all_templates(model, extractor, fit, fillers, labels, settings, hear_training);
   if (settings.use_fillers) fit_fillers(model, extractor, fillers);
   hear_new();
@@ -642,23 +690,33 @@ ValidationScores leave_one_accent_out_scores(SpeechModel& model, FeatureExtracto
                                              const EvaluationSettings& settings,
                                              const std::function<void()>& hear_training,
                                              const std::function<void()>& hear_new) {
+  const auto accent_of = [](const Utterance& u) { return parse_voice(u.entry.voice).accent; };
+  const auto mixed = [&](const Utterance& u) { return is_mixed_accent(accent_of(u)); };
   std::vector<std::string> folds;
-  for (const Utterance& u : split.training) accent_index(folds, u.entry.voice);
+  for (const Utterance& u : split.training)
+    if (!mixed(u)) accent_index(folds, u.entry.voice);
   ValidationScores v;
   std::vector<std::string> groups;
-  for (const std::string& accent : folds)
-    add_fold_scores(
-        model, extractor, split, labels, settings,
-        [&](const Utterance& u) { return parse_voice(u.entry.voice).accent == accent; }, accent,
-        hear_training, hear_new, v, groups);
+  for (const std::string& accent : folds) {
+    const FoldMembership fold{[&](const Utterance& u) { return accent_of(u) == accent; },
+                              [&](const Utterance& u) {
+                                return mixed(u) &&
+                                       contains(accent_components(accent_of(u)), accent);
+                              }};
+    add_fold_scores(model, extractor, split, labels, settings, fold, accent, hear_training,
+                    hear_new, v, groups);
+  }
   const auto& variants = settings.validation.variants;
   if (!variants.empty()) {
     std::string group = "variants";
     for (const std::string& variant : variants) group += " " + variant;
-    add_fold_scores(
-        model, extractor, split, labels, settings,
-        [&](const Utterance& u) { return contains(variants, parse_voice(u.entry.voice).variant); },
-        group, hear_training, hear_new, v, groups);
+    const auto of_variants = [&](const Utterance& u) {
+      return contains(variants, parse_voice(u.entry.voice).variant);
+    };
+    const FoldMembership fold{[&](const Utterance& u) { return !mixed(u) && of_variants(u); },
+                              [&](const Utterance& u) { return mixed(u) && of_variants(u); }};
+    add_fold_scores(model, extractor, split, labels, settings, fold, group, hear_training, hear_new,
+                    v, groups);
   }
   return v;
 }
@@ -1179,6 +1237,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
         validation_scored ? static_cast<double>(validation_scored->unknown_accent_count.size())
                           : 0.0;
     m["fit_utterances"] = static_cast<double>(split.fit.size());
+    m["validation_fold_fit_utterances"] =
+        validation_scored ? static_cast<double>(validation_scored->fold_fit_utterances) : 0.0;
   }
   m["template_means"] = static_cast<double>(trained.model.templates().means());
   m["template_delta_weight"] = trained.model.features().template_delta_weight;

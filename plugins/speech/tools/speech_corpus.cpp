@@ -4,7 +4,7 @@
 //   speech_corpus --out DIR --vocabulary words|phrases|commands
 //                 [--accents en-gb,en-us,...] [--variants m1,f2,adam,klatt,...]
 //                 [--renditions N --held-out-accents A,.. --held-out-variants V,..]
-//                 [--fillers 1]
+//                 [--fillers 1] [--mix-accents A,B,.. --variants-per-mix K]
 //
 // Each accent and variant pair is one voice; its speed and pitch vary with the pair so that
 // the corpus also spans speaking rates and pitches. `--renditions N` says the vocabulary's
@@ -12,8 +12,12 @@
 // per training voice); the first rendition is the one above, so held-out voices and a corpus
 // of one rendition are unchanged. `--fillers 1` adds the vocabulary's fillers (words a
 // recogniser compares an utterance with to reject it) in the first rendition of every voice
-// that is not held out (by default the evaluation's held-out accents and variants). Files
-// already there are kept, so a corpus can be extended.
+// that is not held out (by default the evaluation's held-out accents and variants).
+// `--mix-accents` says instead every mixed accent P~R of two of those accents (the sounds of P,
+// the habits of R: corpus.hpp), each in K of the variants in turn: more accents for the
+// templates to hear, made of the training accents alone. Mixed voices say the vocabulary (and
+// the fillers), never the words to reject: no validation fold hears them. Files already there
+// are kept, so a corpus can be extended.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
@@ -61,6 +65,24 @@ std::vector<CorpusVoice> voices(const std::vector<std::string>& accents,
   return out;
 }
 
+// Every mixed accent of two different accents of `accents`, each said by `per_mix` of the
+// variants in turn, their speeds and pitches varying as voices() does.
+std::vector<CorpusVoice> mixed_voices(const std::vector<std::string>& accents,
+                                      const std::vector<std::string>& variants, int per_mix) {
+  const int speeds[] = {140, 160, 180, 150, 170};
+  const int pitches[] = {40, 55, 70, 50, 35, 60, 45};
+  std::vector<CorpusVoice> out;
+  size_t n = 0;
+  for (const auto& sounds : accents)
+    for (const auto& habits : accents) {
+      if (sounds == habits) continue;
+      for (int k = 0; k < per_mix; ++k, ++n)
+        out.push_back({sounds + cubsim::speech::kAccentMix + habits, variants[n % variants.size()],
+                       speeds[n % 5], pitches[n % 7]});
+    }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,6 +97,8 @@ int main(int argc, char** argv) {
   int sample_rate = 8000;
   Renditions renditions;
   bool fillers = false;
+  std::vector<std::string> mix_accents;
+  int variants_per_mix = 2;
   app.add_option("--out", out, "folder for the WAV files")->required();
   app.add_option("--vocabulary", vocabulary_name, "words, phrases or commands");
   app.add_option("--accents", accents, "espeak-ng voices")->delimiter(',');
@@ -92,6 +116,10 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   app.add_option("--fillers", fillers,
                  "1: also the vocabulary's fillers, in the voices that are not held out");
+  app.add_option("--mix-accents", mix_accents,
+                 "instead: every mixed accent P~R of two of these training accents")
+      ->delimiter(',');
+  app.add_option("--variants-per-mix", variants_per_mix, "variants saying each mixed accent");
   CLI11_PARSE(app, argc, argv);
   try {
     if (renditions.count < 1 || renditions.count > 5)
@@ -111,10 +139,27 @@ int main(int argc, char** argv) {
         renditions.held_out_variants = split.test_variants;
       labels.insert(labels.end(), vocabulary.fillers.begin(), vocabulary.fillers.end());
     }
-    const auto first_rendition = voices(accents, variants, Renditions{});
+    if (!mix_accents.empty() &&
+        (mix_accents.size() < 2 || variants_per_mix < 1 || variants.empty()))
+      throw std::invalid_argument(
+          "--mix-accents needs two accents or more, and --variants-per-mix 1 or more");
+    const bool mixing = !mix_accents.empty();
+    const cubsim::speech::VoiceSplit held_out;
+    for (const auto& accent : mix_accents)
+      if (listed(held_out.test_accents, accent))
+        throw std::invalid_argument("--mix-accents " + accent +
+                                    ": a held-out accent; mix training accents only");
+    for (const auto& variant : variants)
+      if (mixing && listed(held_out.test_variants, variant))
+        throw std::invalid_argument("--variants " + variant +
+                                    ": a held-out variant cannot say mixed accents");
+    const auto first_rendition = mixing ? mixed_voices(mix_accents, variants, variants_per_mix)
+                                        : voices(accents, variants, Renditions{});
+    const auto all_voices = mixing ? first_rendition : voices(accents, variants, renditions);
     long written = 0;
-    for (const CorpusVoice& voice : voices(accents, variants, renditions))
+    for (const CorpusVoice& voice : all_voices)
       for (const std::string& label : labels) {
+        if (mixing && listed(vocabulary.out_of_vocabulary, label)) continue;
         // Words to reject are heard only from held-out voices, so extra renditions leave
         // them out.
         const bool extra = std::find(first_rendition.begin(), first_rendition.end(), voice) ==

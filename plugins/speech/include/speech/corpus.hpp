@@ -24,6 +24,16 @@ struct CorpusVoice {
 // Parses a voice name; throws std::invalid_argument quoting it when it is malformed.
 CorpusVoice parse_voice(const std::string& name);
 
+// A mixed accent `P~R` (beyond the thesis) speaks with the sounds of accent P, its phoneme
+// table, and the habits of accent R: R's spelling rules, sound replacements and rhythm. Mixing
+// the training accents gives accents the templates have not heard without borrowing anything
+// from an accent held out. Mixed voices are training material only.
+inline constexpr char kAccentMix = '~';
+bool is_mixed_accent(const std::string& accent);
+// The accents a voice's accent is made of: {P, R} for P~R, else the accent itself. Throws
+// std::invalid_argument quoting a mixed accent that is not two different plain accents.
+std::vector<std::string> accent_components(const std::string& accent);
+
 struct CorpusEntry {
   std::string label;
   std::string voice;

@@ -3,6 +3,7 @@
 #ifndef CUBSIM_SPEECH_ESPEAK_SYNTHESISER_HPP
 #define CUBSIM_SPEECH_ESPEAK_SYNTHESISER_HPP
 
+#include <filesystem>
 #include <microphone/wav_file.hpp>
 #include <string>
 #include <vector>
@@ -19,12 +20,17 @@ class EspeakSynthesiser {
   EspeakSynthesiser& operator=(const EspeakSynthesiser&) = delete;
 
   // Throws naming the voice when espeak-ng does not know its accent or variant (variants by
-  // their file names: m1..m8, f1..f5, adam, Alex, klatt, steph, ...).
+  // their file names: m1..m8, f1..f5, adam, Alex, klatt, steph, ...). A mixed accent P~R
+  // (corpus.hpp) is said with P's phoneme table and the rest of R's voice file.
   audio::Clip say(const std::string& text, const CorpusVoice& voice);
 
  private:
+  std::string mixed_voice_file(const std::string& accent);
+
   int sample_rate_ = 0;
   std::vector<std::string> variants_;
+  std::filesystem::path mixed_folder_;      // the mixed accents' voice files, removed at the end
+  std::vector<std::string> mixed_accents_;  // written there, each by its index
 };
 
 }  // namespace cubsim::speech
