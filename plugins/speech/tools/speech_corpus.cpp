@@ -48,18 +48,20 @@ struct Renditions {
   }
 };
 
+// The speeds (words per minute) and pitches voices take in turn.
+constexpr int kSpeeds[] = {140, 160, 180, 150, 170};
+constexpr int kPitches[] = {40, 55, 70, 50, 35, 60, 45};
+
 std::vector<CorpusVoice> voices(const std::vector<std::string>& accents,
                                 const std::vector<std::string>& variants,
                                 const Renditions& renditions) {
-  const int speeds[] = {140, 160, 180, 150, 170};
-  const int pitches[] = {40, 55, 70, 50, 35, 60, 45};
   std::vector<CorpusVoice> out;
   size_t n = 0;
   for (const auto& accent : accents)
     for (const auto& variant : variants) {
       // Steps of 2 speeds and 3 pitches keep up to 5 renditions of a voice all different.
       for (size_t r = 0; r < static_cast<size_t>(renditions.of(accent, variant)); ++r)
-        out.push_back({accent, variant, speeds[(n + 2 * r) % 5], pitches[(n + 3 * r) % 7]});
+        out.push_back({accent, variant, kSpeeds[(n + 2 * r) % 5], kPitches[(n + 3 * r) % 7]});
       ++n;
     }
   return out;
@@ -69,8 +71,6 @@ std::vector<CorpusVoice> voices(const std::vector<std::string>& accents,
 // variants in turn, their speeds and pitches varying as voices() does.
 std::vector<CorpusVoice> mixed_voices(const std::vector<std::string>& accents,
                                       const std::vector<std::string>& variants, int per_mix) {
-  const int speeds[] = {140, 160, 180, 150, 170};
-  const int pitches[] = {40, 55, 70, 50, 35, 60, 45};
   std::vector<CorpusVoice> out;
   size_t n = 0;
   for (const auto& sounds : accents)
@@ -78,7 +78,7 @@ std::vector<CorpusVoice> mixed_voices(const std::vector<std::string>& accents,
       if (sounds == habits) continue;
       for (int k = 0; k < per_mix; ++k, ++n)
         out.push_back({sounds + cubsim::speech::kAccentMix + habits, variants[n % variants.size()],
-                       speeds[n % 5], pitches[n % 7]});
+                       kSpeeds[n % 5], kPitches[n % 7]});
     }
   return out;
 }
