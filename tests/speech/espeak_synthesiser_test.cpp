@@ -1,7 +1,10 @@
 // Named espeak-ng variants (the training voices of the seventh round) are said in their own
-// voice, and a variant espeak-ng does not ship is refused instead of said in the plain voice.
+// voice, and a variant espeak-ng does not ship is refused instead of said in the plain voice;
+// espeak-ng says when it said which phoneme.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <speech/espeak_synthesiser.hpp>
 #include <stdexcept>
 #include <string>
@@ -49,6 +52,38 @@ TEST(EspeakSynthesiser, AMixedAccentSoundsLikeNeitherOfItsAccents) {
   // The variant is heard in a mixed accent too.
   EXPECT_NE(clips[0],
             shared_synthesiser().say("bottle", CorpusVoice{accents[0], "f2", 160, 50}).samples);
+}
+
+TEST(EspeakSynthesiser, SaysWhichPhonemeItSaidWhen) {
+  const auto said = shared_synthesiser().say_aligned("green", CorpusVoice{"en-gb", "m1", 160, 50});
+  std::vector<std::string> names;
+  for (const auto& span : said.phonemes)
+    if (span.name[0] != '_') names.push_back(span.name);  // not the pauses
+  EXPECT_EQ(names, (std::vector<std::string>{"g", "r", "i:", "n"}));
+  const double seconds = static_cast<double>(said.clip.samples.size()) / said.clip.sample_rate;
+  ASSERT_FALSE(said.phonemes.empty());
+  EXPECT_NEAR(said.phonemes.back().end, seconds, 1e-9);
+  for (size_t i = 0; i < said.phonemes.size(); ++i) {
+    EXPECT_LE(said.phonemes[i].begin, said.phonemes[i].end);
+    if (i > 0) {
+      EXPECT_DOUBLE_EQ(said.phonemes[i].begin, said.phonemes[i - 1].end);
+    }
+  }
+  // The vowel is louder than the stop before it: the times are those of the samples.
+  const auto rms = [&](const cubsim::speech::PhonemeSpan& span) {
+    double sum = 0;
+    const auto from = static_cast<size_t>(span.begin * said.clip.sample_rate);
+    const auto to = static_cast<size_t>(span.end * said.clip.sample_rate);
+    for (size_t i = from; i < to; ++i) sum += said.clip.samples[i] * said.clip.samples[i];
+    return std::sqrt(sum / static_cast<double>(std::max<size_t>(to - from, 1)));
+  };
+  const auto named = [&](const std::string& name) {
+    for (const auto& span : said.phonemes)
+      if (span.name == name) return span;
+    return cubsim::speech::PhonemeSpan{};
+  };
+  EXPECT_GT(rms(named("i:")), 2 * rms(named("g")));
+  EXPECT_GT(rms(named("i:")), 1.5 * rms(named("n")));
 }
 
 TEST(EspeakSynthesiser, RefusesAVariantEspeakDoesNotShipNamingIt) {

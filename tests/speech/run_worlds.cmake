@@ -232,6 +232,37 @@ expect_refused("filler classes without fillers" "template_projection_fillers"
                --set speech_eval.template_features=cepstra --set speech_eval.template_cepstra=13
                --set speech_eval.template_projection=8
                --set speech_eval.template_projection_fillers=true --output ${OUT}/bad_classes)
+# The projection over phoneme classes: each step of each training utterance and filler is a
+# sample of the phoneme espeak-ng said at its centre, read from the .phonemes file the corpus
+# generator wrote beside each WAV file. A training file without one, or with a broken one, is
+# refused naming the file (and the line); so is a class kind that does not exist.
+evaluate(phoneme_classes
+         KEYS template_projection_dimensions template_projection_phoneme_classes
+              validation_rejected_unknown_fraction
+         ARGS ${projected_args} --set speech_eval.template_projection_classes=phonemes)
+if(NOT template_projection_dimensions EQUAL 8 OR template_projection_phoneme_classes LESS 30
+   OR template_projection_phoneme_classes GREATER 80 OR validation_rejected_unknown_fraction LESS 0.9)
+  message(FATAL_ERROR "phoneme classes: ${template_projection_dimensions} directions (8), "
+                      "${template_projection_phoneme_classes} phonemes (30 to 80), validation "
+                      "rejects ${validation_rejected_unknown_fraction}")
+endif()
+file(COPY ${OUT}/corpus/ DESTINATION ${OUT}/no_alignment)
+file(GLOB unaligned ${OUT}/no_alignment/cat__en-gb+m1-*.phonemes)
+file(REMOVE ${unaligned})
+expect_refused("a training file without its alignment" "cat__en-gb\+m1-.*no phoneme alignment"
+               ${CUBSIM} run ${EVAL_WORLD} ${projected_args}
+               --set speech_eval.corpus=${OUT}/no_alignment
+               --set speech_eval.template_projection_classes=phonemes --output ${OUT}/no_alignment_run)
+file(COPY ${OUT}/corpus/ DESTINATION ${OUT}/bad_alignment)
+file(GLOB misaligned ${OUT}/bad_alignment/ball__en-us+f2-*.phonemes)
+file(APPEND ${misaligned} "0.1 0.05 b\n")
+expect_refused("a broken alignment" "ball__en-us\+f2-.*phonemes:[0-9]+: the phoneme ends before"
+               ${CUBSIM} run ${EVAL_WORLD} ${projected_args}
+               --set speech_eval.corpus=${OUT}/bad_alignment
+               --set speech_eval.template_projection_classes=phonemes --output ${OUT}/bad_alignment_run)
+expect_refused("an unknown kind of projection classes" "template_projection_classes.*syllables"
+               ${CUBSIM} run ${EVAL_WORLD} ${projected_args}
+               --set speech_eval.template_projection_classes=syllables --output ${OUT}/bad_kind)
 # Leaving one accent out: each of the 3 training accents in turn is scored against the other
 # two, so every training utterance (6 voices x 30 words) is a validation utterance.
 set(leave_out_args --set speech_eval.corpus=${OUT}/corpus

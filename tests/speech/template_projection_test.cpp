@@ -1,5 +1,6 @@
 // The template projection (speech model file version 12): linear discriminant analysis over
-// (word, step) classes, the map kept as stored, and broken input refused.
+// (word, step) classes or any labelled rows (phonemes), the map kept as stored, and broken
+// input refused.
 #include "speech/template_projection.hpp"
 
 #include <gtest/gtest.h>
@@ -104,6 +105,60 @@ TEST(TemplateProjection, RefusesWhatItCannotFit) {
   EXPECT_THROW(TemplateProjection::fit(silent, 2, 0.01), std::invalid_argument);
   const auto projection = TemplateProjection::fit(by_word, 2, 0.01);
   EXPECT_THROW(projection.apply(Sequence::Zero(4, 2)), std::invalid_argument);
+}
+
+TEST(TemplateProjection, OverLabelledRowsIsTheSameAnalysisAsOverTheWordsSteps) {
+  const auto by_word = two_words_in_many_voices(20);
+  Eigen::MatrixXd rows(2 * 20 * 4, 3);
+  std::vector<int> labels;
+  Eigen::Index next = 0;
+  for (int w = 0; w < 2; ++w)
+    for (const Sequence& u : by_word[static_cast<size_t>(w)])
+      for (Eigen::Index t = 0; t < 4; ++t, ++next) {
+        rows.row(next) = u.row(t);
+        labels.push_back(w * 4 + static_cast<int>(t));
+      }
+  const auto by_steps = TemplateProjection::fit(by_word, 2, 0.01);
+  const auto by_labels = TemplateProjection::fit_labelled(rows, labels, 8, 2, 0.01);
+  const Sequence probe = by_word[1][3];
+  EXPECT_TRUE(by_steps.apply(probe).isApprox(by_labels.apply(probe), 1e-5));
+}
+
+TEST(TemplateProjection, OverSoundClassesKeepsWhatTellsTheSoundsApart) {
+  // Three sounds (feature 0 at 0, 1 or 2) in many voices (feature 1, a large offset): the first
+  // direction follows the sounds, whatever word they were said in.
+  std::mt19937 rng(3);
+  std::normal_distribution<double> voice(0.0, 3.0), noise(0.0, 0.1);
+  Eigen::MatrixXd rows(300, 2);
+  std::vector<int> labels;
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+    const int sound = static_cast<int>(i % 3);
+    rows.row(i) << sound + noise(rng), voice(rng);
+    labels.push_back(sound);
+  }
+  const auto projection = TemplateProjection::fit_labelled(rows, labels, 3, 1, 0.01);
+  Sequence two_sounds(2, 2);
+  two_sounds << 0, 5, 2, -5;  // sounds 0 and 2 said by voices far apart
+  const Sequence mapped = projection.apply(two_sounds);
+  Sequence one_sound(2, 2);
+  one_sound << 1, 5, 1, -5;  // sound 1 in the same two voices
+  const Sequence same = projection.apply(one_sound);
+  EXPECT_GT(std::abs(mapped(0, 0) - mapped(1, 0)), 20 * std::abs(same(0, 0) - same(1, 0)));
+}
+
+TEST(TemplateProjection, RefusesLabelsItCannotUse) {
+  Eigen::MatrixXd rows = Eigen::MatrixXd::Random(6, 2);
+  EXPECT_THROW(TemplateProjection::fit_labelled(rows, {0, 1, 0, 1, 0}, 2, 1, 0.01),
+               std::invalid_argument);  // a label short
+  EXPECT_THROW(TemplateProjection::fit_labelled(rows, {0, 1, 0, 1, 0, 2}, 2, 1, 0.01),
+               std::invalid_argument);  // out of range
+  EXPECT_THROW(TemplateProjection::fit_labelled(rows, {0, 1, 0, 1, 0, -1}, 2, 1, 0.01),
+               std::invalid_argument);
+  EXPECT_THROW(TemplateProjection::fit_labelled(rows, {1, 1, 1, 1, 1, 1}, 3, 1, 0.01),
+               std::invalid_argument);  // one class
+  EXPECT_THROW(TemplateProjection::fit_labelled(rows, {0, 1, 0, 1, 0, 1}, 2, 3, 0.01),
+               std::invalid_argument);  // more directions than features
+  EXPECT_NO_THROW(TemplateProjection::fit_labelled(rows, {0, 1, 0, 1, 0, 1}, 2, 1, 0.01));
 }
 
 TEST(TemplateProjection, RefusesAnImplausibleStoredMap) {

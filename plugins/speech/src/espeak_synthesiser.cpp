@@ -10,15 +10,43 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace cubsim::speech {
 namespace {
 
+// What one espeak_Synth call produces: the samples, and where each phoneme begins (in samples).
+struct Spoken {
+  std::vector<float> samples;
+  std::vector<std::pair<int, std::string>> phoneme_starts;
+};
+
 int collect_samples(short* samples, int count, espeak_EVENT* events) {
-  auto* out = static_cast<std::vector<float>*>(events->user_data);
-  for (int i = 0; samples != nullptr && i < count; ++i) out->push_back(samples[i] / 32768.0f);
+  auto* out = static_cast<Spoken*>(events->user_data);
+  for (int i = 0; samples != nullptr && i < count; ++i)
+    out->samples.push_back(samples[i] / 32768.0f);
+  for (const espeak_EVENT* e = events; e->type != espeakEVENT_LIST_TERMINATED; ++e)
+    if (e->type == espeakEVENT_PHONEME)
+      out->phoneme_starts.emplace_back(
+          e->sample, std::string(e->id.string, strnlen(e->id.string, sizeof e->id.string)));
   return 0;  // go on synthesising
+}
+
+// Each phoneme lasts until the next begins, the last until the end of the samples.
+PhonemeAlignment alignment_of(const Spoken& spoken, int sample_rate) {
+  PhonemeAlignment alignment;
+  const auto total = static_cast<int>(spoken.samples.size());
+  for (size_t i = 0; i < spoken.phoneme_starts.size(); ++i) {
+    const int begin = std::min(spoken.phoneme_starts[i].first, total);
+    const int end = i + 1 < spoken.phoneme_starts.size()
+                        ? std::min(spoken.phoneme_starts[i + 1].first, total)
+                        : total;
+    alignment.push_back({static_cast<double>(begin) / sample_rate,
+                         static_cast<double>(std::max(begin, end)) / sample_rate,
+                         spoken.phoneme_starts[i].second});
+  }
+  return alignment;
 }
 
 // espeak-ng finds a voice by its file name, which is not always its language code (en-gb lives
@@ -91,7 +119,8 @@ std::string mixed_voice_text(const std::string& accent) {
 }  // namespace
 
 EspeakSynthesiser::EspeakSynthesiser() {
-  sample_rate_ = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, 0);
+  sample_rate_ =
+      espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, espeakINITIALIZE_PHONEME_EVENTS);
   if (sample_rate_ <= 0)
     throw std::runtime_error("espeak-ng cannot start: is the espeak-ng-data package installed?");
   espeak_SetSynthCallback(&collect_samples);
@@ -128,6 +157,10 @@ std::string EspeakSynthesiser::mixed_voice_file(const std::string& accent) {
 }
 
 audio::Clip EspeakSynthesiser::say(const std::string& text, const CorpusVoice& voice) {
+  return say_aligned(text, voice).clip;
+}
+
+AlignedClip EspeakSynthesiser::say_aligned(const std::string& text, const CorpusVoice& voice) {
   if (std::find(variants_.begin(), variants_.end(), voice.variant) == variants_.end())
     throw std::runtime_error("espeak-ng has no variant '" + voice.variant + "' (voice " +
                              voice.name() + "; see espeak-ng --voices=variant, file names)");
@@ -145,12 +178,13 @@ audio::Clip EspeakSynthesiser::say(const std::string& text, const CorpusVoice& v
   }
   espeak_SetParameter(espeakRATE, voice.speed, 0);
   espeak_SetParameter(espeakPITCH, voice.pitch, 0);
-  std::vector<float> samples;
+  Spoken spoken;
   const espeak_ERROR status = espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0,
-                                           espeakCHARS_UTF8, nullptr, &samples);
-  if (status != EE_OK || samples.empty())
+                                           espeakCHARS_UTF8, nullptr, &spoken);
+  if (status != EE_OK || spoken.samples.empty())
     throw std::runtime_error("espeak-ng could not say '" + text + "' in voice " + voice.name());
-  return {sample_rate_, std::move(samples)};
+  PhonemeAlignment alignment = alignment_of(spoken, sample_rate_);
+  return {{sample_rate_, std::move(spoken.samples)}, std::move(alignment)};
 }
 
 }  // namespace cubsim::speech

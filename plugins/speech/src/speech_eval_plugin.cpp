@@ -57,6 +57,8 @@ class SpeechEvalPlugin : public cubsim::Plugin {
         param("template_projection_regularisation", s.template_projection_regularisation);
     s.template_projection_fillers =
         param("template_projection_fillers", s.template_projection_fillers);
+    s.template_projection_classes =
+        param("template_projection_classes", s.template_projection_classes);
     s.prototype_groups = param("prototypes", s.prototype_groups);
     s.training.template_margin = param("template_margin", s.training.template_margin);
     s.training.template_quantile = param("template_quantile", s.training.template_quantile);

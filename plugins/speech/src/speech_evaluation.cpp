@@ -13,6 +13,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "speech/phoneme_alignment.hpp"
+
 namespace cubsim::speech {
 namespace {
 
@@ -23,7 +25,22 @@ bool contains(const std::vector<std::string>& list, const std::string& item) {
 struct Utterance {
   CorpusEntry entry;
   std::vector<float> samples;
+  PhonemeAlignment phonemes;  // read for training material when the projection's classes are
 };
+
+bool phoneme_classes(const EvaluationSettings& settings) {
+  return settings.template_projection_classes == "phonemes";
+}
+
+// A corpus file heard; with phoneme classes, a training file's alignment is read too, so that
+// a missing or broken one is named before anything is trained.
+Utterance read_utterance(const CorpusEntry& entry, const EvaluationSettings& settings,
+                         bool training_material) {
+  Utterance u{entry, audio::read_clip_at(entry.path, settings.features.sample_rate).samples, {}};
+  if (training_material && phoneme_classes(settings))
+    u.phonemes = read_alignment(alignment_path(entry.path));
+  return u;
+}
 
 struct CorpusSplit {
   std::vector<Utterance> training, test_known, test_unknown;
@@ -74,7 +91,7 @@ CorpusSplit split_corpus(const std::filesystem::path& corpus, const Vocabulary& 
     // Fillers are training material; a held-out voice's are never heard.
     if (contains(vocabulary.fillers, entry.label)) {
       if (held_out || !settings.use_fillers) continue;
-      Utterance u{entry, audio::read_clip_at(entry.path, settings.features.sample_rate).samples};
+      Utterance u = read_utterance(entry, settings, settings.template_projection_fillers);
       if (!validation && fits) split.fit_fillers.push_back(u);
       split.fillers.push_back(std::move(u));
       continue;
@@ -84,7 +101,7 @@ CorpusSplit split_corpus(const std::filesystem::path& corpus, const Vocabulary& 
     if (!known && !held_out && !validation && !settings.validation.leave_one_accent_out) continue;
     // No fold validates a mixed voice, so its unknown words would never be heard.
     if (!known && mixed) continue;
-    Utterance u{entry, audio::read_clip_at(entry.path, settings.features.sample_rate).samples};
+    Utterance u = read_utterance(entry, settings, known && !held_out);
     if (held_out) {
       split.test_voices.insert(entry.voice);
       (known ? split.test_known : split.test_unknown).push_back(std::move(u));
@@ -442,6 +459,18 @@ TrajectoryTemplates fit_templates(const SpeechModel& model, FeatureExtractor& ex
                                          settings.template_metric);
 }
 
+// The phonemes the projection's classes are made of (none without phoneme classes).
+std::set<std::string> phoneme_names(const CorpusSplit& split, const EvaluationSettings& settings) {
+  std::set<std::string> names;
+  const auto add = [&](const std::vector<Utterance>& utterances) {
+    for (const Utterance& u : utterances)
+      for (const PhonemeSpan& span : u.phonemes) names.insert(span.name);
+  };
+  add(split.training);
+  if (settings.template_projection_fillers) add(split.fillers);
+  return names;
+}
+
 // Refuses a projection that the templates' features cannot have, before anything is trained.
 void check_template_projection(const EvaluationSettings& settings, const FeatureConfig& front_end) {
   const int n = settings.template_projection;
@@ -454,6 +483,12 @@ void check_template_projection(const EvaluationSettings& settings, const Feature
         std::to_string(columns) +
         " features of templates of band patterns or cepstra (template_features, "
         "--template-features), 0 for none or -1 for the model's own");
+  if (settings.template_projection_classes != "word-steps" &&
+      (!phoneme_classes(settings) || n <= 0))
+    throw std::invalid_argument(
+        "template_projection_classes (--template-projection-classes) '" +
+        settings.template_projection_classes +
+        "': give word-steps or phonemes, with a template projection (--template-projection N)");
   if (settings.template_projection_fillers && (n <= 0 || !settings.use_fillers))
     throw std::invalid_argument(
         "template_projection_fillers (--template-projection-fillers) needs a template projection "
@@ -466,6 +501,42 @@ void check_template_projection(const EvaluationSettings& settings, const Feature
         std::to_string(settings.template_projection_regularisation));
 }
 
+// The template projection over phoneme classes: each step of each training utterance (and
+// filler, with template_projection_fillers) a sample of the phoneme said at its centre; steps
+// between phonemes are left out.
+TemplateProjection fit_phoneme_projection(const SpeechModel& model, FeatureExtractor& extractor,
+                                          const std::vector<Utterance>& training,
+                                          const std::vector<Utterance>& fillers,
+                                          const EvaluationSettings& settings) {
+  std::vector<Eigen::RowVectorXd> rows;
+  std::vector<int> labels;
+  std::map<std::string, int> classes;
+  const auto add = [&](const Utterance& u) {
+    const auto patterns = extractor.temporal_patterns(u.samples);
+    if (!patterns) return;
+    const nn::Sequence input = model.template_input(*patterns, settings.template_metric.features);
+    const std::vector<double> times = extractor.pattern_times(u.samples);
+    for (Eigen::Index t = 0; t < input.rows(); ++t) {
+      const std::string phoneme = phoneme_at(u.phonemes, times[static_cast<size_t>(t)]);
+      if (phoneme.empty()) continue;
+      labels.push_back(classes.emplace(phoneme, static_cast<int>(classes.size())).first->second);
+      rows.emplace_back(input.row(t));
+    }
+  };
+  for (const Utterance& u : training) add(u);
+  if (settings.template_projection_fillers)
+    for (const Utterance& u : fillers) add(u);
+  if (rows.empty())
+    throw std::runtime_error(
+        "no step of a training utterance lies within a phoneme of its alignment; are the "
+        ".phonemes files of these WAV files?");
+  Eigen::MatrixXd stacked(static_cast<Eigen::Index>(rows.size()), rows[0].size());
+  for (size_t i = 0; i < rows.size(); ++i) stacked.row(static_cast<Eigen::Index>(i)) = rows[i];
+  return TemplateProjection::fit_labelled(stacked, labels, static_cast<int>(classes.size()),
+                                          settings.template_projection,
+                                          settings.template_projection_regularisation);
+}
+
 // The template projection of the model from the training utterances' template inputs, each
 // utterance's steps samples of its word's classes (TemplateProjection::fit); with
 // template_projection_fillers, every filler word's utterances are classes too.
@@ -475,6 +546,8 @@ TemplateProjection fit_projection(SpeechModel& model, FeatureExtractor& extracto
                                   const std::vector<std::string>& labels,
                                   const EvaluationSettings& settings) {
   model.set_template_projection({});
+  if (phoneme_classes(settings))
+    return fit_phoneme_projection(model, extractor, training, fillers, settings);
   std::map<std::string, std::vector<nn::Sequence>> by_label;
   const auto add = [&](const Utterance& u) {
     if (const auto patterns = extractor.temporal_patterns(u.samples))
@@ -1247,6 +1320,8 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["rejection_verifier"] = trained.model.recognition().verifier.empty() ? 0 : 1;
   m["template_projection_dimensions"] =
       static_cast<double>(trained.model.template_projection().output_columns());
+  m["template_projection_phoneme_classes"] =
+      static_cast<double>(phoneme_names(split, settings).size());
   m["rejected_by_filler_known_fraction"] = fraction(known.rejected_by_filler, known.count);
   m["rejected_by_filler_unknown_fraction"] = fraction(unknown.rejected_by_filler, unknown.count);
   m["combined_rejection"] = trained.model.recognition().combined_rejection;

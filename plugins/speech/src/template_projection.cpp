@@ -1,6 +1,7 @@
 #include "speech/template_projection.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -11,35 +12,25 @@ struct Scatter {
   Eigen::MatrixXd within, between;
 };
 
-// Class (w, t) holds step t of every utterance of word w.
-Scatter class_scatter(const std::vector<std::vector<nn::Sequence>>& by_word) {
-  const Eigen::Index steps = by_word.at(0).at(0).rows(), columns = by_word[0][0].cols();
-  std::vector<Eigen::MatrixXd> class_means;
-  std::vector<double> class_sizes;
-  Eigen::VectorXd grand = Eigen::VectorXd::Zero(columns);
-  double samples = 0;
-  Scatter s{Eigen::MatrixXd::Zero(columns, columns), Eigen::MatrixXd::Zero(columns, columns)};
-  for (const auto& utterances : by_word) {
-    Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(steps, columns);
-    for (const nn::Sequence& u : utterances) mean += u;
-    mean /= static_cast<double>(utterances.size());
-    for (const nn::Sequence& u : utterances) {
-      const Eigen::MatrixXd centred = u - mean;
-      s.within.noalias() += centred.transpose() * centred;
-    }
-    grand += mean.colwise().sum().transpose() * static_cast<double>(utterances.size());
-    samples += static_cast<double>(utterances.size() * static_cast<size_t>(steps));
-    class_means.push_back(std::move(mean));
-    class_sizes.push_back(static_cast<double>(utterances.size()));
+// The scatter within and between the classes of labelled rows (labels 0 to classes - 1; a
+// label no row has is no class).
+Scatter labelled_scatter(const Eigen::MatrixXd& rows, const std::vector<int>& labels, int classes) {
+  const Eigen::Index columns = rows.cols();
+  Eigen::MatrixXd means = Eigen::MatrixXd::Zero(classes, columns);
+  Eigen::VectorXd sizes = Eigen::VectorXd::Zero(classes);
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+    means.row(labels[static_cast<size_t>(i)]) += rows.row(i);
+    sizes(labels[static_cast<size_t>(i)]) += 1;
   }
-  grand /= samples;
-  for (size_t w = 0; w < class_means.size(); ++w) {
-    const Eigen::MatrixXd centred = class_means[w].rowwise() - grand.transpose();
-    s.between.noalias() += class_sizes[w] * centred.transpose() * centred;
-  }
-  s.within /= samples;
-  s.between /= samples;
-  return s;
+  for (int c = 0; c < classes; ++c)
+    if (sizes(c) > 0) means.row(c) /= sizes(c);
+  Eigen::MatrixXd centred = rows;
+  for (Eigen::Index i = 0; i < rows.rows(); ++i)
+    centred.row(i) -= means.row(labels[static_cast<size_t>(i)]);
+  const double samples = static_cast<double>(rows.rows());
+  const Eigen::RowVectorXd grand = rows.colwise().mean();
+  const Eigen::MatrixXd apart = (means.rowwise() - grand).array().colwise() * sizes.array().sqrt();
+  return {centred.transpose() * centred / samples, apart.transpose() * apart / samples};
 }
 
 void check_shapes(const std::vector<std::vector<nn::Sequence>>& by_word) {
@@ -54,19 +45,56 @@ void check_shapes(const std::vector<std::vector<nn::Sequence>>& by_word) {
   }
 }
 
+void check_labels(const Eigen::MatrixXd& rows, const std::vector<int>& labels, int classes) {
+  if (static_cast<size_t>(rows.rows()) != labels.size() || rows.rows() == 0 || rows.cols() == 0)
+    throw std::invalid_argument("a template projection needs one class label per feature row");
+  std::vector<bool> seen(static_cast<size_t>(std::max(classes, 0)), false);
+  for (const int label : labels) {
+    if (label < 0 || label >= classes)
+      throw std::invalid_argument("a template projection's class labels must be 0 to " +
+                                  std::to_string(classes - 1) + ", not " + std::to_string(label));
+    seen[static_cast<size_t>(label)] = true;
+  }
+  if (std::count(seen.begin(), seen.end(), true) < 2)
+    throw std::invalid_argument("a template projection needs rows of two classes or more");
+}
+
 }  // namespace
 
 TemplateProjection TemplateProjection::fit(const std::vector<std::vector<nn::Sequence>>& by_word,
                                            int dimensions, double regularisation) {
   check_shapes(by_word);
-  const Eigen::Index columns = by_word[0][0].cols();
+  const Eigen::Index steps = by_word[0][0].rows(), columns = by_word[0][0].cols();
+  Eigen::Index count = 0;
+  for (const auto& utterances : by_word) count += static_cast<Eigen::Index>(utterances.size());
+  Eigen::MatrixXd rows(count * steps, columns);
+  std::vector<int> labels;
+  labels.reserve(static_cast<size_t>(count * steps));
+  Eigen::Index next = 0;
+  for (size_t w = 0; w < by_word.size(); ++w)
+    for (const nn::Sequence& u : by_word[w]) {
+      rows.middleRows(next, steps) = u;
+      next += steps;
+      // Class (w, t) holds step t of every utterance of word w.
+      for (Eigen::Index t = 0; t < steps; ++t)
+        labels.push_back(static_cast<int>(static_cast<Eigen::Index>(w) * steps + t));
+    }
+  return fit_labelled(rows, labels, static_cast<int>(by_word.size() * static_cast<size_t>(steps)),
+                      dimensions, regularisation);
+}
+
+TemplateProjection TemplateProjection::fit_labelled(const Eigen::MatrixXd& rows,
+                                                    const std::vector<int>& labels, int classes,
+                                                    int dimensions, double regularisation) {
+  check_labels(rows, labels, classes);
+  const Eigen::Index columns = rows.cols();
   if (dimensions < 1 || dimensions > columns)
     throw std::invalid_argument("a template projection keeps 1 to " + std::to_string(columns) +
                                 " dimensions, not " + std::to_string(dimensions));
   if (!(regularisation >= 0 && regularisation <= 1))
     throw std::invalid_argument("a template projection's regularisation must be in [0, 1], not " +
                                 std::to_string(regularisation));
-  Scatter s = class_scatter(by_word);
+  Scatter s = labelled_scatter(rows, labels, classes);
   const double mean_variance = s.within.trace() / static_cast<double>(columns);
   if (!(mean_variance > 0))
     throw std::invalid_argument("a template projection needs utterances that differ");

@@ -60,6 +60,11 @@ Eigen::MatrixXd cepstral_basis(int count, int bands) {
 
 }  // namespace
 
+double pattern_centre(const SpeechSpan& span, int pattern, int patterns) {
+  const double length = static_cast<double>(span.end - span.begin);
+  return static_cast<double>(span.begin) + length * (pattern + 0.5) / patterns;
+}
+
 std::optional<SpeechSpan> find_speech(const std::vector<float>& samples, int sample_rate) {
   const auto frame = static_cast<size_t>(sample_rate / 100);  // 10 ms
   const std::vector<double> energies = frame_energies(samples, frame);
@@ -134,9 +139,8 @@ std::vector<Eigen::MatrixXd> FeatureExtractor::patterns_per_warp(const std::vect
                                         Eigen::MatrixXd(config_.patterns, config_.columns()));
   const int bands = config_.bands;
   const bool cepstra = config_.template_cepstra > 0;
-  const double length = static_cast<double>(span->end - span->begin);
   for (int p = 0; p < config_.patterns; ++p) {
-    const double centre = static_cast<double>(span->begin) + length * (p + 0.5) / config_.patterns;
+    const double centre = pattern_centre(*span, p, config_.patterns);
     const auto start = static_cast<long long>(std::llround(centre)) - block / 2;
     for (int i = 0; i < block; ++i) {
       const long long at = start + i;
@@ -168,6 +172,14 @@ std::vector<Eigen::MatrixXd> FeatureExtractor::patterns_per_warp(const std::vect
           config_.template_delta_weight * delta_coefficients(c);
   }
   return per_warp;
+}
+
+std::vector<double> FeatureExtractor::pattern_times(const std::vector<float>& samples) const {
+  const std::optional<SpeechSpan> span = find_speech(samples, config_.sample_rate);
+  std::vector<double> times;
+  for (int p = 0; span && p < config_.patterns; ++p)
+    times.push_back(pattern_centre(*span, p, config_.patterns) / config_.sample_rate);
+  return times;
 }
 
 std::optional<Eigen::MatrixXd> FeatureExtractor::temporal_patterns(

@@ -17,7 +17,9 @@
 // the habits of R: corpus.hpp), each in K of the variants in turn: more accents for the
 // templates to hear, made of the training accents alone. Mixed voices say the vocabulary (and
 // the fillers), never the words to reject: no validation fold hears them. Files already there
-// are kept, so a corpus can be extended.
+// are kept, so a corpus can be extended. Beside each WAV file goes `<label>__<voice>.phonemes`,
+// when espeak-ng said which phoneme (phoneme_alignment.hpp); a WAV file without one is said
+// again.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
@@ -25,6 +27,7 @@
 #include <microphone/resampler.hpp>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "speech/corpus.hpp"
 #include "speech/espeak_synthesiser.hpp"
@@ -169,13 +172,19 @@ int main(int argc, char** argv) {
                               listed(renditions.held_out_variants, voice.variant);
         if (held_out && listed(vocabulary.fillers, label)) continue;
         const auto file = out / cubsim::speech::corpus_file_name(label, voice);
-        if (std::filesystem::exists(file)) continue;
-        auto clip = cubsim::audio::resample(synthesiser.say(label, voice), sample_rate);
+        const auto alignment_file = cubsim::speech::alignment_path(file);
+        if (std::filesystem::exists(file) && std::filesystem::exists(alignment_file)) continue;
+        auto said = synthesiser.say_aligned(label, voice);
+        auto clip = cubsim::audio::resample(said.clip, sample_rate);
         // espeak-ng trims its output; a recording has quiet before and after the word.
         const std::vector<float> quiet(static_cast<size_t>(sample_rate * 0.3), 0.0f);
         clip.samples.insert(clip.samples.begin(), quiet.begin(), quiet.end());
         clip.samples.insert(clip.samples.end(), quiet.begin(), quiet.end());
         cubsim::audio::write_clip(file, clip);
+        cubsim::speech::write_alignment(
+            alignment_file,
+            cubsim::speech::shifted(std::move(said.phonemes),
+                                    static_cast<double>(quiet.size()) / sample_rate));
         ++written;
       }
     std::printf("%ld new utterances of %zu labels (%zu in the vocabulary) in %s\n", written,

@@ -85,6 +85,9 @@ int main(int argc, char** argv) {
                  "share of the mean within-class variance added in every direction (0 to 1)");
   app.add_option("--template-projection-fillers", settings.template_projection_fillers,
                  "1: the fillers' words are classes of the template projection too");
+  app.add_option("--template-projection-classes", settings.template_projection_classes,
+                 "word-steps (each step of each word) or phonemes (the phoneme said at each "
+                 "step, from the corpus's .phonemes files)");
   app.add_option("--template-shared-reach", settings.template_metric.shared_reach,
                  "1: every word's template reach is the mean of the words' reaches");
   app.add_option("--validation-accents", settings.validation.accents,

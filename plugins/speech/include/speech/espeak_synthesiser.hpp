@@ -9,8 +9,15 @@
 #include <vector>
 
 #include "speech/corpus.hpp"
+#include "speech/phoneme_alignment.hpp"
 
 namespace cubsim::speech {
+
+// A clip and the phonemes espeak-ng said in it, in seconds from the clip's start.
+struct AlignedClip {
+  audio::Clip clip;
+  PhonemeAlignment phonemes;
+};
 
 class EspeakSynthesiser {
  public:
@@ -23,6 +30,8 @@ class EspeakSynthesiser {
   // their file names: m1..m8, f1..f5, adam, Alex, klatt, steph, ...). A mixed accent P~R
   // (corpus.hpp) is said with P's phoneme table and the rest of R's voice file.
   audio::Clip say(const std::string& text, const CorpusVoice& voice);
+  // The same, with when espeak-ng said each phoneme (its mnemonics, as `espeak-ng -x` writes).
+  AlignedClip say_aligned(const std::string& text, const CorpusVoice& voice);
 
  private:
   std::string mixed_voice_file(const std::string& accent);

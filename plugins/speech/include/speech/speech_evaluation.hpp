@@ -87,6 +87,10 @@ struct EvaluationSettings {
   // The fillers' words are classes of the projection too, so that it keeps what tells words
   // apart in general, not only the vocabulary's (the unknown words among them).
   bool template_projection_fillers = false;
+  // The projection's classes: "word-steps", step t of word w (TemplateProjection::fit), or
+  // "phonemes", the phoneme said at each step by the corpus's alignments (phoneme_alignment.hpp;
+  // TemplateProjection::fit_labelled), so that it keeps what tells sounds apart in any word.
+  std::string template_projection_classes = "word-steps";
   // The bands (trajectory_distance) under which the trajectories' bounds are measured.
   std::vector<int> bound_bands = {0};
   // Held-out voices whose accuracy is also reported apart (accuracy_listed_voices), e.g. the

@@ -28,6 +28,13 @@ class TemplateProjection {
   // Throws for a word without utterances, mixed shapes, or out-of-range settings.
   static TemplateProjection fit(const std::vector<std::vector<nn::Sequence>>& by_word,
                                 int dimensions, double regularisation);
+  // The same over any classes: row i of `rows` (one step's features) is a sample of class
+  // labels[i], 0 to classes - 1; e.g. the phoneme said at that step (phoneme_alignment.hpp),
+  // so that the map keeps what tells sounds apart in any word, not only the vocabulary's.
+  // Throws for labels out of range or of fewer than two classes, or out-of-range settings.
+  static TemplateProjection fit_labelled(const Eigen::MatrixXd& rows,
+                                         const std::vector<int>& labels, int classes,
+                                         int dimensions, double regularisation);
 
   bool empty() const { return map_.size() == 0; }
   Eigen::Index input_columns() const { return map_.rows(); }

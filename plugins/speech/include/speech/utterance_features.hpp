@@ -84,6 +84,10 @@ struct SpeechSpan {
 // out from its own background (silence, steady noise) or the loud part is under 80 ms.
 std::optional<SpeechSpan> find_speech(const std::vector<float>& samples, int sample_rate);
 
+// The sample at the centre of temporal pattern `pattern` of `patterns`, evenly spread over the
+// span.
+double pattern_centre(const SpeechSpan& span, int pattern, int patterns);
+
 class FeatureExtractor {
  public:
   explicit FeatureExtractor(const FeatureConfig& config);
@@ -93,6 +97,10 @@ class FeatureExtractor {
   // With several warps and a criterion: the patterns of the warp with the smallest criterion;
   // without a criterion: those of the warp nearest 1.
   std::optional<Eigen::MatrixXd> temporal_patterns(const std::vector<float>& samples);
+
+  // The times (seconds from the clip's start) of the centres of the temporal patterns, one per
+  // row of temporal_patterns; empty without speech.
+  std::vector<double> pattern_times(const std::vector<float>& samples) const;
 
   // The patterns under every warp (every_warp) or the neutral one alone; empty without speech.
   std::vector<Eigen::MatrixXd> patterns_per_warp(const std::vector<float>& samples,
