@@ -9,6 +9,7 @@ find_path(ESPEAK_NG_INCLUDE_DIR espeak-ng/speak_lib.h REQUIRED)
 add_library(cubsim_speech_core STATIC
   src/corpus.cpp
   src/mixed_feedback.cpp
+  src/near_words.cpp
   src/phoneme_alignment.cpp
   src/spectral_bands.cpp
   src/spectrum.cpp

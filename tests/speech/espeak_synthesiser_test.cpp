@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <speech/espeak_synthesiser.hpp>
+#include <speech/near_words.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -84,6 +85,14 @@ TEST(EspeakSynthesiser, SaysWhichPhonemeItSaidWhen) {
   };
   EXPECT_GT(rms(named("i:")), 2 * rms(named("g")));
   EXPECT_GT(rms(named("i:")), 1.5 * rms(named("n")));
+}
+
+TEST(EspeakSynthesiser, SaysPhonemesWithinDoubleBrackets) {
+  // "treen", a near word of green (near_words.hpp), said from its phonemes.
+  const auto said =
+      shared_synthesiser().say_aligned("[[tr'i:n]]", CorpusVoice{"en-gb", "m1", 160, 50});
+  EXPECT_EQ(cubsim::speech::sounds_of(said.phonemes),
+            (std::vector<std::string>{"t", "r", "i:", "n"}));
 }
 
 TEST(EspeakSynthesiser, RefusesAVariantEspeakDoesNotShipNamingIt) {

@@ -199,6 +199,30 @@ if(NOT filler_templates EQUAL 360 OR filler_rejection LESS 0 OR filler_rejection
   message(FATAL_ERROR "fillers: ${filler_templates} templates (360), rejection ${filler_rejection}, "
                       "validation rejects ${validation_rejected_unknown_fraction}")
 endif()
+# Near words: 2 per word (one sound changed, dropped or added), said as fillers by the 9 voices
+# the corpus tool does not hold out, their phonemes in near_words.txt; the evaluation takes them
+# as fillers (the 6 training voices of this split x (60 + 40)). Near words of phrases are refused.
+file(COPY ${OUT}/corpus/ DESTINATION ${OUT}/near)
+run(${CORPUS_TOOL} --out ${OUT}/near --vocabulary words --accents en-gb,en-us,en-gb-x-rp,en-029
+    --variants m1,f2,m3 --near-words 2)
+file(GLOB near_files ${OUT}/near/near-*.wav)
+file(GLOB held_out_near ${OUT}/near/near-*__en-029*.wav)
+file(STRINGS ${OUT}/near/near_words.txt near_index)
+list(LENGTH near_files near_count)
+list(LENGTH held_out_near held_out_near_count)
+list(LENGTH near_index near_index_count)
+if(NOT near_count EQUAL 360 OR NOT held_out_near_count EQUAL 0 OR NOT near_index_count EQUAL 40)
+  message(FATAL_ERROR "near words: ${near_count} files (360), ${held_out_near_count} of en-029, "
+                      "${near_index_count} in the index (40)")
+endif()
+evaluate(near KEYS filler_templates ARGS ${validated_rule_args} --set speech_eval.fillers=true
+         --set speech_eval.corpus=${OUT}/near)
+if(NOT filler_templates EQUAL 600)
+  message(FATAL_ERROR "near words: ${filler_templates} filler templates (600)")
+endif()
+expect_refused("near words of phrases" "not one word"
+               ${CORPUS_TOOL} --out ${OUT}/near_phrases --vocabulary phrases --accents en-gb
+               --variants m1 --near-words 2)
 # The template projection (TemplateProjection): 8 discriminant directions of c0-c12, the filler
 # words among its classes. The saved model, heard again as it is (no refit), keeps the
 # projection and hears the held-out voices alike; a projection of the SOM trajectory is refused.

@@ -180,7 +180,7 @@ AlignedClip EspeakSynthesiser::say_aligned(const std::string& text, const Corpus
   espeak_SetParameter(espeakPITCH, voice.pitch, 0);
   Spoken spoken;
   const espeak_ERROR status = espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0,
-                                           espeakCHARS_UTF8, nullptr, &spoken);
+                                           espeakCHARS_UTF8 | espeakPHONEMES, nullptr, &spoken);
   if (status != EE_OK || spoken.samples.empty())
     throw std::runtime_error("espeak-ng could not say '" + text + "' in voice " + voice.name());
   PhonemeAlignment alignment = alignment_of(spoken, sample_rate_);

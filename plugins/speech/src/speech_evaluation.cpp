@@ -13,6 +13,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "speech/near_words.hpp"
 #include "speech/phoneme_alignment.hpp"
 
 namespace cubsim::speech {
@@ -89,7 +90,7 @@ CorpusSplit split_corpus(const std::filesystem::path& corpus, const Vocabulary& 
     const bool fits =
         !mixed || !mixes_in(voice, settings.validation.accents, settings.validation.variants);
     // Fillers are training material; a held-out voice's are never heard.
-    if (contains(vocabulary.fillers, entry.label)) {
+    if (contains(vocabulary.fillers, entry.label) || is_near_word(entry.label)) {
       if (held_out || !settings.use_fillers) continue;
       Utterance u = read_utterance(entry, settings, settings.template_projection_fillers);
       if (!validation && fits) split.fit_fillers.push_back(u);

@@ -4,7 +4,7 @@
 //   speech_corpus --out DIR --vocabulary words|phrases|commands
 //                 [--accents en-gb,en-us,...] [--variants m1,f2,adam,klatt,...]
 //                 [--renditions N --held-out-accents A,.. --held-out-variants V,..]
-//                 [--fillers 1] [--mix-accents A,B,.. --variants-per-mix K]
+//                 [--fillers 1] [--mix-accents A,B,.. --variants-per-mix K] [--near-words K]
 //
 // Each accent and variant pair is one voice; its speed and pitch vary with the pair so that
 // the corpus also spans speaking rates and pitches. `--renditions N` says the vocabulary's
@@ -19,11 +19,13 @@
 // the fillers), never the words to reject: no validation fold hears them. Files already there
 // are kept, so a corpus can be extended. Beside each WAV file goes `<label>__<voice>.phonemes`,
 // when espeak-ng said which phoneme (phoneme_alignment.hpp); a WAV file without one is said
-// again.
+// again. `--near-words K` adds K near words of each word (near_words.hpp) to the fillers, their
+// phonemes kept in the corpus's near_words.txt.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <microphone/resampler.hpp>
 #include <stdexcept>
 #include <string>
@@ -31,6 +33,7 @@
 
 #include "speech/corpus.hpp"
 #include "speech/espeak_synthesiser.hpp"
+#include "speech/near_words.hpp"
 #include "speech/speech_evaluation.hpp"
 #include "speech/vocabulary.hpp"
 
@@ -86,6 +89,33 @@ std::vector<CorpusVoice> mixed_voices(const std::vector<std::string>& accents,
   return out;
 }
 
+// The vocabulary's near words (near_words.hpp): those of the corpus's index when it has one, so
+// that an extended corpus says the same ones, else made from how a reference voice says each
+// word, and the index written.
+std::vector<cubsim::speech::NearWord> near_words_of(const cubsim::speech::Vocabulary& vocabulary,
+                                                    cubsim::speech::EspeakSynthesiser& synthesiser,
+                                                    const std::filesystem::path& out, int count) {
+  const auto index = out / "near_words.txt";
+  if (std::filesystem::exists(index)) return cubsim::speech::read_near_words(index);
+  const CorpusVoice reference{"en-gb", "m1", 160, 50};
+  std::vector<cubsim::speech::PhonemeAlignment> said;
+  std::vector<std::vector<std::string>> sounds;
+  for (const std::string& label : vocabulary.labels) {
+    if (label.find(' ') != std::string::npos)
+      throw std::invalid_argument("--near-words: '" + label +
+                                  "' is not one word; near words are of single words (the words "
+                                  "vocabulary)");
+    said.push_back(synthesiser.say_aligned(label, reference).phonemes);
+    sounds.push_back(cubsim::speech::sounds_of(said.back()));
+  }
+  std::vector<cubsim::speech::NearWord> all;
+  for (size_t i = 0; i < vocabulary.labels.size(); ++i)
+    for (auto& near : cubsim::speech::near_words(vocabulary.labels[i], said[i], sounds, count))
+      all.push_back(std::move(near));
+  cubsim::speech::write_near_words(index, all);
+  return all;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -123,6 +153,10 @@ int main(int argc, char** argv) {
                  "instead: every mixed accent P~R of two of these training accents")
       ->delimiter(',');
   app.add_option("--variants-per-mix", variants_per_mix, "variants saying each mixed accent");
+  int near_word_count = 0;
+  app.add_option("--near-words", near_word_count,
+                 "K: also K near words of each vocabulary word (one sound changed, dropped or "
+                 "added) as fillers, in the voices that are not held out");
   CLI11_PARSE(app, argc, argv);
   try {
     if (renditions.count < 1 || renditions.count > 5)
@@ -134,6 +168,10 @@ int main(int argc, char** argv) {
     std::vector<std::string> labels = vocabulary.labels;
     labels.insert(labels.end(), vocabulary.out_of_vocabulary.begin(),
                   vocabulary.out_of_vocabulary.end());
+    if (near_word_count < 0)
+      throw std::invalid_argument("--near-words " + std::to_string(near_word_count) +
+                                  ": give 0 (none) or more near words per word");
+    fillers = fillers || near_word_count > 0;  // near words are fillers
     if (fillers) {
       // Fillers are training material: never said by a held-out voice.
       const cubsim::speech::VoiceSplit split;
@@ -141,6 +179,12 @@ int main(int argc, char** argv) {
         renditions.held_out_accents = split.test_accents,
         renditions.held_out_variants = split.test_variants;
       labels.insert(labels.end(), vocabulary.fillers.begin(), vocabulary.fillers.end());
+    }
+    // What each label is said as: itself, or a near word's phonemes.
+    std::map<std::string, std::string> spoken_as;
+    if (near_word_count > 0) {
+      for (const auto& near : near_words_of(vocabulary, synthesiser, out, near_word_count))
+        spoken_as[near.label] = "[[" + near.phonemes + "]]", labels.push_back(near.label);
     }
     if (!mix_accents.empty() &&
         (mix_accents.size() < 2 || variants_per_mix < 1 || variants.empty()))
@@ -170,11 +214,13 @@ int main(int argc, char** argv) {
         if (extra && !listed(vocabulary.labels, label)) continue;
         const bool held_out = listed(renditions.held_out_accents, voice.accent) ||
                               listed(renditions.held_out_variants, voice.variant);
-        if (held_out && listed(vocabulary.fillers, label)) continue;
+        if (held_out && (listed(vocabulary.fillers, label) || cubsim::speech::is_near_word(label)))
+          continue;
         const auto file = out / cubsim::speech::corpus_file_name(label, voice);
         const auto alignment_file = cubsim::speech::alignment_path(file);
         if (std::filesystem::exists(file) && std::filesystem::exists(alignment_file)) continue;
-        auto said = synthesiser.say_aligned(label, voice);
+        const auto text = spoken_as.find(label);
+        auto said = synthesiser.say_aligned(text == spoken_as.end() ? label : text->second, voice);
         auto clip = cubsim::audio::resample(said.clip, sample_rate);
         // espeak-ng trims its output; a recording has quiet before and after the word.
         const std::vector<float> quiet(static_cast<size_t>(sample_rate * 0.3), 0.0f);

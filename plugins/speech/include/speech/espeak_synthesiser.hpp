@@ -28,7 +28,8 @@ class EspeakSynthesiser {
 
   // Throws naming the voice when espeak-ng does not know its accent or variant (variants by
   // their file names: m1..m8, f1..f5, adam, Alex, klatt, steph, ...). A mixed accent P~R
-  // (corpus.hpp) is said with P's phoneme table and the rest of R's voice file.
+  // (corpus.hpp) is said with P's phoneme table and the rest of R's voice file. Text within
+  // [[ ]] is said as espeak-ng phonemes ("[[tr'i:n]]").
   audio::Clip say(const std::string& text, const CorpusVoice& voice);
   // The same, with when espeak-ng said each phoneme (its mnemonics, as `espeak-ng -x` writes).
   AlignedClip say_aligned(const std::string& text, const CorpusVoice& voice);
