@@ -1,5 +1,5 @@
-// The rejection verifier (speech model file version 13): a logistic regression over a
-// recognition's scores, its threshold, its file form, and broken input refused.
+// The rejection verifier (speech model file version 13; terms per word, version 15): a logistic
+// regression over a recognition's scores, its threshold, its file form, and broken input refused.
 #include "speech/rejection_verifier.hpp"
 
 #include <gtest/gtest.h>
@@ -125,6 +125,37 @@ TEST(RejectionVerifier, RefusesWhatItCannotFit) {
   EXPECT_THROW(RejectionVerifier::fit(known, unscorable), std::invalid_argument);
 }
 
+// With a term per word: unknown words are always heard as word 0, and score alike otherwise,
+// so word 1 is accepted further from its templates than word 0; without the terms both alike.
+TEST(RejectionVerifier, ABiasPerWordAcceptsAWordNoUnknownOneIsHeardAs) {
+  std::mt19937 rng(17);
+  auto known = sample(true, 1000, rng), unknown = sample(false, 1000, rng);
+  for (size_t i = 0; i < known.size(); ++i) known[i].word = static_cast<int>(i % 2);
+  for (auto& e : unknown) e.word = 0;
+  const auto with_words = RejectionVerifier::fit(known, unknown, 0.01, 2);
+  const auto without = RejectionVerifier::fit(known, unknown);
+  EXPECT_EQ(with_words.word_terms(), 2);
+  EXPECT_EQ(without.word_terms(), 0);
+  RecognitionEvidence as_word_0 = evidence(0.75, 0.75), as_word_1 = as_word_0;
+  as_word_0.word = 0;
+  as_word_1.word = 1;
+  EXPECT_GT(with_words.log_odds(as_word_1), with_words.log_odds(as_word_0) + 1);
+  EXPECT_DOUBLE_EQ(without.log_odds(as_word_1), without.log_odds(as_word_0));
+  // A word it has no term for is not accepted.
+  RecognitionEvidence unknown_word = as_word_1;
+  unknown_word.word = 2;
+  EXPECT_EQ(with_words.log_odds(unknown_word), -std::numeric_limits<double>::infinity());
+  EXPECT_THROW(RejectionVerifier::fit(known, unknown, 0.01, -1), std::invalid_argument);
+  // Its terms survive a save and a load.
+  cubsim::StateWriter out("speech.model", 15);
+  with_words.save(out);
+  const std::vector<uint8_t> bytes = out.bytes();
+  cubsim::StateReader in(bytes, "speech.model", 15, 15);
+  const auto loaded = RejectionVerifier::load(in);
+  EXPECT_EQ(loaded.word_terms(), 2);
+  EXPECT_DOUBLE_EQ(loaded.log_odds(as_word_1), with_words.log_odds(as_word_1));
+}
+
 // A stored verifier with the wrong number of weights, or weights that are not numbers, is
 // refused rather than heard with.
 TEST(RejectionVerifier, RefusesAnImplausibleStoredVerifier) {
@@ -145,6 +176,8 @@ TEST(RejectionVerifier, RefusesAnImplausibleStoredVerifier) {
   EXPECT_FALSE(load(stored(6, std::vector<double>(6, 1.0), std::vector<double>(6, 1.0))).empty());
   EXPECT_THROW(load(stored(5, std::vector<double>(6, 1.0), std::vector<double>(6, 1.0))),
                std::runtime_error);
+  EXPECT_THROW(load(stored(8, std::vector<double>(8, 1.0), std::vector<double>(8, 1.0))),
+               std::runtime_error);  // 8 weights, 6 means
   EXPECT_THROW(load(stored(6, std::vector<double>(6, std::nan("")), std::vector<double>(6, 1.0))),
                std::runtime_error);
   EXPECT_THROW(load(stored(6, std::vector<double>(6, 1.0), std::vector<double>(6, 0.0))),

@@ -344,6 +344,33 @@ if(NOT rejection_verifier EQUAL 1 OR NOT again_verifier EQUAL 1
                       "${rejected_unknown_fraction}, the worst validation accent rejects "
                       "${validation_worst_accent_rejected_unknown_fraction}")
 endif()
+# With a term per word (RejectionVerifier::fit): the saved model keeps the 20 terms and hears
+# alike again; a ridge of 0, and word terms without a verifier, are refused.
+evaluate(verified_words
+         KEYS rejection_verifier_word_terms accuracy rejected_unknown_fraction
+              validation_worst_accent_rejected_unknown_fraction
+         ARGS ${leave_out_args}
+              --set speech_eval.validation_rejection_per_accent=true
+              --set speech_eval.rejection_verifier=true
+              --set speech_eval.rejection_verifier_word_terms=true
+              --set speech_eval.rejection_verifier_ridge=1)
+hear_saved_model(verified_words)
+string(JSON again_terms GET ${report} metrics speech_eval rejection_verifier_word_terms)
+string(JSON again_accuracy GET ${report} metrics speech_eval accuracy)
+if(NOT rejection_verifier_word_terms EQUAL 20 OR NOT again_terms EQUAL 20
+   OR NOT again_accuracy EQUAL accuracy
+   OR validation_worst_accent_rejected_unknown_fraction LESS 0.9)
+  message(FATAL_ERROR "verifier word terms: ${rejection_verifier_word_terms} (20), reloaded "
+                      "${again_terms} hearing ${again_accuracy} against ${accuracy}, the worst "
+                      "validation accent rejects ${validation_worst_accent_rejected_unknown_fraction}")
+endif()
+expect_refused("a verifier ridge of 0" "rejection_verifier_ridge"
+               ${CUBSIM} run ${EVAL_WORLD} ${leave_out_args}
+               --set speech_eval.rejection_verifier=true
+               --set speech_eval.rejection_verifier_ridge=0 --output ${OUT}/bad_ridge)
+expect_refused("word terms without a verifier" "rejection_verifier_word_terms"
+               ${CUBSIM} run ${EVAL_WORLD} ${leave_out_args}
+               --set speech_eval.rejection_verifier_word_terms=true --output ${OUT}/bad_terms)
 expect_refused("a rejection verifier without validation voices" "rejection_verifier"
                ${CUBSIM} run ${EVAL_WORLD} --set speech_eval.corpus=${OUT}/corpus
                --set speech_eval.model=${OUT}/eval/speech_words.speech-model

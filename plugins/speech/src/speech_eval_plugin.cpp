@@ -108,6 +108,9 @@ class SpeechEvalPlugin : public cubsim::Plugin {
           "validation_filler_rejections must be factors from 0 (none) to under 100, e.g. "
           "\"0 0.9 1\"");
     s.validation.rejection_verifier = param("rejection_verifier", s.validation.rejection_verifier);
+    s.validation.verifier_ridge = param("rejection_verifier_ridge", s.validation.verifier_ridge);
+    s.validation.verifier_word_terms =
+        param("rejection_verifier_word_terms", s.validation.verifier_word_terms);
     s.snr_db = param("snr_db", s.snr_db);
     s.scores_csv = param<std::string>("scores_csv", "");
     s.trained_model = param<std::string>("model", "");

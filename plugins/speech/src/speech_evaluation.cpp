@@ -885,7 +885,10 @@ RuleChoice choose_verifier_on_validation(const ValidationScores& v,
                                       v.unknown_filler[u]));
       RejectionVerifier verifier;
       try {
-        verifier = RejectionVerifier::fit(heard_right, unknown);
+        verifier = RejectionVerifier::fit(heard_right, unknown, settings.verifier_ridge,
+                                          settings.verifier_word_terms && !v.known.empty()
+                                              ? static_cast<int>(v.known[0].second.size())
+                                              : 0);
       } catch (const std::invalid_argument&) {
         continue;  // nothing heard right, or nothing to reject, under this weight
       }
@@ -1091,6 +1094,12 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
         "a rejection verifier (rejection_verifier, --rejection-verifier) is fitted on validation "
         "voices' scores: set validation accents or variants (or leave one accent out) and a "
         "template margin above 0");
+  if (!(settings.validation.verifier_ridge > 0 && settings.validation.verifier_ridge < 1e6) ||
+      (settings.validation.verifier_word_terms && !settings.validation.rejection_verifier))
+    throw std::invalid_argument(
+        "rejection_verifier_ridge (--rejection-verifier-ridge) must be above 0 and below 1e6, "
+        "and rejection_verifier_word_terms (--rejection-verifier-word-terms) needs a rejection "
+        "verifier (rejection_verifier, --rejection-verifier 1)");
   for (const double filler : settings.validation.filler_rejections)
     if (!(filler >= 0 && filler < 100))
       throw std::invalid_argument(
@@ -1319,6 +1328,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["filler_templates"] = static_cast<double>(trained.model.templates().fillers());
   m["filler_rejection"] = trained.model.recognition().filler_rejection;
   m["rejection_verifier"] = trained.model.recognition().verifier.empty() ? 0 : 1;
+  m["rejection_verifier_word_terms"] = trained.model.recognition().verifier.word_terms();
   m["template_projection_dimensions"] =
       static_cast<double>(trained.model.template_projection().output_columns());
   m["template_projection_phoneme_classes"] =

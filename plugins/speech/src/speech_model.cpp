@@ -138,6 +138,7 @@ RecognitionEvidence evidence_of(const std::vector<WordScore>& scores, double tem
   e.template_distance = scores[best].template_distance;
   e.filler_distance = filler_distance;
   e.error = scores[best].error;
+  e.word = static_cast<int>(best);
   return e;
 }
 

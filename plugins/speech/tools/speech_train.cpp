@@ -122,6 +122,10 @@ int main(int argc, char** argv) {
   app.add_option("--rejection-verifier", settings.validation.rejection_verifier,
                  "1: accept or reject by a logistic regression over the scores, fitted on the "
                  "validation voices, instead of the thresholds");
+  app.add_option("--rejection-verifier-ridge", settings.validation.verifier_ridge,
+                 "the verifier's ridge on its standardised inputs' weights (above 0)");
+  app.add_option("--rejection-verifier-word-terms", settings.validation.verifier_word_terms,
+                 "1: the verifier's inputs also say which word was chosen (a bias per word)");
   app.add_option("--bound-bands", settings.bound_bands,
                  "bands of the time-warped distance the trajectories' bounds are measured with")
       ->delimiter(',');

@@ -66,6 +66,10 @@ struct ValidationSettings {
   // (RejectionVerifier) is fitted on the validation scores for every template weight and cohort
   // tried, its threshold the lowest that rejects the wanted share of the unknown words.
   bool rejection_verifier = false;
+  // The verifier's ridge on its standardised inputs' weights, and whether its inputs also say
+  // which word was chosen (RejectionVerifier::fit, a bias per word).
+  double verifier_ridge = 0.01;
+  bool verifier_word_terms = false;
 };
 
 struct EvaluationSettings {
