@@ -10,6 +10,7 @@ add_library(cubsim_speech_core STATIC
   src/corpus.cpp
   src/mixed_feedback.cpp
   src/near_words.cpp
+  src/text_file.cpp
   src/phoneme_alignment.cpp
   src/spectral_bands.cpp
   src/spectrum.cpp

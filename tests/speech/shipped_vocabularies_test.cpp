@@ -4,9 +4,10 @@
 // The floors are the accuracy and rejection measured on these samples (since the thirteenth
 // round, the words' and phrases' templates of cepstra with the loudness, through a discriminant
 // projection, and their fillers, accepted or rejected by a verifier fitted with each training
-// accent left out; the commands' of band patterns; all from 174 training voices: words 0.99 and
-// 0.93, phrases 1.0 and 0.97, commands (seed 3 alone) 0.96 and 0.97; chance 0.05, 0.08, 0.04)
-// less about 0.1 for other espeak-ng versions; docs/speech.md has the full held-out figures.
+// accent left out, since the sixteenth round the words' also weighing which word was chosen;
+// the commands' of band patterns; all from 174 training voices: words 0.975 and 0.95, phrases
+// 1.0 and 1.0, commands (seed 3 alone) 0.96 and 0.97; chance 0.05, 0.08, 0.04) less about 0.1
+// for other espeak-ng versions; docs/speech.md has the full held-out figures.
 #include <gtest/gtest.h>
 
 #include <cubsim/nn/model_file.hpp>

@@ -1,14 +1,13 @@
 #include "speech/near_words.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <stdexcept>
-#include <system_error>
+
+#include "speech/text_file.hpp"
 
 namespace cubsim::speech {
 namespace {
@@ -146,19 +145,9 @@ std::vector<NearWord> near_words(const std::string& word, const PhonemeAlignment
 }
 
 void write_near_words(const std::filesystem::path& path, const std::vector<NearWord>& words) {
-  const std::filesystem::path temporary =
-      path.string() + ".tmp-" + std::to_string(static_cast<long>(getpid()));
-  {
-    std::ofstream out(temporary);
-    for (const NearWord& w : words) out << w.label << ' ' << w.phonemes << '\n';
-    if (!out) throw std::runtime_error(path.string() + ": cannot write the near words");
-  }
-  std::error_code failed;
-  std::filesystem::rename(temporary, path, failed);
-  if (failed) {
-    std::filesystem::remove(temporary, failed);
-    throw std::runtime_error(path.string() + ": cannot write the near words");
-  }
+  std::ostringstream text;
+  for (const NearWord& w : words) text << w.label << ' ' << w.phonemes << '\n';
+  write_text_atomically(path, text.str(), "near words");
 }
 
 std::vector<NearWord> read_near_words(const std::filesystem::path& path) {

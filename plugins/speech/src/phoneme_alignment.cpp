@@ -1,13 +1,12 @@
 #include "speech/phoneme_alignment.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <system_error>
+
+#include "speech/text_file.hpp"
 
 namespace cubsim::speech {
 namespace {
@@ -48,22 +47,12 @@ PhonemeAlignment shifted(PhonemeAlignment alignment, double seconds) {
 }
 
 void write_alignment(const std::filesystem::path& path, const PhonemeAlignment& alignment) {
-  const std::filesystem::path temporary =
-      path.string() + ".tmp-" + std::to_string(static_cast<long>(getpid()));
-  {
-    std::ofstream out(temporary);
-    out.precision(6);
-    out << std::fixed;
-    for (const PhonemeSpan& span : alignment)
-      out << span.begin << ' ' << span.end << ' ' << span.name << '\n';
-    if (!out) throw std::runtime_error(path.string() + ": cannot write the phoneme alignment");
-  }
-  std::error_code failed;
-  std::filesystem::rename(temporary, path, failed);
-  if (failed) {
-    std::filesystem::remove(temporary, failed);
-    throw std::runtime_error(path.string() + ": cannot write the phoneme alignment");
-  }
+  std::ostringstream text;
+  text.precision(6);
+  text << std::fixed;
+  for (const PhonemeSpan& span : alignment)
+    text << span.begin << ' ' << span.end << ' ' << span.name << '\n';
+  write_text_atomically(path, text.str(), "phoneme alignment");
 }
 
 PhonemeAlignment read_alignment(const std::filesystem::path& path) {
