@@ -6,11 +6,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "broken_text_file.hpp"
 
 namespace {
 
@@ -99,41 +100,28 @@ TEST(NearWords, RefuseAWordWithoutAVowelOrTooManyAsked) {
   EXPECT_FALSE(cubsim::speech::is_near_word("green"));
 }
 
-std::filesystem::path index_with(const std::string& text) {
-  const auto folder = std::filesystem::temp_directory_path() / "cubsim_near_words_test";
-  std::filesystem::create_directories(folder);
-  const auto path = folder / "near_words.txt";
-  std::ofstream(path) << text;
-  return path;
+std::filesystem::path index_file() {
+  return cubsim::speech::testing::scratch_file("cubsim_near_words_test", "near_words.txt");
 }
 
 TEST(NearWords, TheirIndexIsReadBackAsWritten) {
   const std::vector<NearWord> words = {{"near-green-1", "gr'In"}, {"near-green-2", "tr'i:n"}};
-  const auto path = index_with("");
+  const auto path = index_file();
   cubsim::speech::write_near_words(path, words);
   EXPECT_EQ(cubsim::speech::read_near_words(path), words);
 }
 
 TEST(NearWords, ABrokenIndexIsRefusedNamingItsLine) {
-  const struct {
-    std::string text, where, why;
-  } broken[] = {
-      {"near-green-1\n", "near_words.txt:1:", "not two fields"},
-      {"near-green-1 gr'In x\n", "near_words.txt:1:", "not two fields"},
-      {"near-green-1 gr'In\ngreen gr'i:n\n", "near_words.txt:2:", "not a near word's label"},
-      {"near-green-1 [[gr'In]]\n", "near_words.txt:1:", "without [[ ]]"},
-      {"near-green-1 gr'In\nnear-green-1 gr'En\n", "near_words.txt:2:", "listed twice"},
-      {"\n", "near_words.txt:1:", "no near word"},
-  };
-  for (const auto& b : broken) {
-    try {
-      cubsim::speech::read_near_words(index_with(b.text));
-      ADD_FAILURE() << "read: " << b.text;
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find(b.where), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(b.why), std::string::npos) << e.what();
-    }
-  }
+  cubsim::speech::testing::expect_each_refused(
+      index_file(),
+      {{"near-green-1\n", ":1:", "not two fields"},
+       {"near-green-1 gr'In x\n", ":1:", "not two fields"},
+       {"near-green-1 gr'In\ngreen gr'i:n\n", ":2:", "not a near word's label"},
+       {"near-green-1 [[gr'In]]\n", ":1:", "without [[ ]]"},
+       {"near-green-1 gr'In\nnear-green-1 gr'En\n", ":2:", "listed twice"},
+       {"\n", ":1:", "no near word"}},
+      [](const std::filesystem::path& path) { cubsim::speech::read_near_words(path); },
+      {"speech_corpus --near-words"});
 }
 
 }  // namespace

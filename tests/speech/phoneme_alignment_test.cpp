@@ -9,15 +9,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "broken_text_file.hpp"
+
 namespace {
 
 using cubsim::speech::PhonemeAlignment;
 using cubsim::speech::PhonemeSpan;
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto folder = std::filesystem::temp_directory_path() / "cubsim_phoneme_alignment_test";
-  std::filesystem::create_directories(folder);
-  return folder / name;
+  return cubsim::speech::testing::scratch_file("cubsim_phoneme_alignment_test", name);
 }
 
 std::filesystem::path file_with(const std::string& name, const std::string& text) {
@@ -75,27 +75,20 @@ TEST(PhonemeAlignment, ReadsCommentsAndBlankLines) {
 }
 
 TEST(PhonemeAlignment, RefusesABrokenFileNamingItsLineAndWhatIsWrong) {
-  const std::string name = "broken.phonemes";
-  const struct {
-    std::string text, line, why;
-  } broken[] = {
-      {"0.1 0.2\n", ":1:", "three fields"},
-      {"0.1 0.2 g\n0.2 0.3 i: extra\n", ":2:", "three fields"},
-      {"0.1 abc g\n", ":1:", "'abc' is not a time"},
-      {"0.1 0.2x g\n", ":1:", "'0.2x' is not a time"},
-      {"-0.1 0.2 g\n", ":1:", "'-0.1' is not a time"},
-      {"0.1 nan g\n", ":1:", "'nan' is not a time"},
-      {"0.3 0.2 g\n", ":1:", "ends before it begins"},
-      {"0.1 0.3 g\n0.2 0.4 r\n", ":2:", "begins before the one above ends"},
-      {"", ":0:", "no phoneme"},
-      {"# only a comment\n", ":1:", "no phoneme"},
-  };
-  for (const auto& b : broken) {
-    const std::string error = refusal(b.text);
-    EXPECT_NE(error.find(name + b.line), std::string::npos) << b.text << " -> " << error;
-    EXPECT_NE(error.find(b.why), std::string::npos) << b.text << " -> " << error;
-    EXPECT_NE(error.find("speech_corpus"), std::string::npos) << error;
-  }
+  cubsim::speech::testing::expect_each_refused(
+      scratch("broken.phonemes"),
+      {{"0.1 0.2\n", ":1:", "three fields"},
+       {"0.1 0.2 g\n0.2 0.3 i: extra\n", ":2:", "three fields"},
+       {"0.1 abc g\n", ":1:", "'abc' is not a time"},
+       {"0.1 0.2x g\n", ":1:", "'0.2x' is not a time"},
+       {"-0.1 0.2 g\n", ":1:", "'-0.1' is not a time"},
+       {"0.1 nan g\n", ":1:", "'nan' is not a time"},
+       {"0.3 0.2 g\n", ":1:", "ends before it begins"},
+       {"0.1 0.3 g\n0.2 0.4 r\n", ":2:", "begins before the one above ends"},
+       {"", ":0:", "no phoneme"},
+       {"# only a comment\n", ":1:", "no phoneme"}},
+      [](const std::filesystem::path& path) { cubsim::speech::read_alignment(path); },
+      {"speech_corpus"});
   try {
     cubsim::speech::read_alignment(scratch("missing.phonemes"));
     FAIL() << "a missing alignment was read";
