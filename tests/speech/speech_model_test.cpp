@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <cubsim/nn/model_file.hpp>
+#include <limits>
 #include <numbers>
 #include <set>
 #include <speech/speech_evaluation.hpp>
@@ -252,6 +253,56 @@ TEST(TrajectoryTemplates, ASharedReachLetsTheNearestTemplateWin) {
   EXPECT_LT(shared.relative_distance(heard, 0), shared.relative_distance(heard, 1));
   EXPECT_NEAR(shared.relative_distance(heard, 0) / shared.relative_distance(heard, 1), 0.47 / 0.5,
               1e-6);
+}
+
+// Beyond the sixteenth round: with a step cap, a word said with one sound of its own (a few
+// steps far from every template) stays nearer its word than a word unlike it at every step,
+// which uncapped lies nearer; the cap's distance is the analytic one, and it survives a reload.
+TEST(TrajectoryTemplates, AStepCapKeepsAWordWithOneSoundOfItsOwnNearItsWord) {
+  const auto constant = [](double v) { return cubsim::nn::Sequence::Constant(20, 2, v); };
+  cubsim::nn::Sequence own_sound = constant(0.0);
+  own_sound.bottomRows(3).setConstant(4.0);           // its last 3 of 20 steps, 4 from the word's
+  const cubsim::nn::Sequence unlike = constant(1.0);  // 1 from the word's at every step
+  using cubsim::speech::trajectory_distance;
+  const cubsim::nn::Sequence word = constant(0.0);
+  // Uncapped: sqrt(3 * 2 * 16 / 40) = 1.55 against 1.
+  EXPECT_NEAR(trajectory_distance(own_sound, word, 0), std::sqrt(96.0 / 40.0), 1e-12);
+  EXPECT_GT(trajectory_distance(own_sound, word, 0), trajectory_distance(unlike, word, 0));
+  // Capped at 1.5 per value: sqrt(3 * 2 * 2.25 / 40) = 0.58; the unlike word is not capped.
+  for (const int band : {0, 2}) {
+    EXPECT_NEAR(trajectory_distance(own_sound, word, band, 1.5), std::sqrt(13.5 / 40.0), 1e-12);
+    EXPECT_NEAR(trajectory_distance(unlike, word, band, 1.5), 1.0, 1e-12);
+  }
+
+  std::vector<std::vector<std::vector<cubsim::nn::Sequence>>> groups(2);
+  for (int g = 0; g < 4; ++g) {
+    groups[0].push_back({constant(0.01 * g)});
+    groups[1].push_back({constant(0.9 + 0.01 * g)});  // uncapped nearer the heard word
+  }
+  cubsim::speech::TemplateMetric capped{2, 1};
+  capped.shared_reach = true;
+  capped.step_cap = 1.5;
+  using cubsim::speech::TrajectoryTemplates;
+  const auto templates = TrajectoryTemplates::fit_groups(groups, 1.0, 1.0, capped);
+  EXPECT_LT(templates.relative_distance(own_sound, 0), templates.relative_distance(own_sound, 1));
+  capped.step_cap = 0;
+  const auto uncapped = TrajectoryTemplates::fit_groups(groups, 1.0, 1.0, capped);
+  EXPECT_GT(uncapped.relative_distance(own_sound, 0), uncapped.relative_distance(own_sound, 1));
+
+  cubsim::StateWriter out(cubsim::speech::SpeechModel::kKind,
+                          cubsim::speech::SpeechModel::kVersion);
+  templates.save(out);
+  cubsim::StateReader in(out.bytes(), cubsim::speech::SpeechModel::kKind, 1,
+                         cubsim::speech::SpeechModel::kVersion);
+  const auto loaded = TrajectoryTemplates::load(in);
+  EXPECT_EQ(loaded.metric().step_cap, 1.5);
+  EXPECT_DOUBLE_EQ(loaded.relative_distance(own_sound, 0),
+                   templates.relative_distance(own_sound, 0));
+  for (const double bad :
+       {-1.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    capped.step_cap = bad;
+    EXPECT_THROW(TrajectoryTemplates::fit_groups(groups, 1.0, 1.0, capped), std::invalid_argument);
+  }
 }
 
 // The model chooses by its templates alone (a huge template weight), fitted from `by_word`

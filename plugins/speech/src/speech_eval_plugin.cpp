@@ -68,6 +68,7 @@ class SpeechEvalPlugin : public cubsim::Plugin {
     s.combined_rejection_quantile =
         param("combined_rejection_quantile", s.combined_rejection_quantile);
     s.template_metric.band = param("template_band", s.template_metric.band);
+    s.template_metric.step_cap = param("template_step_cap", s.template_metric.step_cap);
     s.template_metric.neighbours = param("template_neighbours", s.template_metric.neighbours);
     s.template_metric.features = cubsim::speech::parse_template_features(
         param<std::string>("template_features", "trajectory"));

@@ -1189,8 +1189,9 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
     for (double& t : r.word_rejection_error) t *= settings.rejection_scale;
   }
   const bool validating = settings.validation.enabled();
-  const bool default_metric =
-      settings.template_metric.band == 0 && settings.template_metric.neighbours == 1;
+  const bool default_metric = settings.template_metric.band == 0 &&
+                              settings.template_metric.neighbours == 1 &&
+                              settings.template_metric.step_cap == 0;
   const bool leaving_accents_out = settings.validation.leave_one_accent_out;
   if ((given || validating || settings.template_groups != "word" || !default_metric) &&
       settings.training.template_margin > 0 && !leaving_accents_out)
@@ -1296,6 +1297,7 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["confidence_rejection"] = trained.model.recognition().confidence_rejection;
   m["confidence_cohort"] = trained.model.recognition().confidence_cohort;
   m["template_band"] = trained.model.templates().metric().band;
+  m["template_step_cap"] = trained.model.templates().metric().step_cap;
   m["template_neighbours"] = trained.model.templates().metric().neighbours;
   if (validating) {
     // The same bound among the training voices: validation utterances against the fitting

@@ -28,21 +28,29 @@ std::vector<double> row_major(const nn::Sequence& t) {
 }
 
 // The squared distance of a's step i to b's step j, summed over the values in the order of
-// Eigen's squaredNorm, so the cost is the same to the last bit as before the flat layout.
-double step_cost(const FlatTrajectory& a, Eigen::Index i, const FlatTrajectory& b, Eigen::Index j) {
+// Eigen's squaredNorm, so the cost is the same to the last bit as before the flat layout; at
+// most `step_limit` (infinity: uncapped).
+double step_cost(const FlatTrajectory& a, Eigen::Index i, const FlatTrajectory& b, Eigen::Index j,
+                 double step_limit) {
   double step = 0;
   for (Eigen::Index d = 0; d < a.dims; ++d) {
     const double difference = a.at(i, d) - b.at(j, d);
     step += difference * difference;
   }
-  return step;
+  return std::min(step, step_limit);
+}
+
+// The most a step of `dims` values costs under TemplateMetric::step_cap.
+double step_limit_of(double step_cap, Eigen::Index dims) {
+  return step_cap > 0 ? step_cap * step_cap * static_cast<double>(dims)
+                      : std::numeric_limits<double>::infinity();
 }
 
 // The cheapest alignment's summed squared step (trajectory_distance before its root mean), or
 // infinity once every alignment of a's first steps costs more than `abandon_above`: costs only
 // grow along a path, so such a pair can no longer be among the nearest.
 double alignment_cost(const FlatTrajectory& a, const FlatTrajectory& b, int band,
-                      double abandon_above) {
+                      double abandon_above, double step_limit) {
   const Eigen::Index n = a.steps, m = b.steps;
   const double inf = std::numeric_limits<double>::infinity();
   // Two rows of cost(i, j), the cheapest alignment of a's first i steps with b's first j; on
@@ -63,8 +71,8 @@ double alignment_cost(const FlatTrajectory& a, const FlatTrajectory& b, int band
       current[j] = inf;
     double row_cheapest = inf;
     for (Eigen::Index j = first; j <= last; ++j) {
-      const double cost =
-          step_cost(a, i - 1, b, j - 1) + std::min({previous[j - 1], previous[j], current[j - 1]});
+      const double cost = step_cost(a, i - 1, b, j - 1, step_limit) +
+                          std::min({previous[j - 1], previous[j], current[j - 1]});
       current[j] = cost;
       row_cheapest = std::min(row_cheapest, cost);
     }
@@ -74,11 +82,11 @@ double alignment_cost(const FlatTrajectory& a, const FlatTrajectory& b, int band
   return previous[m];
 }
 
-double alignment_cost(const nn::Sequence& a, const nn::Sequence& b, int band,
-                      double abandon_above) {
+double alignment_cost(const nn::Sequence& a, const nn::Sequence& b, int band, double abandon_above,
+                      double step_limit) {
   const std::vector<double> flat_a = row_major(a), flat_b = row_major(b);
   return alignment_cost({flat_a.data(), a.rows(), a.cols()}, {flat_b.data(), b.rows(), b.cols()},
-                        band, abandon_above);
+                        band, abandon_above, step_limit);
 }
 
 bool alignable(const nn::Sequence& a, const nn::Sequence& b, int band) {
@@ -87,10 +95,10 @@ bool alignable(const nn::Sequence& a, const nn::Sequence& b, int band) {
 
 // The cost of aligning step i with step i throughout, summed as alignment_cost sums a path, so
 // never below it; infinity for trajectories of other shapes.
-double diagonal_cost(const FlatTrajectory& a, const FlatTrajectory& b) {
+double diagonal_cost(const FlatTrajectory& a, const FlatTrajectory& b, double step_limit) {
   if (a.steps != b.steps || a.dims != b.dims) return std::numeric_limits<double>::infinity();
   double cost = 0;
-  for (Eigen::Index i = 0; i < a.steps; ++i) cost = step_cost(a, i, b, i) + cost;
+  for (Eigen::Index i = 0; i < a.steps; ++i) cost = step_cost(a, i, b, i, step_limit) + cost;
   return cost;
 }
 
@@ -123,10 +131,14 @@ const char* template_features_name(TemplateFeatures features) {
   return "trajectory";
 }
 
-double trajectory_distance(const nn::Sequence& a, const nn::Sequence& b, int band) {
+double trajectory_distance(const nn::Sequence& a, const nn::Sequence& b, int band,
+                           double step_cap) {
   if (!alignable(a, b, band)) return std::numeric_limits<double>::infinity();
-  if (band == 0) return std::sqrt((a - b).squaredNorm() / static_cast<double>(a.size()));
-  return distance_of_cost(alignment_cost(a, b, band, std::numeric_limits<double>::infinity()), a);
+  if (band == 0 && !(step_cap > 0))
+    return std::sqrt((a - b).squaredNorm() / static_cast<double>(a.size()));
+  return distance_of_cost(alignment_cost(a, b, band, std::numeric_limits<double>::infinity(),
+                                         step_limit_of(step_cap, a.cols())),
+                          a);
 }
 
 namespace {
@@ -165,6 +177,8 @@ TrajectoryTemplates TrajectoryTemplates::fit_groups(
   if (metric.band < 0 || metric.band > 19 || metric.neighbours < 1 || metric.neighbours > 1000)
     throw std::invalid_argument(
         "trajectory templates need a band from 0 to 19 steps and 1 to 1000 neighbours");
+  if (!(metric.step_cap >= 0) || !std::isfinite(metric.step_cap))
+    throw std::invalid_argument("trajectory templates need a step cap of 0 (none) or above");
   TrajectoryTemplates templates;
   templates.metric_ = metric;
   for (size_t w = 0; w < by_word_group.size(); ++w) {
@@ -181,7 +195,7 @@ TrajectoryTemplates TrajectoryTemplates::fit_groups(
         std::vector<double> to_means;
         for (size_t other = 0; other < means.size(); ++other)
           if (other != m || means.size() == 1)
-            to_means.push_back(trajectory_distance(t, means[other], metric.band));
+            to_means.push_back(trajectory_distance(t, means[other], metric.band, metric.step_cap));
         distances.push_back(nearest_mean(std::move(to_means), metric.neighbours));
       }
     std::sort(distances.begin(), distances.end());
@@ -208,7 +222,8 @@ double TrajectoryTemplates::relative_distance(const nn::Sequence& trajectory, si
   std::vector<double> distances;
   distances.reserve(means.size());
   if (metric_.band == 0) {
-    for (const size_t m : means) distances.push_back(trajectory_distance(trajectory, means_[m], 0));
+    for (const size_t m : means)
+      distances.push_back(trajectory_distance(trajectory, means_[m], 0, metric_.step_cap));
     return nearest_mean(std::move(distances), metric_.neighbours) / reach_.at(word);
   }
   // A mean whose alignment already costs more than the k-th cheapest known cannot be among
@@ -224,7 +239,9 @@ double TrajectoryTemplates::relative_distance(const nn::Sequence& trajectory, si
   const auto flat_mean = [&](size_t m) {
     return FlatTrajectory{flat_means_[m].data(), means_[m].rows(), means_[m].cols()};
   };
-  for (const size_t m : means) by_diagonal.push_back({diagonal_cost(heard, flat_mean(m)), m});
+  const double step_limit = step_limit_of(metric_.step_cap, trajectory.cols());
+  for (const size_t m : means)
+    by_diagonal.push_back({diagonal_cost(heard, flat_mean(m), step_limit), m});
   std::sort(by_diagonal.begin(), by_diagonal.end());
   const double diagonal_bound =
       by_diagonal.size() >= k ? by_diagonal[k - 1].first : std::numeric_limits<double>::infinity();
@@ -236,7 +253,7 @@ double TrajectoryTemplates::relative_distance(const nn::Sequence& trajectory, si
     }
     const double bound =
         nearest_costs.size() < k ? diagonal_bound : std::min(diagonal_bound, nearest_costs.front());
-    const double cost = alignment_cost(heard, flat_mean(m), metric_.band, bound);
+    const double cost = alignment_cost(heard, flat_mean(m), metric_.band, bound, step_limit);
     distances.push_back(distance_of_cost(cost, trajectory));
     if (std::isinf(cost)) continue;
     nearest_costs.push_back(cost);
@@ -314,6 +331,7 @@ void TrajectoryTemplates::save(StateWriter& out) const {
   out.put(static_cast<int32_t>(metric_.neighbours));
   out.put(static_cast<int32_t>(metric_.features));
   out.put(static_cast<int32_t>(has_fillers_));
+  out.put(metric_.step_cap);
 }
 
 namespace {
@@ -374,6 +392,11 @@ TrajectoryTemplates TrajectoryTemplates::load(StateReader& in) {
     if (fillers != 0 && fillers != 1)
       throw std::runtime_error("an implausible filler flag in a speech model");
     templates.has_fillers_ = fillers == 1 && templates.reach_.size() >= 2;
+  }
+  if (in.version() >= 16) {
+    templates.metric_.step_cap = in.get<double>();
+    if (!(templates.metric_.step_cap >= 0) || !std::isfinite(templates.metric_.step_cap))
+      throw std::runtime_error("an implausible template step cap in a speech model");
   }
   for (const double reach : templates.reach_)
     if (!(reach > 0)) throw std::runtime_error("a trajectory template of the wrong reach");

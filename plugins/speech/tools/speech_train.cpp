@@ -64,6 +64,9 @@ int main(int argc, char** argv) {
                  "template distance time-warped within this many steps (0 = position by position)");
   app.add_option("--template-neighbours", settings.template_metric.neighbours,
                  "template distance: mean over the word's this many nearest means");
+  app.add_option("--template-step-cap", settings.template_metric.step_cap,
+                 "template distance: no step counts more than one whose every value differs by "
+                 "this (0 = uncapped)");
   std::string template_features = "trajectory";
   app.add_option("--template-features", template_features,
                  "what the templates compare: trajectory (the SOM trajectory), patterns (the "

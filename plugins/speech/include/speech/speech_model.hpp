@@ -120,9 +120,9 @@ class SpeechModel {
   // warps, version 8 the ensemble members, version 9 the templates' features (SOM trajectory
   // or band patterns), version 10 the template cepstra, version 11 the filler templates and
   // the filler rejection, version 12 the template projection, version 13 the rejection
-  // verifier, version 14 the delta cepstra, version 15 the verifier's terms per word; older
-  // files (from version 2) still load.
-  static constexpr uint32_t kVersion = 15;
+  // verifier, version 14 the delta cepstra, version 15 the verifier's terms per word, version
+  // 16 the templates' step cap; older files (from version 2) still load.
+  static constexpr uint32_t kVersion = 16;
   static constexpr uint32_t kOldestVersion = 2;
 
   // `prototypes` empty: each word's PB is its only prototype.

@@ -21,8 +21,10 @@ namespace cubsim::speech {
 // step off the diagonal repeats a point, so its distance counts again); band 0 pairs them
 // position by position. Voices speak at different rates, and a word said faster reaches each
 // sound a step or two earlier. Infinity for trajectories of different widths or lengths
-// further apart than the band.
-double trajectory_distance(const nn::Sequence& a, const nn::Sequence& b, int band);
+// further apart than the band. With `step_cap` above 0 (TemplateMetric::step_cap), no step
+// counts more than a step whose every value differs by `step_cap`.
+double trajectory_distance(const nn::Sequence& a, const nn::Sequence& b, int band,
+                           double step_cap = 0);
 
 // What a template holds (beyond the thesis, speech model file version 9): the SOM trajectory
 // (20 steps of the 2-D position of the most active units), or the band patterns the SOM is fed
@@ -45,6 +47,13 @@ struct TemplateMetric {
   // nearest word is its nearest template, not the one whose own voices lie furthest apart.
   // Kept in the model only as the reaches it gives.
   bool shared_reach = false;
+  // Beyond the sixteenth round (file version 16): above 0, a step of the alignment costs at
+  // most what a step whose every value differs by `step_cap` costs (a root mean square per
+  // value; the projected cepstra differ by about 1 within a word's step). Why: a new accent
+  // says a word with one sound of its own (the Caribbean voices' "bottle" ends in a full
+  // vowel and an l), and that sound's steps, far from every template, outweigh the steps
+  // that match; capped, they count as a mismatch, however far.
+  double step_cap = 0;
 };
 
 class TrajectoryTemplates {
