@@ -364,6 +364,24 @@ if(NOT rejection_verifier_word_terms EQUAL 20 OR NOT again_terms EQUAL 20
                       "${again_terms} hearing ${again_accuracy} against ${accuracy}, the worst "
                       "validation accent rejects ${validation_worst_accent_rejected_unknown_fraction}")
 endif()
+# A step cap on the templates' distance (TemplateMetric::step_cap): the saved model keeps it and
+# hears alike again; a negative cap is refused, naming the parameter.
+evaluate(step_capped
+         KEYS template_step_cap accuracy rejected_unknown_fraction
+         ARGS ${leave_out_args} --set speech_eval.template_step_cap=2.5)
+hear_saved_model(step_capped)
+string(JSON again_cap GET ${report} metrics speech_eval template_step_cap)
+string(JSON again_accuracy GET ${report} metrics speech_eval accuracy)
+string(JSON again_rejected GET ${report} metrics speech_eval rejected_unknown_fraction)
+if(NOT template_step_cap EQUAL 2.5 OR NOT again_cap EQUAL 2.5
+   OR NOT again_accuracy EQUAL accuracy OR NOT again_rejected EQUAL rejected_unknown_fraction)
+  message(FATAL_ERROR "step cap: ${template_step_cap} (2.5), reloaded ${again_cap} hearing "
+                      "${again_accuracy} / ${again_rejected} against ${accuracy} / "
+                      "${rejected_unknown_fraction}")
+endif()
+expect_refused("a negative step cap" "template_step_cap"
+               ${CUBSIM} run ${EVAL_WORLD} ${leave_out_args}
+               --set speech_eval.template_step_cap=-1 --output ${OUT}/bad_cap)
 expect_refused("a verifier ridge of 0" "rejection_verifier_ridge"
                ${CUBSIM} run ${EVAL_WORLD} ${leave_out_args}
                --set speech_eval.rejection_verifier=true

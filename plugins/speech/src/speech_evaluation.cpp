@@ -1100,6 +1100,11 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
         "rejection_verifier_ridge (--rejection-verifier-ridge) must be above 0 and below 1e6, "
         "and rejection_verifier_word_terms (--rejection-verifier-word-terms) needs a rejection "
         "verifier (rejection_verifier, --rejection-verifier 1)");
+  if (!(settings.template_metric.step_cap >= 0 && settings.template_metric.step_cap < 1e6))
+    throw std::invalid_argument(
+        "template_step_cap (--template-step-cap) is 0 (uncapped) or the most a step's values "
+        "may differ by, above 0 and below 1e6, not " +
+        std::to_string(settings.template_metric.step_cap));
   for (const double filler : settings.validation.filler_rejections)
     if (!(filler >= 0 && filler < 100))
       throw std::invalid_argument(
