@@ -18,6 +18,7 @@ add_library(cubsim_speech_core STATIC
   src/speech_evaluation.cpp
   src/speech_model.cpp
   src/speech_trainer.cpp
+  src/fraction_interval.cpp
   src/rejection_verifier.cpp
   src/template_projection.cpp
   src/terminal_progress.cpp

@@ -2,7 +2,7 @@ add_executable(speech_tests audio_io_test.cpp features_test.cpp speech_model_tes
                spoken_cue_test.cpp utterance_segmenter_test.cpp shipped_model_test.cpp
                shipped_vocabularies_test.cpp espeak_synthesiser_test.cpp
                template_projection_test.cpp rejection_verifier_test.cpp
-               phoneme_alignment_test.cpp near_words_test.cpp)
+               phoneme_alignment_test.cpp near_words_test.cpp fraction_interval_test.cpp)
 target_link_libraries(speech_tests PRIVATE cubsim_speech_synthesis GTest::gtest_main)
 target_compile_definitions(speech_tests PRIVATE CUBSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(speech_tests PROPERTIES LABELS speech)

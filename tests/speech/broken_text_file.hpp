@@ -19,9 +19,12 @@ struct BrokenText {
   std::string why;   // part of the error saying what is wrong
 };
 
-// A scratch file of `name` in a folder of its own under the system's temporary folder.
+// A scratch file of `name` in a folder of its own under the system's temporary folder, one per
+// test: ctest runs each test as a process of its own, several at once.
 inline std::filesystem::path scratch_file(const std::string& folder, const std::string& name) {
-  const auto path = std::filesystem::temp_directory_path() / folder;
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto path = std::filesystem::temp_directory_path() / folder /
+                    (test ? std::string(test->test_suite_name()) + "." + test->name() : "");
   std::filesystem::create_directories(path);
   return path / name;
 }

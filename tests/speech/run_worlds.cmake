@@ -28,6 +28,8 @@ run(${CORPUS_TOOL} --out ${OUT}/corpus --vocabulary words
 evaluate(eval
          KEYS utterances accuracy rejected_unknown_fraction som_feature_performance
               rnnpb_final_square_error ms_per_second_of_audio accuracy_in_noise
+              accuracy_ci95_low accuracy_ci95_high rejected_unknown_fraction_ci95_low
+              rejected_unknown_fraction_ci95_high
          ARGS --set speech_eval.corpus=${OUT}/corpus
               --set speech_eval.epochs=600 --set speech_eval.som_cycles=20
               --set speech_eval.test_accents=en-029 --set speech_eval.test_variants=m3)
@@ -38,6 +40,15 @@ endif()
 # Chance is 1/20; the shortened training must still do far better, fast enough for real time.
 if(accuracy LESS 0.15 OR ms_per_second_of_audio GREATER 50 OR som_feature_performance LESS 0.8)
   message(FATAL_ERROR "accuracy ${accuracy}, ${ms_per_second_of_audio} ms/s, SOM ${som_feature_performance}")
+endif()
+# The exact 95 % intervals (fraction_interval.hpp) hold their figures.
+if(accuracy_ci95_low GREATER accuracy OR accuracy_ci95_high LESS accuracy
+   OR accuracy_ci95_high LESS accuracy_ci95_low
+   OR rejected_unknown_fraction_ci95_low GREATER rejected_unknown_fraction
+   OR rejected_unknown_fraction_ci95_high LESS rejected_unknown_fraction)
+  message(FATAL_ERROR "intervals: accuracy ${accuracy} in [${accuracy_ci95_low}, "
+                      "${accuracy_ci95_high}], unknown rejected ${rejected_unknown_fraction} in "
+                      "[${rejected_unknown_fraction_ci95_low}, ${rejected_unknown_fraction_ci95_high}]")
 endif()
 foreach(file speech_words.png speech_words.speech-model)
   if(NOT EXISTS ${OUT}/eval/${file})

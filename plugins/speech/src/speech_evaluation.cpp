@@ -13,6 +13,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "speech/fraction_interval.hpp"
 #include "speech/near_words.hpp"
 #include "speech/phoneme_alignment.hpp"
 
@@ -1277,6 +1278,12 @@ EvaluationReport evaluate_speech(const std::filesystem::path& corpus, const Voca
   m["accuracy_nearest_inferred_pb"] = fraction(known.nearest_pb_correct, known.count);
   m["rejected_known_fraction"] = fraction(known.rejected, known.count);
   m["rejected_unknown_fraction"] = fraction(unknown.rejected, unknown.count);
+  // How far one corpus's held-out voices pin the two goals' figures down (95 %, exact).
+  const FractionInterval heard = exact_interval(known.correct, known.count);
+  const FractionInterval rejected = exact_interval(unknown.rejected, unknown.count);
+  m["accuracy_ci95_low"] = heard.low, m["accuracy_ci95_high"] = heard.high;
+  m["rejected_unknown_fraction_ci95_low"] = rejected.low;
+  m["rejected_unknown_fraction_ci95_high"] = rejected.high;
   m["rejected_noise_fraction"] = fraction(noise_rejected, settings.noise_clips);
   m["accuracy_at_snr_db"] = settings.snr_db;
   m["accuracy_in_noise"] = fraction(noisy.correct, noisy.count);
